@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(CalligraphyStudio VERSION 0.1.0 LANGUAGES CXX C ASM)
+
+# Configure through CMakePresets.json (release, debug, asan, headless); see README.md.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CALLIGRAPHY_BUILD_UI "Build the Qt studio (ui/ and the GUI half of app/)" ON)
+option(CALLIGRAPHY_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
+option(CALLIGRAPHY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CalligraphyCompileOptions)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(engine)
+if(CALLIGRAPHY_BUILD_UI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Charts Svg LinguistTools Test)
+  add_subdirectory(translations)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(CALLIGRAPHY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+
+# The headless command line: engine only, no Qt (tests drive it through the executable).
+add_library(calligraphy_batch STATIC
+  batch/batch_main.cpp
+  batch/command_line.cpp
+  batch/dataset_commands.cpp
+)
+calligraphy_target(calligraphy_batch)
+target_include_directories(calligraphy_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(calligraphy_batch PUBLIC calligraphy_engine PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(calligraphy-studio main.cpp)
+calligraphy_target(calligraphy-studio)
+target_include_directories(calligraphy-studio PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(calligraphy-studio PRIVATE calligraphy_batch)
+if(CALLIGRAPHY_BUILD_UI)
+  target_link_libraries(calligraphy-studio PRIVATE calligraphy_ui)
+  target_compile_definitions(calligraphy-studio PRIVATE CALLIGRAPHY_HAVE_UI)
+endif()
+set_target_properties(calligraphy-studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

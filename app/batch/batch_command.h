@@ -1,0 +1,20 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace calligraphy::batch {
+
+/// A batch command: its words ("dataset info"), a one-line summary for the overview, and its
+/// entry point, which receives the arguments after the command words (including --help) and
+/// returns the exit status. It throws InputError for bad input.
+struct BatchCommand {
+    std::string words;
+    std::string summary;
+    std::function<int(const std::vector<std::string>&)> run;
+};
+
+std::vector<BatchCommand> datasetCommands();
+
+}  // namespace calligraphy::batch

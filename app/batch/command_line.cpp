@@ -1,0 +1,108 @@
+#include "batch/command_line.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace calligraphy::batch {
+
+ParsedOptions::ParsedOptions(const std::vector<std::string>& arguments,
+                             const std::vector<OptionSpec>& specs, const std::string& command)
+    : command_(command) {
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& argument = arguments[i];
+        if (argument.rfind("--", 0) != 0 || argument == "--") {
+            positional_.push_back(argument);
+            continue;
+        }
+        std::string name = argument, inlineValue;
+        bool hasInlineValue = false;
+        if (const auto equals = argument.find('='); equals != std::string::npos) {
+            name = argument.substr(0, equals);
+            inlineValue = argument.substr(equals + 1);
+            hasInlineValue = true;
+        }
+        const auto spec = std::find_if(specs.begin(), specs.end(),
+                                       [&](const OptionSpec& s) { return s.name == name; });
+        if (spec == specs.end()) {
+            throw InputError(command_ + ": unknown option " + name + " (see --help)");
+        }
+        if (!spec->repeatable && values_.count(name)) {
+            throw InputError(command_ + ": option " + name + " given twice");
+        }
+        if (spec->valueName.empty()) {
+            if (hasInlineValue) {
+                throw InputError(command_ + ": option " + name + " takes no value");
+            }
+            values_[name].push_back("");
+        } else if (hasInlineValue) {
+            values_[name].push_back(inlineValue);
+        } else if (i + 1 < arguments.size()) {
+            values_[name].push_back(arguments[++i]);
+        } else {
+            throw InputError(command_ + ": option " + name + " needs a value " + spec->valueName);
+        }
+    }
+}
+
+const std::string& ParsedOptions::required(const std::string& name) const {
+    const auto found = values_.find(name);
+    if (found == values_.end()) {
+        throw InputError(command_ + ": missing required option " + name);
+    }
+    return found->second.front();
+}
+
+std::string ParsedOptions::value(const std::string& name, const std::string& fallback) const {
+    const auto found = values_.find(name);
+    return found == values_.end() ? fallback : found->second.front();
+}
+
+std::vector<std::string> ParsedOptions::all(const std::string& name) const {
+    const auto found = values_.find(name);
+    return found == values_.end() ? std::vector<std::string>{} : found->second;
+}
+
+long ParsedOptions::integer(const std::string& name, long fallback, long minimum,
+                            long maximum) const {
+    if (!has(name)) {
+        return fallback;
+    }
+    const std::string& text = required(name);
+    std::size_t used = 0;
+    long value = 0;
+    try {
+        value = std::stol(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size()) {
+        throw InputError(command_ + ": " + name + " must be an integer, not '" + text + "'");
+    }
+    if (value < minimum || value > maximum) {
+        throw InputError(command_ + ": " + name + " must be in [" + std::to_string(minimum) + ", " +
+                         std::to_string(maximum) + "], not " + text);
+    }
+    return value;
+}
+
+std::string usageText(const std::string& command, const std::string& synopsis,
+                      const std::string& description, const std::vector<OptionSpec>& specs) {
+    std::ostringstream out;
+    out << "Usage: calligraphy-studio --batch " << command << " " << synopsis << "\n\n"
+        << description << "\n\nOptions:\n";
+    for (const OptionSpec& spec : specs) {
+        std::string left = "  " + spec.name + (spec.valueName.empty() ? "" : " " + spec.valueName);
+        if (left.size() < 28) {
+            left.resize(28, ' ');
+        } else {
+            left += "\n" + std::string(28, ' ');
+        }
+        out << left << spec.help << (spec.repeatable ? " (repeatable)" : "") << "\n";
+    }
+    out << "  --help                    this text\n";
+    return out.str();
+}
+
+}  // namespace calligraphy::batch

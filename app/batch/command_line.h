@@ -1,0 +1,43 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace calligraphy::batch {
+
+/// One option a batch command accepts.
+struct OptionSpec {
+    std::string name;         ///< with the dashes: "--out"
+    std::string valueName;    ///< "DIR"; empty for a flag
+    std::string help;
+    bool repeatable = false;
+};
+
+/// What a command line said, after checking it against the command's options. Unknown
+/// options, missing values and repeated single options throw InputError (exit status 2).
+class ParsedOptions {
+public:
+    ParsedOptions(const std::vector<std::string>& arguments, const std::vector<OptionSpec>& specs,
+                  const std::string& command);
+
+    bool has(const std::string& name) const { return values_.count(name) > 0; }
+    /// The value of a required option; InputError naming it when absent.
+    const std::string& required(const std::string& name) const;
+    std::string value(const std::string& name, const std::string& fallback) const;
+    std::vector<std::string> all(const std::string& name) const;
+    /// An integer option in [minimum, maximum]; InputError naming it otherwise.
+    long integer(const std::string& name, long fallback, long minimum, long maximum) const;
+    const std::vector<std::string>& positional() const { return positional_; }
+
+private:
+    std::string command_;
+    std::map<std::string, std::vector<std::string>> values_;
+    std::vector<std::string> positional_;
+};
+
+/// "Usage: calligraphy-studio --batch COMMAND [options]" and the options, for --help.
+std::string usageText(const std::string& command, const std::string& synopsis,
+                      const std::string& description, const std::vector<OptionSpec>& specs);
+
+}  // namespace calligraphy::batch

@@ -1,0 +1,237 @@
+// `--batch dataset info | export | build`: the shipped stroke dataset, headless.
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "batch/batch_command.h"
+#include "batch/batch_main.h"
+#include "batch/command_line.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "io/image_file.h"
+#include "strokes/dataset_builder.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
+
+namespace calligraphy::batch {
+
+namespace {
+
+const OptionSpec kDatasetOption{"--dataset", "FILE",
+                                "a dataset file instead of the embedded one (.csds)"};
+
+// The dataset a command works on: --dataset FILE, or the one shipped inside the binary.
+const StrokeDataset& chooseDataset(const ParsedOptions& options, StrokeDataset& storage) {
+    if (options.has("--dataset")) {
+        storage = loadDatasetFile(options.required("--dataset"));
+        return storage;
+    }
+    return defaultDataset();
+}
+
+std::vector<StrokeClass> chooseClasses(const ParsedOptions& options) {
+    std::vector<StrokeClass> classes;
+    for (const std::string& id : options.all("--class")) {
+        const auto stroke = strokeClassFromId(id);
+        if (!stroke) {
+            std::string known;
+            for (const StrokeClassInfo& info : strokeClassTable()) {
+                known += (known.empty() ? "" : ", ") + std::string(info.id);
+            }
+            throw InputError("unknown stroke class '" + id + "' (known: " + known + ")");
+        }
+        classes.push_back(*stroke);
+    }
+    if (classes.empty()) {
+        for (const StrokeClassInfo& info : strokeClassTable()) {
+            classes.push_back(info.stroke);
+        }
+    }
+    return classes;
+}
+
+std::size_t distinctCharacters(const std::vector<SampleSpec>& samples) {
+    std::set<std::uint32_t> characters;
+    for (const SampleSpec& sample : samples) {
+        characters.insert(sample.source.character);
+    }
+    return characters.size();
+}
+
+int datasetInfo(const std::vector<std::string>& arguments) {
+    const std::vector<OptionSpec> specs{
+        kDatasetOption, {"--json", "", "print JSON instead of a table"}};
+    if (!arguments.empty() && arguments[0] == "--help") {
+        std::cout << usageText("dataset info", "[--dataset FILE] [--json]",
+                               "Per stroke class: the real strokes available on each side of the "
+                               "by-character split, how many the 500-image training set and the "
+                               "test set use, how many training images are augmented, and from "
+                               "how many source characters.",
+                               specs);
+        return kExitSuccess;
+    }
+    const ParsedOptions options(arguments, specs, "dataset info");
+    StrokeDataset storage;
+    const StrokeDataset& dataset = chooseDataset(options, storage);
+
+    nlohmann::ordered_json report;
+    report["format_version"] = kDatasetFormatVersion;
+    report["source"] = options.value("--dataset", "embedded");
+    report["characters"] = dataset.characters().size();
+    report["strokes"] = dataset.strokeCount();
+    report["provenance"] = dataset.provenance();
+    const SelectionOptions selectionOptions;
+    report["train_size"] = selectionOptions.trainSize;
+    report["test_size"] = selectionOptions.testSize;
+    report["selection_seed"] = selectionOptions.seed;
+    nlohmann::ordered_json classes = nlohmann::ordered_json::array();
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        const ClassSelection selection = selectClassSamples(dataset, info.stroke, selectionOptions);
+        nlohmann::ordered_json entry;
+        entry["id"] = info.id;
+        entry["hanzi"] = info.hanzi;
+        entry["pinyin"] = info.pinyin;
+        entry["english"] = info.english;
+        entry["train"] = {{"available", selection.availableTrain},
+                          {"real", selection.realTrainCount()},
+                          {"augmented", selection.augmentedTrainCount()},
+                          {"images", selection.train.size()},
+                          {"characters", distinctCharacters(selection.train)}};
+        entry["test"] = {{"available", selection.availableTest},
+                         {"images", selection.test.size()},
+                         {"characters", distinctCharacters(selection.test)}};
+        classes.push_back(entry);
+    }
+    report["classes"] = classes;
+
+    if (options.has("--json")) {
+        std::cout << report.dump(2) << "\n";
+        return kExitSuccess;
+    }
+    std::cout << "Dataset: " << report["source"].get<std::string>() << " (format "
+              << kDatasetFormatVersion << "), " << dataset.characters().size()
+              << " characters, " << dataset.strokeCount() << " strokes\n";
+    for (const auto& [key, value] : dataset.provenance()) {
+        std::cout << "  " << key << ": " << value << "\n";
+    }
+    std::cout << "Training sets of " << selectionOptions.trainSize << " images, test sets of up to "
+              << selectionOptions.testSize << " real strokes, seed " << selectionOptions.seed
+              << "\n\n";
+    std::cout << "class         train: available   real  augmented  images  chars"
+                 " | test: available  images  chars | name\n";
+    for (const auto& entry : report["classes"]) {
+        const auto& train = entry["train"];
+        const auto& test = entry["test"];
+        std::cout << std::left << std::setw(14) << entry["id"].get<std::string>() << std::right
+                  << std::setw(16) << train["available"].get<std::size_t>() << std::setw(7)
+                  << train["real"].get<std::size_t>() << std::setw(11)
+                  << train["augmented"].get<std::size_t>() << std::setw(8)
+                  << train["images"].get<std::size_t>() << std::setw(7)
+                  << train["characters"].get<std::size_t>() << " |" << std::setw(16)
+                  << test["available"].get<std::size_t>() << std::setw(8)
+                  << test["images"].get<std::size_t>() << std::setw(7)
+                  << test["characters"].get<std::size_t>() << " | "
+                  << entry["hanzi"].get<std::string>() << " " << entry["pinyin"].get<std::string>()
+                  << ", " << entry["english"].get<std::string>() << "\n";
+    }
+    return kExitSuccess;
+}
+
+std::string numbered(std::size_t index) {
+    std::ostringstream name;
+    name << std::setw(4) << std::setfill('0') << index << ".png";
+    return name.str();
+}
+
+int datasetExport(const std::vector<std::string>& arguments) {
+    const std::vector<OptionSpec> specs{
+        {"--out", "DIR", "folder to write DIR/<class>/<split>/NNNN.png and DIR/index.csv into"},
+        {"--class", "ID", "only this class (default: all nine)", true},
+        kDatasetOption};
+    if (!arguments.empty() && arguments[0] == "--help") {
+        std::cout << usageText("dataset export", "--out DIR [--class ID]… [--dataset FILE]",
+                               "Writes every image of the training and test sets as the evaluator "
+                               "sees it (28×28, white ink on black), and DIR/index.csv naming each "
+                               "image's source character, stroke and augmentation.",
+                               specs);
+        return kExitSuccess;
+    }
+    const ParsedOptions options(arguments, specs, "dataset export");
+    const std::filesystem::path out = options.required("--out");
+    const std::vector<StrokeClass> classes = chooseClasses(options);
+    StrokeDataset storage;
+    const StrokeDataset& dataset = chooseDataset(options, storage);
+
+    std::ostringstream index;
+    index << "class,split,file,character,stroke,augmented,rotation_deg,scale_x,scale_y,shear,"
+             "thickness\n";
+    std::size_t written = 0;
+    for (const StrokeClass stroke : classes) {
+        const StrokeClassInfo& info = strokeClassInfo(stroke);
+        const ClassSelection selection = selectClassSamples(dataset, stroke);
+        for (const Split split : {Split::Train, Split::Test}) {
+            const auto& samples = split == Split::Train ? selection.train : selection.test;
+            const std::vector<GrayImage> images = renderSamples(dataset, samples);
+            const std::filesystem::path folder =
+                out / std::string(info.id) / std::string(splitName(split));
+            for (std::size_t i = 0; i < images.size(); ++i) {
+                writePngFile(images[i], folder / numbered(i));
+                const SampleSpec& sample = samples[i];
+                const Augmentation a = sample.augmentation.value_or(Augmentation{});
+                index << info.id << "," << splitName(split) << "," << info.id << "/"
+                      << splitName(split) << "/" << numbered(i) << ","
+                      << dataset.character(sample.source).utf8() << "," << sample.source.stroke
+                      << "," << (sample.augmentation ? 1 : 0) << "," << a.rotationDegrees << ","
+                      << a.scaleX << "," << a.scaleY << "," << a.shear << "," << a.thickness
+                      << "\n";
+            }
+            written += images.size();
+            std::cerr << "dataset export: " << info.id << "/" << splitName(split) << ": "
+                      << images.size() << " images\n";
+        }
+    }
+    writeFileAtomically(out / "index.csv", index.str());
+    std::cout << "wrote " << written << " images and index.csv to " << out.string() << "\n";
+    return kExitSuccess;
+}
+
+int datasetBuild(const std::vector<std::string>& arguments) {
+    const std::vector<OptionSpec> specs{
+        {"--hanzi-writer-data", "DIR", "the hanzi-writer-data npm package folder"},
+        {"--stroke-names", "FILE", "cnchar-order's stroke names, from tools/stroke-names.js"},
+        {"--out", "FILE", "the dataset file to write (.csds)"}};
+    if (!arguments.empty() && arguments[0] == "--help") {
+        std::cout << usageText("dataset build",
+                               "--hanzi-writer-data DIR --stroke-names FILE --out FILE",
+                               "Builds the nine-class stroke dataset from the pinned npm "
+                               "packages (tools/rebuild-dataset.sh runs the whole chain). The "
+                               "output is byte-for-byte reproducible.",
+                               specs);
+        return kExitSuccess;
+    }
+    const ParsedOptions options(arguments, specs, "dataset build");
+    const StrokeDataset dataset =
+        buildDataset(options.required("--hanzi-writer-data"), options.required("--stroke-names"));
+    saveDatasetFile(dataset, options.required("--out"));
+    std::cout << "wrote " << dataset.characters().size() << " characters ("
+              << dataset.strokeCount() << " strokes) to " << options.required("--out") << "\n";
+    return kExitSuccess;
+}
+
+}  // namespace
+
+std::vector<BatchCommand> datasetCommands() {
+    return {
+        {"dataset info", "classes, counts per split, provenance", datasetInfo},
+        {"dataset export", "every training/test image as DIR/<class>/<split>/NNNN.png",
+         datasetExport},
+        {"dataset build", "rebuild the dataset file from the npm packages", datasetBuild},
+    };
+}
+
+}  // namespace calligraphy::batch

@@ -1,0 +1,212 @@
+#include "strokes/dataset_file.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <zlib.h>
+
+#include "core/atomic_file.h"
+#include "core/byte_stream.h"
+#include "core/errors.h"
+#include "strokes/embedded_dataset.h"
+
+namespace calligraphy {
+
+namespace {
+
+constexpr char kMagic[8] = {'C', 'S', 'D', 'S', 'E', 'T', '\r', '\n'};
+constexpr std::size_t kHeaderSize = sizeof(kMagic) + 3 * 4;
+constexpr std::uint8_t kNoClass = 255;
+constexpr std::uint64_t kMaxPoints = 1u << 16;  // far above any real stroke, guards allocations
+
+std::uint32_t crc32Of(const std::uint8_t* data, std::size_t size) {
+    return static_cast<std::uint32_t>(
+        ::crc32(::crc32(0L, Z_NULL, 0), data, static_cast<uInt>(size)));
+}
+
+// Coordinates are stored in quarter font units: hanzi-writer-data's are integers except a
+// few dozen halves and quarters, which this keeps exact (a handful of repeating decimals in
+// characters we do not use would round by under 1/8 unit).
+constexpr float kUnitsPerFontUnit = 4;
+
+std::int64_t toStoredUnit(float value) {
+    if (!std::isfinite(value) || std::abs(value) > 1e5f) {
+        throw InputError("dataset: coordinate " + std::to_string(value) + " is out of range");
+    }
+    return static_cast<std::int64_t>(std::lround(value * kUnitsPerFontUnit));
+}
+
+void writePoints(ByteWriter& out, const std::vector<Point2>& points) {
+    std::int64_t x = 0, y = 0;
+    for (const Point2& point : points) {
+        const std::int64_t px = toStoredUnit(point.x), py = toStoredUnit(point.y);
+        out.svarint(px - x);
+        out.svarint(py - y);
+        x = px;
+        y = py;
+    }
+}
+
+std::vector<Point2> readPoints(ByteReader& in, std::size_t count) {
+    std::vector<Point2> points(count);
+    std::int64_t x = 0, y = 0;
+    for (Point2& point : points) {
+        x += in.svarint();
+        y += in.svarint();
+        if (std::abs(x) > 400000 || std::abs(y) > 400000) {
+            in.fail("has a coordinate far outside the character box");
+        }
+        point = {static_cast<float>(x) / kUnitsPerFontUnit, static_cast<float>(y) / kUnitsPerFontUnit};
+    }
+    return points;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeDataset(const StrokeDataset& dataset) {
+    ByteWriter payload;
+    payload.varint(dataset.provenance().size());
+    for (const auto& [key, value] : dataset.provenance()) {
+        payload.string(key);
+        payload.string(value);
+    }
+    payload.varint(dataset.strokeNames().size());
+    for (const std::string& name : dataset.strokeNames()) {
+        payload.string(name);
+    }
+    payload.varint(dataset.characters().size());
+    for (const CharacterRecord& character : dataset.characters()) {
+        payload.varint(character.codepoint);
+        payload.u8(static_cast<std::uint8_t>(character.split));
+        payload.varint(character.strokes.size());
+        for (const StrokeRecord& stroke : character.strokes) {
+            payload.varint(stroke.nameIndex);
+            payload.u8(stroke.stroke ? static_cast<std::uint8_t>(*stroke.stroke) : kNoClass);
+            payload.varint(stroke.outline.verbs.size());
+            for (const PathVerb verb : stroke.outline.verbs) {
+                payload.u8(static_cast<std::uint8_t>(verb));
+            }
+            writePoints(payload, stroke.outline.points);
+            payload.varint(stroke.median.size());
+            writePoints(payload, stroke.median);
+        }
+    }
+    const std::vector<std::uint8_t>& body = payload.bytes();
+    ByteWriter file;
+    file.raw(kMagic, sizeof(kMagic));
+    file.u32(kDatasetFormatVersion);
+    file.u32(static_cast<std::uint32_t>(body.size()));
+    file.u32(crc32Of(body.data(), body.size()));
+    file.raw(body.data(), body.size());
+    return file.take();
+}
+
+StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+    ByteReader header(bytes.data(), bytes.size(), source);
+    if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
+        throw InputError(source + ": not a Calligraphy Studio dataset file (bad magic)");
+    }
+    for (std::size_t i = 0; i < sizeof(kMagic); ++i) {
+        header.u8();
+    }
+    const std::uint32_t version = header.u32();
+    if (version != kDatasetFormatVersion) {
+        throw InputError(source + ": dataset format version " + std::to_string(version) +
+                         " is not supported (this build reads version " +
+                         std::to_string(kDatasetFormatVersion) + ")");
+    }
+    const std::uint32_t size = header.u32();
+    const std::uint32_t checksum = header.u32();
+    if (header.remaining() != size) {
+        throw InputError(source + ": is truncated or has trailing bytes (payload of " +
+                         std::to_string(header.remaining()) + " bytes, header says " +
+                         std::to_string(size) + ")");
+    }
+    const std::uint8_t* body = bytes.data() + kHeaderSize;
+    if (crc32Of(body, size) != checksum) {
+        throw InputError(source + ": checksum mismatch (the file is corrupt)");
+    }
+
+    ByteReader in(body, size, source);
+    std::map<std::string, std::string> provenance;
+    for (std::uint64_t n = in.bounded(in.remaining(), "provenance count"); n > 0; --n) {
+        std::string key = in.string();
+        provenance[key] = in.string();
+    }
+    std::vector<std::string> names(in.bounded(1000, "stroke name count"));
+    for (std::string& name : names) {
+        name = in.string();
+    }
+    std::vector<CharacterRecord> characters(in.bounded(in.remaining(), "character count"));
+    for (std::size_t c = 0; c < characters.size(); ++c) {
+        CharacterRecord& character = characters[c];
+        character.codepoint = static_cast<char32_t>(in.bounded(0x10FFFF, "code point"));
+        if (c > 0 && character.codepoint <= characters[c - 1].codepoint) {
+            in.fail("has characters out of order");
+        }
+        const std::uint8_t split = in.u8();
+        if (split > static_cast<std::uint8_t>(Split::Test)) {
+            in.fail("has an unknown split " + std::to_string(split));
+        }
+        character.split = static_cast<Split>(split);
+        character.strokes.resize(in.bounded(200, "stroke count"));
+        for (StrokeRecord& stroke : character.strokes) {
+            stroke.nameIndex = static_cast<std::uint16_t>(
+                in.bounded(names.empty() ? 0 : names.size() - 1, "stroke name index"));
+            const std::uint8_t strokeClass = in.u8();
+            if (strokeClass != kNoClass) {
+                if (strokeClass >= kStrokeClassCount) {
+                    in.fail("has an unknown stroke class " + std::to_string(strokeClass));
+                }
+                stroke.stroke = static_cast<StrokeClass>(strokeClass);
+            }
+            stroke.outline.verbs.resize(in.bounded(kMaxPoints, "outline length"));
+            std::size_t pointCount = 0;
+            for (PathVerb& verb : stroke.outline.verbs) {
+                const std::uint8_t raw = in.u8();
+                if (raw > static_cast<std::uint8_t>(PathVerb::Close)) {
+                    in.fail("has an unknown path verb " + std::to_string(raw));
+                }
+                verb = static_cast<PathVerb>(raw);
+                pointCount += static_cast<std::size_t>(pointsPerVerb(verb));
+            }
+            if (stroke.outline.verbs.empty() || stroke.outline.verbs.front() != PathVerb::MoveTo) {
+                in.fail("has an outline that does not start with a move");
+            }
+            stroke.outline.points = readPoints(in, pointCount);
+            stroke.median = readPoints(in, in.bounded(kMaxPoints, "median length"));
+            if (stroke.median.size() < 2) {
+                in.fail("has a stroke median with fewer than two points");
+            }
+        }
+    }
+    if (in.remaining() != 0) {
+        in.fail("has unexpected bytes after the last character");
+    }
+    return StrokeDataset(std::move(provenance), std::move(names), std::move(characters));
+}
+
+StrokeDataset loadDatasetFile(const std::filesystem::path& path) {
+    return decodeDataset(readFileBytes(path), path.string());
+}
+
+void saveDatasetFile(const StrokeDataset& dataset, const std::filesystem::path& path) {
+    writeFileAtomically(path, encodeDataset(dataset));
+}
+
+const StrokeDataset& defaultDataset() {
+    static const StrokeDataset dataset = [] {
+        const std::vector<std::uint8_t> bytes(embeddedDatasetBegin(), embeddedDatasetEnd());
+        if (bytes.empty()) {
+            throw InputError(
+                "this build has no embedded dataset (resources/dataset/strokes.csds was missing "
+                "at configure time); pass --dataset FILE or rebuild it with "
+                "tools/rebuild-dataset.sh");
+        }
+        return decodeDataset(bytes, "embedded dataset");
+    }();
+    return dataset;
+}
+
+}  // namespace calligraphy

@@ -1,0 +1,1 @@
+# Filled by the ui: .ts files compiled to .qm.
