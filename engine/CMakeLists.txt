@@ -3,6 +3,7 @@
 add_library(calligraphy_engine STATIC
   core/atomic_file.cpp
   core/byte_stream.cpp
+  core/image_grid.cpp
   core/parallel.cpp
   io/image_file.cpp
   strokes/augmentation.cpp

@@ -1,1 +1,7 @@
-# Tests are added below.
+include(CalligraphyTesting)
+
+add_subdirectory(strokes)
+add_subdirectory(e2e)
+if(CALLIGRAPHY_BUILD_UI)
+  add_subdirectory(ui)
+endif()

@@ -13,6 +13,7 @@
 #include "batch/command_line.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/image_grid.h"
 #include "io/image_file.h"
 #include "strokes/dataset_builder.h"
 #include "strokes/dataset_file.h"
@@ -64,8 +65,8 @@ std::size_t distinctCharacters(const std::vector<SampleSpec>& samples) {
 }
 
 int datasetInfo(const std::vector<std::string>& arguments) {
-    const std::vector<OptionSpec> specs{
-        kDatasetOption, {"--json", "", "print JSON instead of a table"}};
+    const std::vector<OptionSpec> specs{kDatasetOption,
+                                        {"--json", "", "print JSON instead of a table"}};
     if (!arguments.empty() && arguments[0] == "--help") {
         std::cout << usageText("dataset info", "[--dataset FILE] [--json]",
                                "Per stroke class: the real strokes available on each side of the "
@@ -114,8 +115,8 @@ int datasetInfo(const std::vector<std::string>& arguments) {
         return kExitSuccess;
     }
     std::cout << "Dataset: " << report["source"].get<std::string>() << " (format "
-              << kDatasetFormatVersion << "), " << dataset.characters().size()
-              << " characters, " << dataset.strokeCount() << " strokes\n";
+              << kDatasetFormatVersion << "), " << dataset.characters().size() << " characters, "
+              << dataset.strokeCount() << " strokes\n";
     for (const auto& [key, value] : dataset.provenance()) {
         std::cout << "  " << key << ": " << value << "\n";
     }
@@ -156,7 +157,8 @@ int datasetExport(const std::vector<std::string>& arguments) {
     if (!arguments.empty() && arguments[0] == "--help") {
         std::cout << usageText("dataset export", "--out DIR [--class ID]… [--dataset FILE]",
                                "Writes every image of the training and test sets as the evaluator "
-                               "sees it (28×28, white ink on black), and DIR/index.csv naming each "
+                               "sees it (28×28, white ink on black), a contact sheet of each set "
+                               "(DIR/<class>/<split>-sheet.png), and DIR/index.csv naming each "
                                "image's source character, stroke and augmentation.",
                                specs);
         return kExitSuccess;
@@ -190,6 +192,10 @@ int datasetExport(const std::vector<std::string>& arguments) {
                       << a.scaleX << "," << a.scaleY << "," << a.shear << "," << a.thickness
                       << "\n";
             }
+            // A contact sheet per split, to look at a whole set at once.
+            writePngFile(
+                tileImages(images, 25, 2),
+                out / std::string(info.id) / (std::string(splitName(split)) + "-sheet.png"));
             written += images.size();
             std::cerr << "dataset export: " << info.id << "/" << splitName(split) << ": "
                       << images.size() << " images\n";
@@ -218,8 +224,8 @@ int datasetBuild(const std::vector<std::string>& arguments) {
     const StrokeDataset dataset =
         buildDataset(options.required("--hanzi-writer-data"), options.required("--stroke-names"));
     saveDatasetFile(dataset, options.required("--out"));
-    std::cout << "wrote " << dataset.characters().size() << " characters ("
-              << dataset.strokeCount() << " strokes) to " << options.required("--out") << "\n";
+    std::cout << "wrote " << dataset.characters().size() << " characters (" << dataset.strokeCount()
+              << " strokes) to " << options.required("--out") << "\n";
     return kExitSuccess;
 }
 

@@ -25,7 +25,8 @@ GrayImage normalizeInkImage(const GrayImage& ink, const NormalizationSpec& spec)
     }
     const int longer = std::max(box.width, box.height);
     const double scale = static_cast<double>(spec.longerSide) / longer;
-    const int width = std::clamp(static_cast<int>(std::lround(box.width * scale)), 1, spec.longerSide);
+    const int width =
+        std::clamp(static_cast<int>(std::lround(box.width * scale)), 1, spec.longerSide);
     const int height =
         std::clamp(static_cast<int>(std::lround(box.height * scale)), 1, spec.longerSide);
     cv::Mat scaled;
@@ -44,21 +45,34 @@ GrayImage normalizeInkImage(const GrayImage& ink, const NormalizationSpec& spec)
 
 namespace {
 
-// Median of the pixels in a band along the four edges: the paper or board the stroke is on.
-float borderMedian(const cv::Mat& image) {
+// The paper or board behind the stroke, as a plane a + b·x + c·y fitted by least squares to
+// a band along the four edges (the background touches them; the stroke should not). A plane
+// absorbs the even lighting gradient of a photo; a constant would leave one side looking inked.
+struct BackgroundPlane {
+    double a = 0, b = 0, c = 0;
+    float at(int x, int y) const { return static_cast<float>(a + b * x + c * y); }
+};
+
+BackgroundPlane fitBorderPlane(const cv::Mat& image) {
     const int band = std::max(1, std::min(image.rows, image.cols) / 50);
-    std::vector<float> values;
+    cv::Matx33d normal = cv::Matx33d::zeros();
+    cv::Vec3d rhs(0, 0, 0);
     for (int y = 0; y < image.rows; ++y) {
         const float* row = image.ptr<float>(y);
         const bool edgeRow = y < band || y >= image.rows - band;
         for (int x = 0; x < image.cols; ++x) {
             if (edgeRow || x < band || x >= image.cols - band) {
-                values.push_back(row[x]);
+                const cv::Vec3d basis(1, x, y);
+                normal += basis * basis.t();
+                rhs += basis * static_cast<double>(row[x]);
             }
         }
     }
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
+    cv::Vec3d solution;
+    if (!cv::solve(normal, rhs, solution, cv::DECOMP_SVD)) {
+        return {};
+    }
+    return {solution[0], solution[1], solution[2]};
 }
 
 float percentile(const cv::Mat& image, double fraction) {
@@ -82,17 +96,23 @@ GrayImage inkFromPicture(const GrayImage& grey) {
         throw InputError("image is empty (0×0 pixels)");
     }
     cv::Mat image = asMat(grey).clone();
-    float background = borderMedian(image);
-    if (background > 0.5f) {  // dark ink on light paper: invert to the paper's convention
+    BackgroundPlane background = fitBorderPlane(image);
+    if (background.at(image.cols / 2, image.rows / 2) > 0.5f) {
+        // Dark ink on light paper: invert to the paper's convention (§3.4, last step).
         image = 1.0f - image;
-        background = 1.0f - background;
+        background = {1.0 - background.a, -background.b, -background.c};
+    }
+    for (int y = 0; y < image.rows; ++y) {
+        float* row = image.ptr<float>(y);
+        for (int x = 0; x < image.cols; ++x) {
+            row[x] -= background.at(x, y);
+        }
     }
     const float peak = percentile(image, 0.999);
-    if (peak - background < kMinimumContrast) {
-        throw InputError("image has no ink: it is uniform (contrast " +
-                         std::to_string(peak - background) + ")");
+    if (peak < kMinimumContrast) {
+        throw InputError("image has no ink: it is uniform (contrast " + std::to_string(peak) + ")");
     }
-    image = (image - background) / (peak - background);
+    image /= peak;
     cv::threshold(image, image, 1.0, 1.0, cv::THRESH_TRUNC);
     cv::threshold(image, image, kNoiseFloor, 0.0, cv::THRESH_TOZERO);
 

@@ -1,0 +1,16 @@
+# calligraphy_add_test(NAME <name> LABELS <label>… SOURCES <file>… [LIBS <target>…])
+# One GoogleTest executable per concept, registered with CTest under its labels:
+#   unit (engine, fast), ui (Qt, offscreen), e2e (the calligraphy-studio binary), gl, slow.
+# Runs from the test's build folder with CALLIGRAPHY_SOURCE_DIR / CALLIGRAPHY_STUDIO set.
+find_package(GTest REQUIRED)
+function(calligraphy_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "LABELS;SOURCES;LIBS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  calligraphy_target(${ARG_NAME})
+  target_link_libraries(${ARG_NAME} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CALLIGRAPHY_STUDIO="$<TARGET_FILE:calligraphy-studio>")
+  add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)
+endfunction()

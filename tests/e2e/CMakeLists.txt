@@ -1,0 +1,9 @@
+calligraphy_add_test(NAME batch_dataset_test LABELS e2e SOURCES batch_dataset_test.cpp
+  LIBS calligraphy_engine nlohmann_json::nlohmann_json)
+target_include_directories(batch_dataset_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The shipped dataset must be exactly what the pinned npm packages give. Skipped (exit 77)
+# where the packages are not installed (tools/setup.sh installs them).
+add_test(NAME dataset_rebuild_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dataset_rebuild_test.sh $<TARGET_FILE:calligraphy-studio>)
+set_tests_properties(dataset_rebuild_test PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "strokes/dataset_builder.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
+
+using namespace calligraphy;
+
+namespace {
+
+bool sameSpecs(const std::vector<SampleSpec>& a, const std::vector<SampleSpec>& b) {
+    if (a.size() != b.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (!(a[i].source == b[i].source) ||
+            a[i].augmentation.has_value() != b[i].augmentation.has_value()) {
+            return false;
+        }
+        if (a[i].augmentation &&
+            (a[i].augmentation->rotationDegrees != b[i].augmentation->rotationDegrees ||
+             a[i].augmentation->thickness != b[i].augmentation->thickness)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST(Split, IsByCharacterAndDisjoint) {
+    const StrokeDataset& dataset = defaultDataset();
+    std::size_t test = 0;
+    for (const CharacterRecord& character : dataset.characters()) {
+        EXPECT_EQ(character.split, splitOfCharacter(character.codepoint));
+        test += character.split == Split::Test;
+    }
+    // About 20 % of the characters are test characters.
+    const double fraction =
+        static_cast<double>(test) / static_cast<double>(dataset.characters().size());
+    EXPECT_GT(fraction, 0.18);
+    EXPECT_LT(fraction, 0.22);
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        const ClassSelection selection = selectClassSamples(dataset, info.stroke);
+        std::set<std::uint32_t> trainCharacters, testCharacters;
+        for (const SampleSpec& sample : selection.train) {
+            trainCharacters.insert(sample.source.character);
+            EXPECT_EQ(dataset.character(sample.source).split, Split::Train);
+            EXPECT_EQ(dataset.stroke(sample.source).stroke, info.stroke);
+        }
+        for (const SampleSpec& sample : selection.test) {
+            testCharacters.insert(sample.source.character);
+            EXPECT_EQ(dataset.character(sample.source).split, Split::Test);
+            EXPECT_FALSE(sample.augmentation.has_value()) << "test strokes are never augmented";
+        }
+        for (const std::uint32_t character : testCharacters) {
+            EXPECT_EQ(trainCharacters.count(character), 0u) << info.id;
+        }
+    }
+}
+
+TEST(TrainingSets, EveryClassHasThePapersFiveHundredImages) {
+    const StrokeDataset& dataset = defaultDataset();
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        const ClassSelection selection = selectClassSamples(dataset, info.stroke);
+        EXPECT_EQ(selection.train.size(), 500u) << info.id;
+        EXPECT_EQ(selection.test.size(), std::min<std::size_t>(100, selection.availableTest))
+            << info.id;
+        // Real strokes are used first; augmentation only makes up what is missing.
+        EXPECT_EQ(selection.realTrainCount(), std::min<std::size_t>(500, selection.availableTrain));
+        EXPECT_EQ(selection.augmentedTrainCount(), 500 - selection.realTrainCount());
+        std::set<std::pair<std::uint32_t, std::uint16_t>> real;
+        for (const SampleSpec& sample : selection.train) {
+            if (!sample.augmentation) {
+                EXPECT_TRUE(real.insert({sample.source.character, sample.source.stroke}).second)
+                    << "a real stroke is used twice in " << info.id;
+            }
+        }
+    }
+    EXPECT_GT(selectClassSamples(dataset, StrokeClass::HengXieGou).augmentedTrainCount(), 300u);
+    EXPECT_EQ(selectClassSamples(dataset, StrokeClass::Heng).augmentedTrainCount(), 0u);
+}
+
+TEST(TrainingSets, AugmentationIsDeterministicForASeed) {
+    const StrokeDataset& dataset = defaultDataset();
+    const ClassSelection a = selectClassSamples(dataset, StrokeClass::ShuZheZheGou);
+    const ClassSelection b = selectClassSamples(dataset, StrokeClass::ShuZheZheGou);
+    EXPECT_TRUE(sameSpecs(a.train, b.train));
+    SelectionOptions other;
+    other.seed = 7;
+    const ClassSelection c = selectClassSamples(dataset, StrokeClass::ShuZheZheGou, other);
+    EXPECT_FALSE(sameSpecs(a.train, c.train));
+
+    // The same specs render the same pixels, whatever the thread count.
+    const std::vector<SampleSpec> augmented(a.train.end() - 40, a.train.end());
+    ASSERT_TRUE(augmented.front().augmentation.has_value());
+    const std::vector<GrayImage> first = renderSamples(dataset, augmented);
+    setenv("CALLIGRAPHY_THREADS", "1", 1);
+    const std::vector<GrayImage> second = renderSamples(dataset, augmented);
+    unsetenv("CALLIGRAPHY_THREADS");
+    ASSERT_EQ(first.size(), second.size());
+    for (std::size_t i = 0; i < first.size(); ++i) {
+        EXPECT_EQ(first[i].pixels, second[i].pixels) << i;
+    }
+}
+
+TEST(TrainingSets, AugmentedImageDiffersFromItsSourceButStaysClose) {
+    const StrokeDataset& dataset = defaultDataset();
+    const ClassSelection selection = selectClassSamples(dataset, StrokeClass::HengXieGou);
+    const SampleSpec& augmented = selection.train.back();
+    ASSERT_TRUE(augmented.augmentation.has_value());
+    const GrayImage changed = renderSample(dataset, augmented);
+    const GrayImage original = renderSample(dataset, {augmented.source, std::nullopt});
+    double difference = 0, ink = 0;
+    for (std::size_t i = 0; i < changed.pixels.size(); ++i) {
+        difference += std::abs(changed.pixels[i] - original.pixels[i]);
+        ink += original.pixels[i];
+    }
+    EXPECT_GT(difference, 0.05 * ink) << "augmentation changed nothing";
+    EXPECT_LT(difference, 1.5 * ink) << "augmentation destroyed the stroke";
+}

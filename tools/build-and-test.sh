@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is needed, builds, and runs the whole test suite —
+# the release build (unit, e2e and ui tests; the GUI tests use Qt's offscreen platform), then
+# the engine and batch tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# .ci/run calls exactly this. Exits non-zero when any test fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash tools/setup.sh
+
+cmake --preset release
+cmake --build --preset release
+ctest --preset release
+
+cmake --preset asan
+cmake --build --preset asan
+ctest --preset asan --label-regex 'unit|e2e'
+echo "build-and-test: all tests passed" >&2
