@@ -1,7 +1,22 @@
+# The Qt Widgets studio. Depends on the engine's public headers only (never OpenCV, Eigen or
+# Bullet). User-visible strings go through tr(); translations/ scans this folder with lupdate.
 set(CMAKE_AUTOMOC ON)
 add_library(calligraphy_ui STATIC
   studio_app.cpp
+  language.cpp
+  main_window.cpp
+  dataset/character_view.cpp
+  dataset/dataset_browser.cpp
+  dataset/gray_image_conversion.cpp
+  dataset/outline_painter_path.cpp
+  dataset/pixel_image_view.cpp
+  dataset/display_names.cpp
+  dataset/stroke_detail_panel.cpp
+  dataset/stroke_filter_model.cpp
+  dataset/stroke_list_model.cpp
 )
 calligraphy_target(calligraphy_ui)
 target_include_directories(calligraphy_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(calligraphy_ui PUBLIC calligraphy_engine Qt5::Widgets)
+target_link_libraries(calligraphy_ui
+  PUBLIC calligraphy_engine Qt5::Widgets
+  PRIVATE calligraphy_translations)

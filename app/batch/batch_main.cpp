@@ -41,7 +41,8 @@ bool matches(const BatchCommand& command, const std::vector<std::string>& argume
 
 std::string batchOverview() {
     std::ostringstream out;
-    out << "Usage: calligraphy-studio --batch COMMAND [options]   (COMMAND --help for its options)\n\n"
+    out << "Usage: calligraphy-studio --batch COMMAND [options]   (COMMAND --help for its "
+           "options)\n\n"
            "Commands:\n";
     for (const BatchCommand& command : allCommands()) {
         std::string left = "  " + command.words;

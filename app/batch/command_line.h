@@ -8,8 +8,8 @@ namespace calligraphy::batch {
 
 /// One option a batch command accepts.
 struct OptionSpec {
-    std::string name;         ///< with the dashes: "--out"
-    std::string valueName;    ///< "DIR"; empty for a flag
+    std::string name;       ///< with the dashes: "--out"
+    std::string valueName;  ///< "DIR"; empty for a flag
     std::string help;
     bool repeatable = false;
 };
@@ -17,7 +17,7 @@ struct OptionSpec {
 /// What a command line said, after checking it against the command's options. Unknown
 /// options, missing values and repeated single options throw InputError (exit status 2).
 class ParsedOptions {
-public:
+  public:
     ParsedOptions(const std::vector<std::string>& arguments, const std::vector<OptionSpec>& specs,
                   const std::string& command);
 
@@ -30,7 +30,7 @@ public:
     long integer(const std::string& name, long fallback, long minimum, long maximum) const;
     const std::vector<std::string>& positional() const { return positional_; }
 
-private:
+  private:
     std::string command_;
     std::map<std::string, std::vector<std::string>> values_;
     std::vector<std::string> positional_;

@@ -24,8 +24,8 @@ void writeFileAtomically(const fs::path& path, const void* data, std::size_t siz
         }
     }
     // A unique temporary name beside the target, so the final rename stays on one file system.
-    const fs::path temporary =
-        path.string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(std::random_device{}());
+    const fs::path temporary = path.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                               std::to_string(std::random_device{}());
     std::FILE* file = std::fopen(temporary.c_str(), "wb");
     if (file == nullptr) {
         throw InputError(path.string() + ": cannot write: " + std::strerror(errno));

@@ -83,8 +83,8 @@ std::string ByteReader::string() {
 std::uint64_t ByteReader::bounded(std::uint64_t limit, const char* what) {
     const std::uint64_t value = varint();
     if (value > limit) {
-        fail(std::string("has an impossible ") + what + " " + std::to_string(value) +
-             " (at most " + std::to_string(limit) + ")");
+        fail(std::string("has an impossible ") + what + " " + std::to_string(value) + " (at most " +
+             std::to_string(limit) + ")");
     }
     return value;
 }

@@ -9,7 +9,7 @@ namespace calligraphy {
 
 /// Appends little-endian integers, LEB128 varints and length-prefixed strings to a buffer.
 class ByteWriter {
-public:
+  public:
     void u8(std::uint8_t value) { bytes_.push_back(value); }
     void u32(std::uint32_t value);
     void varint(std::uint64_t value);
@@ -21,14 +21,14 @@ public:
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
     std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
-private:
+  private:
     std::vector<std::uint8_t> bytes_;
 };
 
 /// Reads what ByteWriter wrote. Every read is bounds-checked: running past the end throws
 /// InputError naming `source` ("… is truncated"), so a short file is an error, never a misread.
 class ByteReader {
-public:
+  public:
     ByteReader(const std::uint8_t* data, std::size_t size, std::string source)
         : data_(data), size_(size), source_(std::move(source)) {}
 
@@ -44,7 +44,7 @@ public:
     std::size_t remaining() const { return size_ - position_; }
     [[noreturn]] void fail(const std::string& reason) const;
 
-private:
+  private:
     void need(std::size_t count) const;
 
     const std::uint8_t* data_;

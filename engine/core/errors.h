@@ -9,7 +9,7 @@ namespace calligraphy {
 /// image, an out-of-range value. The message names the thing and the reason; the batch
 /// command line maps it to exit status 2.
 class InputError : public std::runtime_error {
-public:
+  public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 

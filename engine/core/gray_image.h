@@ -15,7 +15,9 @@ struct GrayImage {
 
     GrayImage() = default;
     GrayImage(int w, int h, float fill = 0.0f)
-        : width(w), height(h), pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
+        : width(w),
+          height(h),
+          pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
 
     bool empty() const { return pixels.empty(); }
     float& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }

@@ -8,7 +8,7 @@ namespace calligraphy {
 /// We use our own generator and distributions instead of <random>'s, whose distributions are
 /// implementation-defined: a seed must give the same dataset on every standard library.
 class Random {
-public:
+  public:
     explicit Random(std::uint64_t seed) : state_(seed) {}
 
     std::uint64_t next() {
@@ -31,7 +31,7 @@ public:
         return static_cast<std::uint64_t>((static_cast<Wide>(next()) * bound) >> 64);
     }
 
-private:
+  private:
     std::uint64_t state_;
 };
 

@@ -24,14 +24,18 @@ GrayImage readGrayImageFile(const std::filesystem::path& path) {
         throw InputError(path.string() + ": is not an image OpenCV can decode (PNG, JPEG, …)");
     }
     cv::Mat scaled;
-    const double depthScale = decoded.depth() == CV_16U ? 1.0 / 65535.0
+    const double depthScale = decoded.depth() == CV_16U  ? 1.0 / 65535.0
                               : decoded.depth() == CV_8U ? 1.0 / 255.0
                                                          : 1.0;
     decoded.convertTo(scaled, CV_32F, depthScale);
     cv::Mat grey;
     switch (scaled.channels()) {
-        case 1: grey = scaled; break;
-        case 3: cv::cvtColor(scaled, grey, cv::COLOR_BGR2GRAY); break;
+        case 1:
+            grey = scaled;
+            break;
+        case 3:
+            cv::cvtColor(scaled, grey, cv::COLOR_BGR2GRAY);
+            break;
         case 4: {
             std::vector<cv::Mat> channels;
             cv::split(scaled, channels);

@@ -13,8 +13,8 @@ struct Augmentation {
     double rotationDegrees = 0;  ///< counter-clockwise, in the y-up font frame
     double scaleX = 1;
     double scaleY = 1;
-    double shear = 0;            ///< x += shear * y
-    double thickness = 0;        ///< font units per side
+    double shear = 0;      ///< x += shear * y
+    double thickness = 0;  ///< font units per side
 
     bool isIdentity() const {
         return rotationDegrees == 0 && scaleX == 1 && scaleY == 1 && shear == 0 && thickness == 0;

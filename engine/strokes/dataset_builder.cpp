@@ -68,8 +68,9 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
         CharacterNames entry{*codepoint, utf8, names.get<std::vector<std::string>>()};
         entries.push_back(std::move(entry));
     }
-    std::sort(entries.begin(), entries.end(),
-              [](const CharacterNames& a, const CharacterNames& b) { return a.codepoint < b.codepoint; });
+    std::sort(entries.begin(), entries.end(), [](const CharacterNames& a, const CharacterNames& b) {
+        return a.codepoint < b.codepoint;
+    });
 
     std::vector<CharacterRecord> characters;
     std::vector<const std::vector<std::string>*> keptNames;  // cnchar names of each kept character

@@ -57,7 +57,8 @@ std::vector<Point2> readPoints(ByteReader& in, std::size_t count) {
         if (std::abs(x) > 400000 || std::abs(y) > 400000) {
             in.fail("has a coordinate far outside the character box");
         }
-        point = {static_cast<float>(x) / kUnitsPerFontUnit, static_cast<float>(y) / kUnitsPerFontUnit};
+        point = {static_cast<float>(x) / kUnitsPerFontUnit,
+                 static_cast<float>(y) / kUnitsPerFontUnit};
     }
     return points;
 }

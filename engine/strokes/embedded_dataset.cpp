@@ -5,12 +5,14 @@
 // compiler (a generated array would take minutes to compile) and needs no Qt resource system,
 // which the engine must not use.
 #ifdef CALLIGRAPHY_EMBEDDED_DATASET
-__asm__(".section .rodata\n"
-        ".balign 16\n"
-        "calligraphy_embedded_dataset_begin:\n"
-        ".incbin \"" CALLIGRAPHY_EMBEDDED_DATASET "\"\n"
-        "calligraphy_embedded_dataset_end:\n"
-        ".previous\n");
+__asm__(
+    ".section .rodata\n"
+    ".balign 16\n"
+    "calligraphy_embedded_dataset_begin:\n"
+    ".incbin \"" CALLIGRAPHY_EMBEDDED_DATASET
+    "\"\n"
+    "calligraphy_embedded_dataset_end:\n"
+    ".previous\n");
 extern "C" const std::uint8_t calligraphy_embedded_dataset_begin[];
 extern "C" const std::uint8_t calligraphy_embedded_dataset_end[];
 #endif

@@ -9,8 +9,8 @@ namespace calligraphy {
 /// `frameSize`×`frameSize` frame. The paper's images are 28×28, white ink on black.
 struct NormalizationSpec {
     int frameSize = 28;
-    int longerSide = 24;       ///< leaves a 2-pixel margin, so a stroke never touches the edge
-    float inkThreshold = 0.1f; ///< a pixel is ink for cropping when above this
+    int longerSide = 24;        ///< leaves a 2-pixel margin, so a stroke never touches the edge
+    float inkThreshold = 0.1f;  ///< a pixel is ink for cropping when above this
 };
 
 /// Normalises an image that is already white ink on black (values in [0, 1]).

@@ -12,10 +12,14 @@ namespace calligraphy {
 int pointsPerVerb(PathVerb verb) {
     switch (verb) {
         case PathVerb::MoveTo:
-        case PathVerb::LineTo: return 1;
-        case PathVerb::QuadTo: return 2;
-        case PathVerb::CubicTo: return 3;
-        case PathVerb::Close: return 0;
+        case PathVerb::LineTo:
+            return 1;
+        case PathVerb::QuadTo:
+            return 2;
+        case PathVerb::CubicTo:
+            return 3;
+        case PathVerb::Close:
+            return 0;
     }
     return 0;
 }
@@ -73,7 +77,8 @@ OutlinePath parseSvgPath(std::string_view text) {
         for (int i = 0; i < 2 * pointsPerVerb(verb); ++i) {
             const std::string_view number = nextToken(text, position);
             float value = 0;
-            const auto result = std::from_chars(number.data(), number.data() + number.size(), value);
+            const auto result =
+                std::from_chars(number.data(), number.data() + number.size(), value);
             if (number.empty() || result.ec != std::errc() ||
                 result.ptr != number.data() + number.size() || !std::isfinite(value)) {
                 throw InputError("SVG path: expected a number after '" + std::string(token) +
@@ -120,13 +125,14 @@ std::vector<Polyline> flattenOutline(const OutlinePath& outline, float tolerance
                 current = p[0];
                 break;
             case PathVerb::QuadTo: {
-                const int n = segmentCount(distance(current, p[0]) + distance(p[0], p[1]) -
-                                               distance(current, p[1]),
-                                           tolerance);
+                const int n = segmentCount(
+                    distance(current, p[0]) + distance(p[0], p[1]) - distance(current, p[1]),
+                    tolerance);
                 for (int i = 1; i <= n; ++i) {
                     const float t = static_cast<float>(i) / static_cast<float>(n), u = 1 - t;
-                    polygons.back().push_back({u * u * current.x + 2 * u * t * p[0].x + t * t * p[1].x,
-                                               u * u * current.y + 2 * u * t * p[0].y + t * t * p[1].y});
+                    polygons.back().push_back(
+                        {u * u * current.x + 2 * u * t * p[0].x + t * t * p[1].x,
+                         u * u * current.y + 2 * u * t * p[0].y + t * t * p[1].y});
                 }
                 current = p[1];
                 break;
@@ -138,8 +144,9 @@ std::vector<Polyline> flattenOutline(const OutlinePath& outline, float tolerance
                 for (int i = 1; i <= n; ++i) {
                     const float t = static_cast<float>(i) / static_cast<float>(n), u = 1 - t;
                     const float a = u * u * u, b = 3 * u * u * t, c = 3 * u * t * t, d = t * t * t;
-                    polygons.back().push_back({a * current.x + b * p[0].x + c * p[1].x + d * p[2].x,
-                                               a * current.y + b * p[0].y + c * p[1].y + d * p[2].y});
+                    polygons.back().push_back(
+                        {a * current.x + b * p[0].x + c * p[1].x + d * p[2].x,
+                         a * current.y + b * p[0].y + c * p[1].y + d * p[2].y});
                 }
                 current = p[2];
                 break;

@@ -11,14 +11,14 @@ constexpr std::array<StrokeClassInfo, kStrokeClassCount> kTable{{
     {StrokeClass::Na, "na", "捺", "nà", "right-falling", "捺"},
     {StrokeClass::HengPie, "hengpie", "横撇", "héng piě", "horizontal and left-falling",
      "横撇|横钩"},
-    {StrokeClass::ShuWanGou, "shuwangou", "竖弯钩", "shù wān gōu",
-     "vertical and turn-right hook", "竖弯钩"},
+    {StrokeClass::ShuWanGou, "shuwangou", "竖弯钩", "shù wān gōu", "vertical and turn-right hook",
+     "竖弯钩"},
     {StrokeClass::HengZheGou, "hengzhegou", "横折钩", "héng zhé gōu", "horizontal, fold and hook",
      "横折钩"},
     {StrokeClass::ShuZheZheGou, "shuzhezhegou", "竖折折钩", "shù zhé zhé gōu",
      "vertical, fold and curved hook", "竖折折钩"},
-    {StrokeClass::HengXieGou, "hengxiegou", "横斜钩", "héng xié gōu",
-     "horizontal and curved hook", "横斜钩"},
+    {StrokeClass::HengXieGou, "hengxiegou", "横斜钩", "héng xié gōu", "horizontal and curved hook",
+     "横斜钩"},
 }};
 
 // The length thresholds of DESIGN.md's table, in font units of the 1024-unit box.

@@ -20,8 +20,8 @@ std::string_view splitName(Split split);  ///< "train" / "test"
 
 /// One stroke of a source character, in font units (see Point2).
 struct StrokeRecord {
-    OutlinePath outline;  ///< the filled shape of the stroke
-    Polyline median;      ///< its centre line, in writing order
+    OutlinePath outline;                ///< the filled shape of the stroke
+    Polyline median;                    ///< its centre line, in writing order
     std::uint16_t nameIndex = 0;        ///< into StrokeDataset::strokeNames() (cnchar's name)
     std::optional<StrokeClass> stroke;  ///< its class, if it is in one of the nine
 };
@@ -49,10 +49,10 @@ struct StrokeRef {
 /// The real stroke dataset (built from hanzi-writer-data and cnchar-order, see
 /// dataset_builder.h), immutable once made. Characters are sorted by code point.
 class StrokeDataset {
-public:
+  public:
     StrokeDataset() = default;
-    StrokeDataset(std::map<std::string, std::string> provenance, std::vector<std::string> strokeNames,
-                  std::vector<CharacterRecord> characters);
+    StrokeDataset(std::map<std::string, std::string> provenance,
+                  std::vector<std::string> strokeNames, std::vector<CharacterRecord> characters);
 
     /// Where the data came from: package names → versions, plus builder facts.
     const std::map<std::string, std::string>& provenance() const { return provenance_; }
@@ -63,7 +63,9 @@ public:
     const StrokeRecord& stroke(StrokeRef ref) const {
         return characters_[ref.character].strokes[ref.stroke];
     }
-    const std::string& strokeName(StrokeRef ref) const { return strokeNames_[stroke(ref).nameIndex]; }
+    const std::string& strokeName(StrokeRef ref) const {
+        return strokeNames_[stroke(ref).nameIndex];
+    }
 
     /// Every stroke of a class on one side of the split, in character order then stroke order.
     const std::vector<StrokeRef>& strokesOf(StrokeClass stroke, Split split) const {
@@ -75,7 +77,7 @@ public:
 
     std::size_t strokeCount() const;
 
-private:
+  private:
     std::map<std::string, std::string> provenance_;
     std::vector<std::string> strokeNames_;
     std::vector<CharacterRecord> characters_;

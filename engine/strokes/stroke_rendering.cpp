@@ -36,7 +36,8 @@ std::vector<Polyline> transformPolygons(std::vector<Polyline> polygons,
             x += augmentation.shear * y;
             x *= augmentation.scaleX;
             y *= augmentation.scaleY;
-            point = {static_cast<float>(cx + c * x - s * y), static_cast<float>(cy + s * x + c * y)};
+            point = {static_cast<float>(cx + c * x - s * y),
+                     static_cast<float>(cy + s * x + c * y)};
         }
     }
     return polygons;
@@ -52,7 +53,8 @@ GrayImage rasterizeOutlines(const std::vector<Polyline>& polygons, int resolutio
     const double longer = std::max({bounds.width(), bounds.height(), 1.0f});
     const double scale = resolution / longer;
     // Room for a thickened edge as well as the anti-aliasing fringe.
-    const int margin = kMarginPixels + static_cast<int>(std::ceil(std::max(0.0, thicknessUnits) * scale));
+    const int margin =
+        kMarginPixels + static_cast<int>(std::ceil(std::max(0.0, thicknessUnits) * scale));
     const int width = static_cast<int>(std::ceil(bounds.width() * scale)) + 2 * margin;
     const int height = static_cast<int>(std::ceil(bounds.height() * scale)) + 2 * margin;
 
