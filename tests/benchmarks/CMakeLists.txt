@@ -1,0 +1,10 @@
+# calligraphy-benchmarks: one Google Benchmark executable for the whole project, built with the
+# tests but never run as a test (timings are for people, not assertions). Later modules add
+# their benchmark files here.
+find_package(benchmark REQUIRED)
+add_executable(calligraphy-benchmarks
+  dataset_benchmarks.cpp
+)
+calligraphy_target(calligraphy-benchmarks)
+target_link_libraries(calligraphy-benchmarks PRIVATE calligraphy_engine benchmark::benchmark_main)
+set_target_properties(calligraphy-benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
