@@ -1,0 +1,16 @@
+# ui tests: GoogleTest executables that run the studio's widgets on the offscreen platform
+# with throwaway settings (ui_test_application.h).
+add_library(calligraphy_ui_test_support STATIC ui_test_application.cpp)
+calligraphy_target(calligraphy_ui_test_support)
+target_include_directories(calligraphy_ui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(calligraphy_ui_test_support PUBLIC Qt5::Widgets)
+
+calligraphy_add_test(NAME ui_dataset_browser_test LABELS ui
+  SOURCES dataset_browser_test.cpp
+  LIBS calligraphy_ui calligraphy_ui_test_support Qt5::Test)
+calligraphy_add_test(NAME ui_main_window_test LABELS ui
+  SOURCES main_window_test.cpp
+  LIBS calligraphy_ui calligraphy_ui_test_support Qt5::Test)
+calligraphy_add_test(NAME ui_language_test LABELS ui
+  SOURCES language_test.cpp
+  LIBS calligraphy_ui calligraphy_ui_test_support Qt5::Test)

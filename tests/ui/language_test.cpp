@@ -1,0 +1,81 @@
+// The studio's language: how it is chosen (--lang, CALLIGRAPHY_LANG, the system), that the
+// embedded zh_CN translation loads and reaches the widgets, and that the .ts file has a
+// finished translation for every string.
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QFile>
+#include <QMenuBar>
+#include <QXmlStreamReader>
+
+#include "language.h"
+#include "main_window.h"
+#include "strokes/dataset_file.h"
+#include "ui_test_application.h"
+
+namespace calligraphy::ui {
+namespace {
+
+QStringList args(std::initializer_list<const char*> list) {
+    QStringList result{QStringLiteral("calligraphy-studio")};
+    for (const char* item : list) {
+        result << QString::fromUtf8(item);
+    }
+    return result;
+}
+
+TEST(LanguageTest, CommandLineBeatsEnvironmentBeatsSystem) {
+    qunsetenv("CALLIGRAPHY_LANG");
+    EXPECT_EQ(chooseUiLocale(args({})), QLocale::system());
+    EXPECT_EQ(chooseUiLocale(args({"--lang", "zh_CN"})).name(), QStringLiteral("zh_CN"));
+    EXPECT_EQ(chooseUiLocale(args({"--lang=zh_CN"})).name(), QStringLiteral("zh_CN"));
+
+    qputenv("CALLIGRAPHY_LANG", "zh_CN");
+    EXPECT_EQ(chooseUiLocale(args({})).name(), QStringLiteral("zh_CN"));
+    EXPECT_EQ(chooseUiLocale(args({"--lang", "en_GB"})).name(), QStringLiteral("en_GB"));
+    qunsetenv("CALLIGRAPHY_LANG");
+}
+
+TEST(LanguageTest, EmbeddedChineseTranslationReachesTheWindow) {
+    QApplication& application = test::uiTestApplication();
+    ASSERT_TRUE(installTranslations(application, QLocale(QStringLiteral("zh_CN"))));
+    MainWindow window(defaultDataset());
+    QStringList menus;
+    for (const QAction* action : window.menuBar()->actions()) {
+        menus << action->text();
+    }
+    EXPECT_EQ(menus, (QStringList{QStringLiteral("文件(&F)"), QStringLiteral("视图(&V)"),
+                                  QStringLiteral("帮助(&H)")}));
+    EXPECT_EQ(window.windowTitle(), QStringLiteral("书法工作室"));
+    EXPECT_EQ(QCoreApplication::translate("Split", "Test"), QStringLiteral("测试集"));
+    EXPECT_EQ(QCoreApplication::translate("StrokeClass", "horizontal, fold and hook"),
+              QStringLiteral("先横后折竖，末端向左钩"));
+}
+
+TEST(LanguageTest, EveryStringOfTheChineseTsIsTranslated) {
+    QFile file(QStringLiteral(CALLIGRAPHY_SOURCE_DIR "/translations/calligraphy_studio_zh_CN.ts"));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly)) << file.fileName().toStdString();
+    QXmlStreamReader xml(&file);
+    int messages = 0;
+    QString source;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement) {
+            continue;
+        }
+        if (xml.name() == QLatin1String("source")) {
+            source = xml.readElementText();
+            ++messages;
+        } else if (xml.name() == QLatin1String("translation")) {
+            const QString type = xml.attributes().value(QLatin1String("type")).toString();
+            EXPECT_TRUE(type.isEmpty()) << type.toStdString() << ": " << source.toStdString();
+            EXPECT_FALSE(xml.readElementText().isEmpty()) << source.toStdString();
+        }
+    }
+    EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
+    EXPECT_GT(messages, 30);
+}
+
+}  // namespace
+}  // namespace calligraphy::ui
