@@ -7,4 +7,5 @@ target_link_libraries(calligraphy_engine PUBLIC Threads::Threads)
 
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(nn)
 add_subdirectory(strokes)

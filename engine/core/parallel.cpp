@@ -20,9 +20,15 @@ unsigned workerThreadCount() {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
-void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body) {
+namespace {
+// Starting and joining a thread costs tens of microseconds; below this much work it loses.
+constexpr std::size_t kMinimumParallelWork = 100000;
+}  // namespace
+
+void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body,
+                 std::size_t workPerItem) {
     const std::size_t threads = std::min<std::size_t>(workerThreadCount(), count);
-    if (threads <= 1) {
+    if (threads <= 1 || count * workPerItem < kMinimumParallelWork) {
         for (std::size_t i = 0; i < count; ++i) {
             body(i);
         }

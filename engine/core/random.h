@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace calligraphy {
@@ -23,6 +24,14 @@ class Random {
 
     /// Uniform in [low, high).
     double uniform(double low, double high) { return low + (high - low) * uniform(); }
+
+    /// Standard normal (Box–Muller; one value per call, the pair's sine half is dropped for
+    /// simplicity of state).
+    double normal() {
+        const double u1 = 1.0 - uniform();  // in (0, 1]: the log is finite
+        const double u2 = uniform();
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+    }
 
     /// Uniform integer in [0, bound), bound > 0 (Lemire's multiply-shift; the tiny bias for
     /// bounds near 2^64 is irrelevant at our sizes).

@@ -1,0 +1,31 @@
+target_sources(calligraphy_engine PRIVATE
+  activations.cpp
+  adam.cpp
+  conv2d.cpp
+  conv_transpose2d.cpp
+  dense.cpp
+  gemm.cpp
+  im2col.cpp
+  initialization.cpp
+  loss.cpp
+  sequential.cpp
+  tensor.cpp
+)
+
+# The GEMM backend (nn/gemm.cpp). OpenBLAS: Debian's libopenblas0-pthread, with run-time CPU
+# dispatch; Eigen: portable, compiled for the baseline x86-64 ISA. See README (Speed).
+set(CALLIGRAPHY_GEMM "openblas" CACHE STRING "Matrix-product backend of the network: openblas or eigen")
+set_property(CACHE CALLIGRAPHY_GEMM PROPERTY STRINGS openblas eigen)
+if(CALLIGRAPHY_GEMM STREQUAL "openblas")
+  find_path(OPENBLAS_INCLUDE_DIR cblas.h PATHS /usr/include/x86_64-linux-gnu/openblas-pthread
+            /usr/include/openblas NO_DEFAULT_PATH)
+  find_library(OPENBLAS_LIBRARY NAMES openblas PATHS /usr/lib/x86_64-linux-gnu/openblas-pthread)
+  if(NOT OPENBLAS_INCLUDE_DIR OR NOT OPENBLAS_LIBRARY)
+    message(FATAL_ERROR "CALLIGRAPHY_GEMM=openblas needs libopenblas-dev (tools/setup.sh installs it)")
+  endif()
+  set_source_files_properties(gemm.cpp TARGET_DIRECTORY calligraphy_engine PROPERTIES
+    COMPILE_DEFINITIONS CALLIGRAPHY_GEMM_OPENBLAS INCLUDE_DIRECTORIES "${OPENBLAS_INCLUDE_DIR}")
+  target_link_libraries(calligraphy_engine PRIVATE ${OPENBLAS_LIBRARY})
+else()
+  target_link_libraries(calligraphy_engine PRIVATE Eigen3::Eigen)
+endif()

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "nn/layer.h"
+
+namespace calligraphy::nn {
+
+/// max(0, x), elementwise. Backward passes the gradient where the output is positive.
+class ReLU : public Layer {
+  public:
+    std::string describe() const override { return "relu"; }
+    Shape outputShape(const Shape& input) const override { return input; }
+    void forward(const Tensor& input, Tensor& output) override;
+    void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
+                  Tensor& gradInput) override;
+};
+
+/// 1 / (1 + e^−x), elementwise. Backward: dy · y · (1 − y).
+class Sigmoid : public Layer {
+  public:
+    std::string describe() const override { return "sigmoid"; }
+    Shape outputShape(const Shape& input) const override { return input; }
+    void forward(const Tensor& input, Tensor& output) override;
+    void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
+                  Tensor& gradInput) override;
+};
+
+/// Reinterprets each item as another c×h×w of the same size (Table 1's dense → 128×4×4).
+class Reshape : public Layer {
+  public:
+    Reshape(int channels, int height, int width) : c_(channels), h_(height), w_(width) {}
+    std::string describe() const override;
+    Shape outputShape(const Shape& input) const override;
+    void forward(const Tensor& input, Tensor& output) override;
+    void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
+                  Tensor& gradInput) override;
+
+  private:
+    int c_, h_, w_;
+};
+
+}  // namespace calligraphy::nn

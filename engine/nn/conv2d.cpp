@@ -1,0 +1,95 @@
+#include "nn/conv2d.h"
+
+#include <stdexcept>
+
+#include "nn/gemm.h"
+
+namespace calligraphy::nn {
+
+Conv2d::Conv2d(int inChannels, int outChannels, int kernel, int stride, int pad)
+    : in_(inChannels), out_(outChannels), k_(kernel), stride_(stride), pad_(pad) {
+    if (in_ <= 0 || out_ <= 0 || k_ <= 0 || stride_ <= 0 || pad_ < 0) {
+        throw std::invalid_argument("Conv2d: channels, kernel and stride must be positive");
+    }
+    const std::size_t weights = static_cast<std::size_t>(out_) * in_ * k_ * k_;
+    weight_.assign(weights, 0.0f);
+    weightGrad_.assign(weights, 0.0f);
+    bias_.assign(static_cast<std::size_t>(out_), 0.0f);
+    biasGrad_.assign(static_cast<std::size_t>(out_), 0.0f);
+}
+
+std::string Conv2d::describe() const {
+    return "conv2d " + std::to_string(in_) + "->" + std::to_string(out_) + " k" +
+           std::to_string(k_) + " s" + std::to_string(stride_) + " p" + std::to_string(pad_);
+}
+
+ConvGeometry Conv2d::geometry(const Shape& input) const {
+    const int outH = (input.h + 2 * pad_ - k_) / stride_ + 1;
+    const int outW = (input.w + 2 * pad_ - k_) / stride_ + 1;
+    if (input.c != in_ || outH <= 0 || outW <= 0) {
+        throw std::invalid_argument(describe() + ": cannot take input " + input.str());
+    }
+    return {in_, input.h, input.w, k_, stride_, pad_, outH, outW};
+}
+
+Shape Conv2d::outputShape(const Shape& input) const {
+    const ConvGeometry g = geometry(input);
+    return {input.n, out_, g.outHeight, g.outWidth};
+}
+
+void Conv2d::forward(const Tensor& input, Tensor& output) {
+    const ConvGeometry g = geometry(input.shape());
+    const int n = input.shape().n;
+    const int spatial = g.outHeight * g.outWidth;
+    const int rows = in_ * k_ * k_;
+    const int columns = n * spatial;
+    cols_.resize(static_cast<std::size_t>(rows) * columns);
+    im2col(input.data(), n, g, cols_.data());
+    // product (F × N·spatial) = W (F × C·K·K) · cols, starting from the bias.
+    product_.resize(static_cast<std::size_t>(out_) * columns);
+    for (int f = 0; f < out_; ++f) {
+        std::fill_n(product_.data() + static_cast<std::size_t>(f) * columns, columns,
+                    bias_[static_cast<std::size_t>(f)]);
+    }
+    gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols_.data(), columns, 1.0f,
+         product_.data(), columns);
+    output.resize(outputShape(input.shape()));
+    channelMajorToBatch(product_.data(), n, out_, spatial, output.data());
+}
+
+void Conv2d::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,
+                      Tensor& gradInput) {
+    const ConvGeometry g = geometry(input.shape());
+    const int n = input.shape().n;
+    const int spatial = g.outHeight * g.outWidth;
+    const int rows = in_ * k_ * k_;
+    const int columns = n * spatial;
+    product_.resize(static_cast<std::size_t>(out_) * columns);
+    batchToChannelMajor(gradOutput.data(), n, out_, spatial, product_.data());
+    for (int f = 0; f < out_; ++f) {
+        const float* row = product_.data() + static_cast<std::size_t>(f) * columns;
+        double sum = 0;
+        for (int j = 0; j < columns; ++j) {
+            sum += row[j];
+        }
+        biasGrad_[static_cast<std::size_t>(f)] += static_cast<float>(sum);
+    }
+    cols_.resize(static_cast<std::size_t>(rows) * columns);
+    im2col(input.data(), n, g, cols_.data());
+    // dW (F × CKK) += dY (F × cols) · colsᵀ
+    gemm(false, true, out_, rows, columns, 1.0f, product_.data(), columns, cols_.data(), columns,
+         1.0f, weightGrad_.data(), rows);
+    // dcols (CKK × cols) = Wᵀ · dY, then folded back onto the input maps.
+    gemm(true, false, rows, columns, out_, 1.0f, weight_.data(), rows, product_.data(), columns,
+         0.0f, cols_.data(), columns);
+    gradInput.resize(input.shape());
+    gradInput.fill(0.0f);
+    col2im(cols_.data(), n, g, gradInput.data());
+}
+
+std::vector<Parameter> Conv2d::parameters() {
+    return {{"weight", {out_, in_, k_, k_}, &weight_, &weightGrad_},
+            {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
+}
+
+}  // namespace calligraphy::nn

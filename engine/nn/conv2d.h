@@ -1,0 +1,35 @@
+#pragma once
+
+#include "nn/im2col.h"
+#include "nn/layer.h"
+
+namespace calligraphy::nn {
+
+/// 2-D convolution (the paper's Eq. 1 without the activation), square kernels:
+/// out[n][f][oy][ox] = b[f] + Σ_c,ky,kx W[f][c][ky][kx] · in[n][c][oy·s − p + ky][ox·s − p + kx].
+/// Weight layout F×C×K×K (PyTorch's). Input C×H×W → F×Ho×Wo with Ho = (H + 2p − K)/s + 1.
+/// Implemented as im2col + one matrix product over the whole batch.
+class Conv2d : public Layer {
+  public:
+    Conv2d(int inChannels, int outChannels, int kernel, int stride, int pad);
+
+    std::string describe() const override;
+    Shape outputShape(const Shape& input) const override;
+    void forward(const Tensor& input, Tensor& output) override;
+    void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
+                  Tensor& gradInput) override;
+    std::vector<Parameter> parameters() override;
+
+    int inChannels() const { return in_; }
+    int outChannels() const { return out_; }
+    int kernel() const { return k_; }
+
+  private:
+    ConvGeometry geometry(const Shape& input) const;
+
+    int in_, out_, k_, stride_, pad_;
+    std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
+    std::vector<float> cols_, product_;  // scratch
+};
+
+}  // namespace calligraphy::nn

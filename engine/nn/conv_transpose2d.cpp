@@ -1,0 +1,104 @@
+#include "nn/conv_transpose2d.h"
+
+#include <stdexcept>
+
+#include "nn/gemm.h"
+
+namespace calligraphy::nn {
+
+ConvTranspose2d::ConvTranspose2d(int inChannels, int outChannels, int kernel, int stride, int pad)
+    : in_(inChannels), out_(outChannels), k_(kernel), stride_(stride), pad_(pad) {
+    if (in_ <= 0 || out_ <= 0 || k_ <= 0 || stride_ <= 0 || pad_ < 0) {
+        throw std::invalid_argument(
+            "ConvTranspose2d: channels, kernel and stride must be positive");
+    }
+    const std::size_t weights = static_cast<std::size_t>(in_) * out_ * k_ * k_;
+    weight_.assign(weights, 0.0f);
+    weightGrad_.assign(weights, 0.0f);
+    bias_.assign(static_cast<std::size_t>(out_), 0.0f);
+    biasGrad_.assign(static_cast<std::size_t>(out_), 0.0f);
+}
+
+std::string ConvTranspose2d::describe() const {
+    return "convtranspose2d " + std::to_string(in_) + "->" + std::to_string(out_) + " k" +
+           std::to_string(k_) + " s" + std::to_string(stride_) + " p" + std::to_string(pad_);
+}
+
+ConvGeometry ConvTranspose2d::geometry(const Shape& input) const {
+    const int outH = (input.h - 1) * stride_ - 2 * pad_ + k_;
+    const int outW = (input.w - 1) * stride_ - 2 * pad_ + k_;
+    if (input.c != in_ || input.h <= 0 || input.w <= 0 || outH <= 0 || outW <= 0) {
+        throw std::invalid_argument(describe() + ": cannot take input " + input.str());
+    }
+    // Channels of the unfolded map are the output channels; the "output" grid is our input.
+    return {out_, outH, outW, k_, stride_, pad_, input.h, input.w};
+}
+
+Shape ConvTranspose2d::outputShape(const Shape& input) const {
+    const ConvGeometry g = geometry(input);
+    return {input.n, out_, g.height, g.width};
+}
+
+void ConvTranspose2d::forward(const Tensor& input, Tensor& output) {
+    const ConvGeometry g = geometry(input.shape());
+    const int n = input.shape().n;
+    const int spatial = input.shape().h * input.shape().w;
+    const int columns = n * spatial;
+    const int rows = out_ * k_ * k_;
+    channelMajor_.resize(static_cast<std::size_t>(in_) * columns);
+    batchToChannelMajor(input.data(), n, in_, spatial, channelMajor_.data());
+    // cols (Cout·K·K × N·spatial) = Wᵀ (Cout·K·K × Cin) · X (Cin × N·spatial)
+    cols_.resize(static_cast<std::size_t>(rows) * columns);
+    gemm(true, false, rows, columns, in_, 1.0f, weight_.data(), rows, channelMajor_.data(), columns,
+         0.0f, cols_.data(), columns);
+    output.resize(outputShape(input.shape()));
+    const std::size_t map = static_cast<std::size_t>(g.height) * g.width;
+    for (int i = 0; i < n; ++i) {
+        for (int c = 0; c < out_; ++c) {
+            std::fill_n(output.data() + (static_cast<std::size_t>(i) * out_ + c) * map, map,
+                        bias_[static_cast<std::size_t>(c)]);
+        }
+    }
+    col2im(cols_.data(), n, g, output.data());
+}
+
+void ConvTranspose2d::backward(const Tensor& input, const Tensor& /*output*/,
+                               const Tensor& gradOutput, Tensor& gradInput) {
+    const ConvGeometry g = geometry(input.shape());
+    const int n = input.shape().n;
+    const int spatial = input.shape().h * input.shape().w;
+    const int columns = n * spatial;
+    const int rows = out_ * k_ * k_;
+    const std::size_t map = static_cast<std::size_t>(g.height) * g.width;
+    for (int c = 0; c < out_; ++c) {
+        double sum = 0;
+        for (int i = 0; i < n; ++i) {
+            const float* values =
+                gradOutput.data() + (static_cast<std::size_t>(i) * out_ + c) * map;
+            for (std::size_t j = 0; j < map; ++j) {
+                sum += values[j];
+            }
+        }
+        biasGrad_[static_cast<std::size_t>(c)] += static_cast<float>(sum);
+    }
+    // G (Cout·K·K × N·spatial) = im2col of dY over the forward-convolution geometry.
+    cols_.resize(static_cast<std::size_t>(rows) * columns);
+    im2col(gradOutput.data(), n, g, cols_.data());
+    channelMajor_.resize(static_cast<std::size_t>(in_) * columns);
+    batchToChannelMajor(input.data(), n, in_, spatial, channelMajor_.data());
+    // dW (Cin × Cout·K·K) += X · Gᵀ
+    gemm(false, true, in_, rows, columns, 1.0f, channelMajor_.data(), columns, cols_.data(),
+         columns, 1.0f, weightGrad_.data(), rows);
+    // dX (Cin × N·spatial) = W · G
+    gemm(false, false, in_, columns, rows, 1.0f, weight_.data(), rows, cols_.data(), columns, 0.0f,
+         channelMajor_.data(), columns);
+    gradInput.resize(input.shape());
+    channelMajorToBatch(channelMajor_.data(), n, in_, spatial, gradInput.data());
+}
+
+std::vector<Parameter> ConvTranspose2d::parameters() {
+    return {{"weight", {in_, out_, k_, k_}, &weight_, &weightGrad_},
+            {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
+}
+
+}  // namespace calligraphy::nn

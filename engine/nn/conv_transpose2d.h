@@ -1,0 +1,32 @@
+#pragma once
+
+#include "nn/im2col.h"
+#include "nn/layer.h"
+
+namespace calligraphy::nn {
+
+/// 2-D transposed convolution ("deconvolution", the paper's Eq. 2 without the activation):
+/// the adjoint of Conv2d with the same kernel, stride and pad, plus a bias. Weight layout
+/// Cin×Cout×K×K (PyTorch's ConvTranspose2d). Input Cin×H×W → Cout×Ho×Wo with
+/// Ho = (H − 1)·s − 2p + K. Implemented as one matrix product + col2im over the whole batch.
+class ConvTranspose2d : public Layer {
+  public:
+    ConvTranspose2d(int inChannels, int outChannels, int kernel, int stride, int pad);
+
+    std::string describe() const override;
+    Shape outputShape(const Shape& input) const override;
+    void forward(const Tensor& input, Tensor& output) override;
+    void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
+                  Tensor& gradInput) override;
+    std::vector<Parameter> parameters() override;
+
+  private:
+    // The geometry of the equivalent forward convolution: from the output map to the input.
+    ConvGeometry geometry(const Shape& input) const;
+
+    int in_, out_, k_, stride_, pad_;
+    std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
+    std::vector<float> cols_, channelMajor_;  // scratch
+};
+
+}  // namespace calligraphy::nn
