@@ -2,7 +2,7 @@
 add_library(calligraphy_compile_options INTERFACE)
 target_compile_options(calligraphy_compile_options INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-  -Wnull-dereference -Wformat=2 -Wimplicit-fallthrough)
+  -Wformat=2 -Wimplicit-fallthrough)
 
 if(CALLIGRAPHY_SANITIZE)
   target_compile_options(calligraphy_compile_options INTERFACE

@@ -6,6 +6,7 @@ target_include_directories(calligraphy_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(calligraphy_engine PUBLIC Threads::Threads)
 
 add_subdirectory(core)
+add_subdirectory(evaluation)
 add_subdirectory(io)
 add_subdirectory(nn)
 add_subdirectory(strokes)

@@ -2,6 +2,7 @@ include(CalligraphyTesting)
 
 add_subdirectory(strokes)
 add_subdirectory(nn)
+add_subdirectory(evaluation)
 add_subdirectory(e2e)
 if(CALLIGRAPHY_BUILD_UI)
   add_subdirectory(ui)

@@ -80,6 +80,13 @@ std::string ByteReader::string() {
     return value;
 }
 
+const std::uint8_t* ByteReader::take(std::size_t count) {
+    need(count);
+    const std::uint8_t* start = data_ + position_;
+    position_ += count;
+    return start;
+}
+
 std::uint64_t ByteReader::bounded(std::uint64_t limit, const char* what) {
     const std::uint64_t value = varint();
     if (value > limit) {

@@ -40,6 +40,9 @@ class ByteReader {
     /// A varint that must not exceed `limit` (a count or an index); names `what` otherwise.
     std::uint64_t bounded(std::uint64_t limit, const char* what);
 
+    /// The next `count` raw bytes (valid as long as the underlying buffer); advances past them.
+    const std::uint8_t* take(std::size_t count);
+
     std::size_t position() const { return position_; }
     std::size_t remaining() const { return size_ - position_; }
     [[noreturn]] void fail(const std::string& reason) const;

@@ -1,24 +1,33 @@
 #include "nn/gemm.h"
 
+#include <algorithm>
+#include <cstddef>
+
 #ifdef CALLIGRAPHY_GEMM_OPENBLAS
 #include <cblas.h>
 #else
 #include <Eigen/Core>
 #endif
 
+#include "core/parallel.h"
+
 namespace calligraphy::nn {
 
 #ifdef CALLIGRAPHY_GEMM_OPENBLAS
 
 // OpenBLAS picks its kernels for the CPU at run time (Debian builds it with DYNAMIC_ARCH), so
-// one binary is fast on AVX-512 and still runs on any x86-64. Its level-3 threads split the
-// M and N dimensions, never K, so every element is summed in the same order whatever the
-// thread count: results do not depend on it (tested).
-void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, const float* a,
-          int lda, const float* b, int ldb, float beta, float* c, int ldc) {
+// one binary is fast on AVX-512 and still runs on any x86-64.
+static void blockGemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha,
+                      const float* a, int lda, const float* b, int ldb, float beta, float* c,
+                      int ldc) {
     cblas_sgemm(CblasRowMajor, transposeA ? CblasTrans : CblasNoTrans,
                 transposeB ? CblasTrans : CblasNoTrans, m, n, k, alpha, a, lda, b, ldb, beta, c,
                 ldc);
+}
+
+static void configureBackend() {
+    // Our threads, not OpenBLAS's: its own threading changes results with the thread count.
+    openblas_set_num_threads(1);
 }
 
 const char* gemmBackend() {
@@ -33,8 +42,9 @@ using ConstMap = Eigen::Map<const Matrix, 0, Eigen::OuterStride<> >;
 using Map = Eigen::Map<Matrix, 0, Eigen::OuterStride<> >;
 }  // namespace
 
-void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, const float* a,
-          int lda, const float* b, int ldb, float beta, float* c, int ldc) {
+static void blockGemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha,
+                      const float* a, int lda, const float* b, int ldb, float beta, float* c,
+                      int ldc) {
     const ConstMap A(a, transposeA ? k : m, transposeA ? m : k, Eigen::OuterStride<>(lda));
     const ConstMap B(b, transposeB ? n : k, transposeB ? k : n, Eigen::OuterStride<>(ldb));
     Map C(c, m, n, Eigen::OuterStride<>(ldc));
@@ -54,10 +64,52 @@ void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, co
     }
 }
 
+static void configureBackend() {}
+
 const char* gemmBackend() {
     return "eigen";
 }
 
 #endif
+
+namespace {
+// The product is cut into blocks of this many rows or columns of C (whichever C has more
+// of), and the blocks are spread over the engine's threads. The cut depends only on the
+// shape, never on the thread count, and each element of C is summed inside one block, so
+// results are identical whatever the thread count.
+constexpr int kBlock = 256;
+}  // namespace
+
+void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, const float* a,
+          int lda, const float* b, int ldb, float beta, float* c, int ldc) {
+    static const bool configured = (configureBackend(), true);
+    (void)configured;
+    const bool byColumns = n >= m;
+    const int extent = byColumns ? n : m;
+    const int blocks = (extent + kBlock - 1) / kBlock;
+    const std::size_t workPerBlock = static_cast<std::size_t>(kBlock) *
+                                     static_cast<std::size_t>(byColumns ? m : n) *
+                                     static_cast<std::size_t>(k);
+    parallelFor(
+        static_cast<std::size_t>(blocks),
+        [&](std::size_t block) {
+            const int first = static_cast<int>(block) * kBlock;
+            const int size = std::min(kBlock, extent - first);
+            if (byColumns) {
+                const float* bBlock =
+                    b + (transposeB ? static_cast<std::ptrdiff_t>(first) * ldb : first);
+                blockGemm(transposeA, transposeB, m, size, k, alpha, a, lda, bBlock, ldb, beta,
+                          c + first, ldc);
+            } else {
+                const float* aBlock =
+                    a + (transposeA ? first : static_cast<std::ptrdiff_t>(first) * lda);
+                blockGemm(transposeA, transposeB, size, n, k, alpha, aBlock, lda, b, ldb, beta,
+                          c + static_cast<std::ptrdiff_t>(first) * ldc, ldc);
+            }
+        },
+        workPerBlock);
+}
+
+void setGemmThreads(int /*threads*/) {}
 
 }  // namespace calligraphy::nn

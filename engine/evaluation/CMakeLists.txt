@@ -1,0 +1,8 @@
+target_sources(calligraphy_engine PRIVATE
+  autoencoder.cpp
+  evaluator_training.cpp
+  model_file.cpp
+  stroke_evaluator.cpp
+  stroke_score.cpp
+)
+target_link_libraries(calligraphy_engine PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
