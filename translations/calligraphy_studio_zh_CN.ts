@@ -133,7 +133,7 @@
         <translation>汉字(&amp;H)：</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+41"/>
         <source>%1 of %2 strokes</source>
         <extracomment>%1 strokes shown of %2 classified strokes in the dataset.</extracomment>
         <translation>显示 %1 笔，共 %2 笔</translation>
@@ -211,7 +211,7 @@
 <context>
     <name>calligraphy::ui::StrokeDetailPanel</name>
     <message>
-        <location filename="../ui/dataset/stroke_detail_panel.cpp" line="+32"/>
+        <location filename="../ui/dataset/stroke_detail_panel.cpp" line="+33"/>
         <source>Select a stroke in the dataset browser.</source>
         <translation>请在数据集浏览器中选择一个笔画。</translation>
     </message>
@@ -256,7 +256,7 @@
         <translation>划分：</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+32"/>
         <source>(unclassified)</source>
         <extracomment>The stroke is in none of the nine classes (e.g. a dot or a plain vertical).</extracomment>
         <translation>（未分类）</translation>

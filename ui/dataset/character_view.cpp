@@ -18,7 +18,9 @@ constexpr int kMarginPixels = 8;
 }  // namespace
 
 CharacterView::CharacterView(QWidget* parent) : QWidget(parent) {
-    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    QSizePolicy policy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    policy.setHeightForWidth(true);
+    setSizePolicy(policy);
 }
 
 void CharacterView::setCharacter(const CharacterRecord& character, int highlighted) {

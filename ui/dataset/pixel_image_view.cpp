@@ -14,7 +14,9 @@ constexpr int kNominalSide = 28;
 }  // namespace
 
 PixelImageView::PixelImageView(QWidget* parent) : QWidget(parent) {
-    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    QSizePolicy policy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    policy.setHeightForWidth(true);
+    setSizePolicy(policy);
 }
 
 void PixelImageView::setImage(const QImage& image) {

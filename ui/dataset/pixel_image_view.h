@@ -22,6 +22,9 @@ class PixelImageView : public QWidget {
 
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
+    /// Square: the layout gives the view as much height as it has width.
+    bool hasHeightForWidth() const override { return true; }
+    int heightForWidth(int width) const override { return width; }
 
   protected:
     void paintEvent(QPaintEvent* event) override;

@@ -19,8 +19,9 @@ void addCaptioned(QWidget* view, const QString& caption, QVBoxLayout* column) {
     auto* label = new QLabel(caption);
     label->setAlignment(Qt::AlignHCenter);
     label->setWordWrap(true);
-    column->addWidget(view, 1);
+    column->addWidget(view);
     column->addWidget(label);
+    column->addStretch(1);
 }
 
 }  // namespace
@@ -54,8 +55,10 @@ StrokeDetailPanel::StrokeDetailPanel(const StrokeDataset& dataset, QWidget* pare
     split_ = addField(form, tr("Split:"), "split");
 
     auto* layout = new QVBoxLayout(this);
-    layout->addLayout(views, 1);
+    layout->addLayout(views);
+    layout->addSpacing(8);
     layout->addLayout(form);
+    layout->addStretch(1);  // spare height goes below the text, not between image and caption
     clear();
 }
 

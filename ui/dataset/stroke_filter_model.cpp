@@ -11,17 +11,24 @@ StrokeFilterModel::StrokeFilterModel(QObject* parent) : QSortFilterProxyModel(pa
     setDynamicSortFilter(false);
 }
 
+void StrokeFilterModel::refilter() {
+    // invalidate() rather than invalidateFilter(): a new criterion can drop thousands of
+    // scattered rows, which invalidateFilter reports as one removal per contiguous run (each
+    // relaid out by the view); invalidate() reports one layout change.
+    invalidate();
+}
+
 void StrokeFilterModel::setStrokeClass(std::optional<StrokeClass> stroke) {
     if (stroke != strokeClass_) {
         strokeClass_ = stroke;
-        invalidateFilter();
+        refilter();
     }
 }
 
 void StrokeFilterModel::setSplit(std::optional<Split> split) {
     if (split != split_) {
         split_ = split;
-        invalidateFilter();
+        refilter();
     }
 }
 
@@ -35,7 +42,7 @@ void StrokeFilterModel::setCharacters(const QString& text) {
     }
     if (codepoints != codepoints_) {
         codepoints_ = std::move(codepoints);
-        invalidateFilter();
+        refilter();
     }
 }
 

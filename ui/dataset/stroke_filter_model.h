@@ -29,6 +29,8 @@ class StrokeFilterModel : public QSortFilterProxyModel {
     bool filterAcceptsRow(int sourceRow, const QModelIndex& sourceParent) const override;
 
   private:
+    void refilter();
+
     std::optional<StrokeClass> strokeClass_;
     std::optional<Split> split_;
     QSet<uint> codepoints_;
