@@ -4,7 +4,9 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 add_library(calligraphy_batch STATIC
   batch/batch_main.cpp
   batch/command_line.cpp
+  batch/common_options.cpp
   batch/dataset_commands.cpp
+  batch/evaluator_commands.cpp
 )
 calligraphy_target(calligraphy_batch)
 target_include_directories(calligraphy_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 include(CalligraphyTesting)
 
+add_subdirectory(core)
 add_subdirectory(strokes)
 add_subdirectory(nn)
 add_subdirectory(evaluation)

@@ -16,5 +16,7 @@ struct BatchCommand {
 };
 
 std::vector<BatchCommand> datasetCommands();
+/// `train-evaluator`, `score` and `evaluate` (app/batch/evaluator_commands.cpp).
+std::vector<BatchCommand> evaluatorCommands();
 
 }  // namespace calligraphy::batch

@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "batch/batch_command.h"
 #include "core/errors.h"
@@ -13,6 +14,9 @@ namespace {
 
 std::vector<BatchCommand> allCommands() {
     std::vector<BatchCommand> commands = datasetCommands();
+    for (BatchCommand& command : evaluatorCommands()) {
+        commands.push_back(std::move(command));
+    }
     return commands;
 }
 

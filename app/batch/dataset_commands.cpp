@@ -11,6 +11,7 @@
 #include "batch/batch_command.h"
 #include "batch/batch_main.h"
 #include "batch/command_line.h"
+#include "batch/common_options.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/image_grid.h"
@@ -23,39 +24,6 @@ namespace calligraphy::batch {
 
 namespace {
 
-const OptionSpec kDatasetOption{"--dataset", "FILE",
-                                "a dataset file instead of the embedded one (.csds)"};
-
-// The dataset a command works on: --dataset FILE, or the one shipped inside the binary.
-const StrokeDataset& chooseDataset(const ParsedOptions& options, StrokeDataset& storage) {
-    if (options.has("--dataset")) {
-        storage = loadDatasetFile(options.required("--dataset"));
-        return storage;
-    }
-    return defaultDataset();
-}
-
-std::vector<StrokeClass> chooseClasses(const ParsedOptions& options) {
-    std::vector<StrokeClass> classes;
-    for (const std::string& id : options.all("--class")) {
-        const auto stroke = strokeClassFromId(id);
-        if (!stroke) {
-            std::string known;
-            for (const StrokeClassInfo& info : strokeClassTable()) {
-                known += (known.empty() ? "" : ", ") + std::string(info.id);
-            }
-            throw InputError("unknown stroke class '" + id + "' (known: " + known + ")");
-        }
-        classes.push_back(*stroke);
-    }
-    if (classes.empty()) {
-        for (const StrokeClassInfo& info : strokeClassTable()) {
-            classes.push_back(info.stroke);
-        }
-    }
-    return classes;
-}
-
 std::size_t distinctCharacters(const std::vector<SampleSpec>& samples) {
     std::set<std::uint32_t> characters;
     for (const SampleSpec& sample : samples) {
@@ -67,7 +35,7 @@ std::size_t distinctCharacters(const std::vector<SampleSpec>& samples) {
 int datasetInfo(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{kDatasetOption,
                                         {"--json", "", "print JSON instead of a table"}};
-    if (!arguments.empty() && arguments[0] == "--help") {
+    if (wantsHelp(arguments)) {
         std::cout << usageText("dataset info", "[--dataset FILE] [--json]",
                                "Per stroke class: the real strokes available on each side of the "
                                "by-character split, how many the 500-image training set and the "
@@ -154,7 +122,7 @@ int datasetExport(const std::vector<std::string>& arguments) {
         {"--out", "DIR", "folder to write DIR/<class>/<split>/NNNN.png and DIR/index.csv into"},
         {"--class", "ID", "only this class (default: all nine)", true},
         kDatasetOption};
-    if (!arguments.empty() && arguments[0] == "--help") {
+    if (wantsHelp(arguments)) {
         std::cout << usageText("dataset export", "--out DIR [--class ID]… [--dataset FILE]",
                                "Writes every image of the training and test sets as the evaluator "
                                "sees it (28×28, white ink on black), a contact sheet of each set "
@@ -211,7 +179,7 @@ int datasetBuild(const std::vector<std::string>& arguments) {
         {"--hanzi-writer-data", "DIR", "the hanzi-writer-data npm package folder"},
         {"--stroke-names", "FILE", "cnchar-order's stroke names, from tools/stroke-names.js"},
         {"--out", "FILE", "the dataset file to write (.csds)"}};
-    if (!arguments.empty() && arguments[0] == "--help") {
+    if (wantsHelp(arguments)) {
         std::cout << usageText("dataset build",
                                "--hanzi-writer-data DIR --stroke-names FILE --out FILE",
                                "Builds the nine-class stroke dataset from the pinned npm "

@@ -2,5 +2,6 @@ target_sources(calligraphy_engine PRIVATE
   atomic_file.cpp
   byte_stream.cpp
   image_grid.cpp
+  statistics.cpp
   parallel.cpp
 )

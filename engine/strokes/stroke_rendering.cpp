@@ -44,7 +44,7 @@ std::vector<Polyline> transformPolygons(std::vector<Polyline> polygons,
 }
 
 GrayImage rasterizeOutlines(const std::vector<Polyline>& polygons, int resolution,
-                            double thicknessUnits) {
+                            double thicknessUnits, RasterFrame* frame) {
     std::vector<Point2> all;
     for (const Polyline& polygon : polygons) {
         all.insert(all.end(), polygon.begin(), polygon.end());
@@ -57,6 +57,9 @@ GrayImage rasterizeOutlines(const std::vector<Polyline>& polygons, int resolutio
         kMarginPixels + static_cast<int>(std::ceil(std::max(0.0, thicknessUnits) * scale));
     const int width = static_cast<int>(std::ceil(bounds.width() * scale)) + 2 * margin;
     const int height = static_cast<int>(std::ceil(bounds.height() * scale)) + 2 * margin;
+    if (frame != nullptr) {
+        *frame = {bounds.minX, bounds.maxY, scale, static_cast<double>(margin)};
+    }
 
     std::vector<std::vector<cv::Point>> contours;
     const double fixed = 1 << kFixedPointShift;

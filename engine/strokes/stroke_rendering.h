@@ -9,11 +9,22 @@
 
 namespace calligraphy {
 
+/// Where font units land on a raster: pixel x = (x − minX)·scale + margin,
+/// pixel y = (maxY − y)·scale + margin (rows grow downwards, font y upwards).
+struct RasterFrame {
+    double minX = 0, maxY = 0, scale = 1, margin = 0;
+    double pixelX(double x) const { return (x - minX) * scale + margin; }
+    double pixelY(double y) const { return (maxY - y) * scale + margin; }
+    double fontX(double px) const { return minX + (px - margin) / scale; }
+    double fontY(double py) const { return maxY - (py - margin) / scale; }
+};
+
 /// Rasterises filled outlines (font units) anti-aliased into a white-on-black canvas whose
 /// longer side is `resolution` pixels plus a margin, framing exactly the outlines' bounds.
-/// The thickness of `augmentation` is applied here, the geometry must already be.
+/// `thicknessUnits` moves the edge outwards (or inwards when negative); geometric changes
+/// must already be applied to the polygons. `frame`, when given, receives the mapping.
 GrayImage rasterizeOutlines(const std::vector<Polyline>& polygons, int resolution,
-                            double thicknessUnits = 0);
+                            double thicknessUnits = 0, RasterFrame* frame = nullptr);
 
 /// The image of one stroke as it is scored: outline → (augmentation) → high-resolution
 /// anti-aliased fill → the one normalisation (normalizeInkImage).

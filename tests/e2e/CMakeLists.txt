@@ -7,3 +7,7 @@ target_include_directories(batch_dataset_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 add_test(NAME dataset_rebuild_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dataset_rebuild_test.sh $<TARGET_FILE:calligraphy-studio>)
 set_tests_properties(dataset_rebuild_test PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+calligraphy_add_test(NAME batch_evaluator_test LABELS e2e SOURCES batch_evaluator_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_include_directories(batch_evaluator_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

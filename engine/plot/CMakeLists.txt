@@ -1,0 +1,4 @@
+target_sources(calligraphy_engine PRIVATE
+  box_plot.cpp
+)
+target_link_libraries(calligraphy_engine PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
