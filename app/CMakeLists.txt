@@ -7,6 +7,7 @@ add_library(calligraphy_batch STATIC
   batch/common_options.cpp
   batch/dataset_commands.cpp
   batch/evaluator_commands.cpp
+  batch/write_command.cpp
 )
 calligraphy_target(calligraphy_batch)
 target_include_directories(calligraphy_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,5 +18,7 @@ struct BatchCommand {
 std::vector<BatchCommand> datasetCommands();
 /// `train-evaluator`, `score` and `evaluate` (app/batch/evaluator_commands.cpp).
 std::vector<BatchCommand> evaluatorCommands();
+/// `write` (app/batch/write_command.cpp): the robot writes a trajectory file.
+std::vector<BatchCommand> robotCommands();
 
 }  // namespace calligraphy::batch

@@ -17,6 +17,9 @@ std::vector<BatchCommand> allCommands() {
     for (BatchCommand& command : evaluatorCommands()) {
         commands.push_back(std::move(command));
     }
+    for (BatchCommand& command : robotCommands()) {
+        commands.push_back(std::move(command));
+    }
     return commands;
 }
 

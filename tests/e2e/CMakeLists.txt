@@ -1,6 +1,9 @@
 calligraphy_add_test(NAME batch_dataset_test LABELS e2e SOURCES batch_dataset_test.cpp
   LIBS calligraphy_engine nlohmann_json::nlohmann_json)
 target_include_directories(batch_dataset_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+calligraphy_add_test(NAME batch_write_test LABELS e2e SOURCES batch_write_test.cpp
+  LIBS calligraphy_engine)
+target_include_directories(batch_write_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The shipped dataset must be exactly what the pinned npm packages give. Skipped (exit 77)
 # where the packages are not installed (tools/setup.sh installs them).

@@ -1,0 +1,18 @@
+# The robot that writes (§3.4): the arm of Table 2 and its kinematics, the Bullet simulation,
+# the brush, the paper and the camera, and the two writers behind one interface.
+target_sources(calligraphy_engine PRIVATE
+  arm_model.cpp
+  arm_simulation.cpp
+  brush.cpp
+  camera.cpp
+  kinematic_writer.cpp
+  simulated_writer.cpp
+  stroke_writer.cpp
+  writing_setup.cpp
+)
+# Bullet only behind arm_simulation.cpp; its headers as system headers (they do not build
+# cleanly with our warnings).
+find_package(Bullet REQUIRED)
+target_include_directories(calligraphy_engine SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(calligraphy_engine PUBLIC Eigen3::Eigen
+  PRIVATE ${BULLET_LIBRARIES} opencv_core opencv_imgproc)

@@ -1,0 +1,198 @@
+#include "robot/brush.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace calligraphy {
+
+namespace {
+
+// Motion shorter than this does not turn the hairs' tail (mm).
+constexpr double kDirectionTravelMm = 0.3;
+
+struct Vec2 {
+    float x, y;
+};
+
+// The uneven capsule: the union of the discs whose radius varies linearly from ra at a to rb
+// at b. Signed distance by Quílez's closed form, with everything that does not depend on the
+// pixel computed once per capsule (the stamping loop evaluates millions of pixels).
+class UnevenCapsule {
+  public:
+    UnevenCapsule(Vec2 a, Vec2 b, float ra, float rb) : a_(a), ra_(ra), rb_(rb) {
+        ab_ = {b.x - a.x, b.y - a.y};
+        h_ = ab_.x * ab_.x + ab_.y * ab_.y;
+        const float dr = ra - rb;
+        // One disc holds the other (or both are at one place): the bigger disc is the shape.
+        nested_ = h_ <= dr * dr;
+        if (nested_) {
+            if (rb > ra) {
+                a_ = b;
+                ra_ = rb;
+            }
+            return;
+        }
+        inverseH_ = 1 / h_;
+        cx_ = std::sqrt(h_ - dr * dr);
+        cy_ = dr;
+    }
+
+    float distance(float px, float py) const {
+        px -= a_.x;
+        py -= a_.y;
+        if (nested_) {
+            return std::sqrt(px * px + py * py) - ra_;
+        }
+        const float qx = std::abs(px * ab_.y - py * ab_.x) * inverseH_;
+        const float qy = (px * ab_.x + py * ab_.y) * inverseH_;
+        const float k = cx_ * qy - cy_ * qx;
+        if (k < 0) {
+            return std::sqrt(h_ * (qx * qx + qy * qy)) - ra_;
+        }
+        if (k > cx_) {
+            return std::sqrt(h_ * (qx * qx + qy * qy + 1 - 2 * qy)) - rb_;
+        }
+        return cx_ * qx + cy_ * qy - ra_;
+    }
+
+  private:
+    Vec2 a_;
+    Vec2 ab_{0, 0};
+    float ra_, rb_;
+    float h_ = 0, inverseH_ = 0, cx_ = 0, cy_ = 0;
+    bool nested_ = false;
+};
+
+struct Stamp {
+    Vec2 centre;   // pixels
+    float radius;  // pixels
+    Vec2 tailTip;  // pixels
+    float tailRadius;
+};
+
+// Rasterises the belly swept from `from` to `to` and the tail of `to` into the canvas.
+void drawStamp(GrayImage& canvas, const Stamp* from, const Stamp& to) {
+    float minX = std::min(to.centre.x - to.radius, to.tailTip.x - to.tailRadius);
+    float maxX = std::max(to.centre.x + to.radius, to.tailTip.x + to.tailRadius);
+    float minY = std::min(to.centre.y - to.radius, to.tailTip.y - to.tailRadius);
+    float maxY = std::max(to.centre.y + to.radius, to.tailTip.y + to.tailRadius);
+    if (from != nullptr) {
+        minX = std::min(minX, from->centre.x - from->radius);
+        maxX = std::max(maxX, from->centre.x + from->radius);
+        minY = std::min(minY, from->centre.y - from->radius);
+        maxY = std::max(maxY, from->centre.y + from->radius);
+    }
+    // One pixel of anti-aliasing ramp each side.
+    const int x0 = std::max(0, static_cast<int>(std::floor(minX - 1)));
+    const int x1 = std::min(canvas.width - 1, static_cast<int>(std::ceil(maxX + 1)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(minY - 1)));
+    const int y1 = std::min(canvas.height - 1, static_cast<int>(std::ceil(maxY + 1)));
+    const UnevenCapsule tail(to.centre, to.tailTip, to.radius, to.tailRadius);
+    const UnevenCapsule sweep =
+        from != nullptr ? UnevenCapsule(from->centre, to.centre, from->radius, to.radius) : tail;
+    for (int y = y0; y <= y1; ++y) {
+        float* row = canvas.pixels.data() + static_cast<std::size_t>(y) * canvas.width;
+        const float py = y + 0.5f;
+        for (int x = x0; x <= x1; ++x) {
+            if (row[x] >= 1.0f) {
+                continue;  // already full ink: nothing to add (most of a dense stroke's inside)
+            }
+            const float px = x + 0.5f;
+            float distance = sweep.distance(px, py);
+            if (distance > -0.5f && from != nullptr) {
+                distance = std::min(distance, tail.distance(px, py));
+            }
+            const float coverage = std::clamp(0.5f - distance, 0.0f, 1.0f);
+            row[x] = std::max(row[x], coverage);
+        }
+    }
+}
+
+}  // namespace
+
+double footprintRadius(const BrushModel& brush, double depth) {
+    if (!(depth > 0)) {
+        return 0;
+    }
+    return brush.radiusGain * std::pow(std::min(depth, brush.hairLength), brush.radiusExponent);
+}
+
+void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
+                    const std::vector<BrushSample>& samples, const BrushModel& brush) {
+    const std::size_t n = samples.size();
+    if (n == 0 || canvas.empty()) {
+        return;
+    }
+    const double ppm = frame.pixelsPerMm;
+    std::vector<Vec2> pixel(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        pixel[i] = {static_cast<float>((samples[i].x - frame.left) * ppm),
+                    static_cast<float>((frame.top - samples[i].y) * ppm)};
+    }
+    // Direction of travel at each sample: towards the next sample at least kDirectionTravelMm
+    // away (an in-place press takes the direction the brush then leaves in, and the hairs do not
+    // swing with a simulated arm's sub-millimetre tremor); the last known direction where the
+    // brush never moves on.
+    const float travel = static_cast<float>(kDirectionTravelMm * ppm);
+    std::vector<Vec2> direction(n, Vec2{1, 0});
+    {
+        std::size_t ahead = 0;
+        Vec2 last{1, 0};
+        bool known = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            ahead = std::max(ahead, i + 1);
+            auto far = [&](std::size_t j) {
+                return std::hypot(pixel[j].x - pixel[i].x, pixel[j].y - pixel[i].y) > travel;
+            };
+            while (ahead < n && !far(ahead)) {
+                ++ahead;
+            }
+            if (ahead < n) {
+                const float dx = pixel[ahead].x - pixel[i].x, dy = pixel[ahead].y - pixel[i].y;
+                const float length = std::hypot(dx, dy);
+                last = {dx / length, dy / length};
+                known = true;
+            }
+            direction[i] = last;
+        }
+        if (!known) {
+            std::fill(direction.begin(), direction.end(), Vec2{1, 0});
+        }
+    }
+    auto makeStamp = [&](std::size_t i) {
+        const float radius = static_cast<float>(footprintRadius(brush, samples[i].depth) * ppm);
+        const float tail = static_cast<float>(brush.tailLength) * radius;
+        return Stamp{pixel[i], radius,
+                     Vec2{pixel[i].x - tail * direction[i].x, pixel[i].y - tail * direction[i].y},
+                     static_cast<float>(brush.tailRadius) * radius};
+    };
+
+    bool inContact = false;
+    Stamp previous{};
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(samples[i].depth > 0)) {
+            inContact = false;
+            continue;
+        }
+        const Stamp stamp = makeStamp(i);
+        const bool lastOfRun = i + 1 == n || !(samples[i + 1].depth > 0);
+        if (!inContact) {
+            drawStamp(canvas, nullptr, stamp);
+            previous = stamp;
+            inContact = true;
+            continue;
+        }
+        const float moved =
+            std::hypot(stamp.centre.x - previous.centre.x, stamp.centre.y - previous.centre.y);
+        const float grew = std::abs(stamp.radius - previous.radius);
+        // The belly is swept exactly between stamps, so spacing only samples the tails: every
+        // 2 px, or every half radius for a thin brush, at least every pixel.
+        const float spacing = std::clamp(0.5f * stamp.radius, 1.0f, 2.0f);
+        if (moved >= spacing || grew >= 0.5f || lastOfRun) {
+            drawStamp(canvas, &previous, stamp);
+            previous = stamp;
+        }
+    }
+}
+
+}  // namespace calligraphy

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <vector>
+
+#include "core/gray_image.h"
+
+namespace calligraphy {
+
+/// The brush's contact footprint, a geometric model in the spirit of the virtual-brush
+/// literature (Wong & Ip 2000, "Virtual brush: a model-based synthesis of Chinese calligraphy";
+/// Chu & Tai 2004, "Real-time painting with an expressive virtual Chinese brush"): pressed δ mm
+/// into the paper, the hairs splay into a round belly of radius r(δ) = k·δ^e around the tip,
+/// and drag behind the motion as a tapering tail — a teardrop whose point trails the direction
+/// of travel. Stamped densely along the path, the press at entry, the turning of the tail at a
+/// fold and the shrinking of the belly at the lift shape the stroke's ends as in brushwork.
+///
+/// Monotone in δ by construction (r and the tail scale with r); no ink at δ ≤ 0. Parameters are
+/// our choice (no calibration data yet; see `calibrate` in DESIGN.md), picked so that a stroke
+/// of the paper's size at mid pressure has the proportions of the dataset's Kai strokes: at
+/// δ = 2 mm the belly is ≈ 6 mm wide, against a 60 mm stroke box.
+struct BrushModel {
+    double radiusGain = 1.8;      ///< k, mm of radius at 1 mm depth
+    double radiusExponent = 0.8;  ///< e < 1: hairs splay less per mm the deeper they go
+    double tailLength = 1.3;      ///< distance of the tail's point behind the tip, × r
+    double tailRadius = 0.3;      ///< radius at the tail's point, × r
+    double hairLength = 25;       ///< mm: deeper than this the hairs would bottom out
+};
+
+/// r(δ) in mm; 0 for δ ≤ 0.
+double footprintRadius(const BrushModel& brush, double depth);
+
+/// The brush tip's position on the paper, in a planar frame with y up (mm), and its depth below
+/// the paper surface (mm; ≤ 0 is above the paper: no contact).
+struct BrushSample {
+    double x = 0;
+    double y = 0;
+    double depth = 0;
+};
+
+/// Which part of the plane a canvas shows: pixel (c, r)'s centre is at
+/// x = left + (c + 0.5)/pixelsPerMm, y = top − (r + 0.5)/pixelsPerMm (rows run down the page).
+struct CanvasFrame {
+    double left = 0;
+    double top = 0;
+    double pixelsPerMm = 1;
+};
+
+/// Stamps the brush along consecutive samples onto `canvas` (ink coverage, 1 = full ink, 0 =
+/// bare paper; combined by maximum, since ink over ink stays ink). Between two stamps the
+/// belly is swept exactly (a capsule whose radius varies linearly); stamps are placed every
+/// half radius of travel (1–2 px) or half a pixel of radius change, each with its tail along the
+/// local direction of motion (looked ahead over in-place presses). Edges are anti-aliased
+/// analytically from the signed distance (one pixel of ramp). Runs of samples without
+/// contact split the path into separate marks.
+void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
+                    const std::vector<BrushSample>& samples, const BrushModel& brush);
+
+}  // namespace calligraphy
