@@ -42,7 +42,7 @@ Eigen::Vector3d robotPoint(const WritingSetup& setup, const Eigen::Vector3d& boa
 
 /// Refuses a set-up that cannot write every trajectory it may be given: throws InputError naming
 /// the first unreachable stroke-frame point, its robot-frame position and the reason, when any
-/// point of the stroke box — on an 11 × 11 grid plus the edges' midpoints and corners — is
+/// point of the stroke box — on an 11 × 11 grid, edges and corners included — is
 /// unreachable at the paper surface, at full pressure (5) or at hover height; or when the
 /// stroke box leaves the board; or when full pressure would press deeper than the hairs reach.
 /// (The reachable set of this arm within its limits is not convex, so the grid is sampled
