@@ -10,7 +10,7 @@ DEBIAN_PACKAGES=(
   libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev libbullet-dev nlohmann-json3-dev zlib1g-dev
   libopenblas-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
-  xvfb xauth nodejs npm
+  xvfb xauth fonts-noto-cjk nodejs npm
 )
 
 missing=()

@@ -1,5 +1,8 @@
 #include "evaluation/autoencoder.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/random.h"
 #include "nn/activations.h"
 #include "nn/conv2d.h"
@@ -69,6 +72,13 @@ void AutoEncoder::initialize(std::uint64_t seed) {
         }
     }
     network_.zeroGradients();
+}
+
+void AutoEncoder::setOutputPrior(double meanPixel) {
+    const double p = std::clamp(meanPixel, 1e-4, 1 - 1e-4);
+    std::vector<Parameter> parameters = network_.parameters();
+    std::vector<float>& outputBias = *parameters.back().value;  // the last transposed convolution's
+    std::fill(outputBias.begin(), outputBias.end(), static_cast<float>(std::log(p / (1 - p))));
 }
 
 const Tensor& AutoEncoder::reconstruct(const Tensor& images) {

@@ -41,6 +41,13 @@ class AutoEncoder {
     /// Seeded initialisation: the same seed gives the same weights.
     void initialize(std::uint64_t seed);
 
+    /// Sets the output layer's bias to logit(meanPixel), so the untrained network already
+    /// outputs the data's mean intensity instead of 0.5 everywhere. Precondition: meanPixel in
+    /// (0, 1). Why: starting from 0.5 grey, the first Adam steps push the whole image towards
+    /// black so hard that the decoder's ReLUs die and the output stays constant; that happened
+    /// for about half of the seeds we tried, and for none with this prior.
+    void setOutputPrior(double meanPixel);
+
     /// Reconstructs a batch {n, 1, 28, 28}; the result stays valid until the next call.
     const nn::Tensor& reconstruct(const nn::Tensor& images);
 

@@ -55,6 +55,12 @@ void trainEvaluator(StrokeEvaluator& evaluator, const std::vector<GrayImage>& im
     Random random(options.seed);
     AutoEncoder& autoEncoder = evaluator.autoEncoder();
     autoEncoder.initialize(mix64(options.seed));
+    double inkSum = 0;
+    for (const GrayImage& image : images) {
+        inkSum += std::accumulate(image.pixels.begin(), image.pixels.end(), 0.0);
+    }
+    autoEncoder.setOutputPrior(inkSum / (static_cast<double>(images.size()) *
+                                         AutoEncoder::kImageSize * AutoEncoder::kImageSize));
 
     std::vector<std::size_t> order(images.size());
     std::iota(order.begin(), order.end(), 0);

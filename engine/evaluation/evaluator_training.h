@@ -28,7 +28,8 @@ struct TrainingCallbacks {
     const std::atomic<bool>* stop = nullptr;
 };
 
-/// Trains `evaluator` from a fresh seeded initialisation on `images` (normalised 28×28, the
+/// Trains `evaluator` from a fresh seeded initialisation (with the output prior of
+/// AutoEncoder::setOutputPrior at the images' mean intensity) on `images` (normalised 28×28, the
 /// class's training split only). A seeded `validationFraction` of them is held out; training
 /// stops after `patience` epochs without improvement or at `maxEpochs`, and the evaluator
 /// keeps the weights of the best validation epoch. The record lands in evaluator.training().
