@@ -45,6 +45,7 @@ class ThreadPool {
             helpers_ = std::min(threads - 1, workers_.size());
             active_ = helpers_;
             ++generation_;
+            published_.store(generation_, std::memory_order_release);
         }
         wake_.notify_all();
         work();
@@ -71,6 +72,7 @@ class ThreadPool {
             std::lock_guard<std::mutex> lock(mutex_);
             stopping_ = true;
             ++generation_;
+            published_.store(generation_, std::memory_order_release);
         }
         wake_.notify_all();
         for (std::thread& worker : workers_) {
@@ -81,6 +83,12 @@ class ThreadPool {
     void loop(std::size_t index) {
         std::uint64_t seen = 0;
         for (;;) {
+            // Spin a little before sleeping: a network pass posts a dozen jobs in quick
+            // succession, and waking a sleeping thread costs more than most of them.
+            for (int spin = 0; spin < 20000 && published_.load(std::memory_order_acquire) == seen;
+                 ++spin) {
+                std::this_thread::yield();
+            }
             {
                 std::unique_lock<std::mutex> lock(mutex_);
                 wake_.wait(lock, [&] { return generation_ != seen; });
@@ -126,6 +134,7 @@ class ThreadPool {
     std::exception_ptr error_;
     std::size_t helpers_ = 0, active_ = 0;
     std::uint64_t generation_ = 0;
+    std::atomic<std::uint64_t> published_{0};  // generation_, readable without the lock
     bool stopping_ = false;
     static thread_local bool inJob_;
 };

@@ -7,6 +7,7 @@ target_sources(calligraphy_engine PRIVATE
   gemm.cpp
   im2col.cpp
   initialization.cpp
+  large_buffer.cpp
   loss.cpp
   sequential.cpp
   tensor.cpp

@@ -29,7 +29,7 @@ class Conv2d : public Layer {
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
-    std::vector<float> cols_, product_;  // scratch
+    FloatBuffer cols_, product_;  // scratch
 };
 
 }  // namespace calligraphy::nn

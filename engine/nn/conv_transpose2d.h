@@ -26,7 +26,7 @@ class ConvTranspose2d : public Layer {
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
-    std::vector<float> cols_, channelMajor_;  // scratch
+    FloatBuffer cols_, channelMajor_;  // scratch
 };
 
 }  // namespace calligraphy::nn

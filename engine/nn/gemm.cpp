@@ -25,6 +25,15 @@ static void blockGemm(bool transposeA, bool transposeB, int m, int n, int k, flo
                 ldc);
 }
 
+// A row vector times a matrix (a batch of one through a dense layer): sgemv, which streams
+// the matrix once, instead of sgemm, which would first copy ("pack") all of it.
+static void blockGemv(bool transposeB, int n, int k, float alpha, const float* a, const float* b,
+                      int ldb, float beta, float* c) {
+    // c (1×n) = a (1×k) · op(B): with B stored n×k (transposed) that is B·aᵀ, else Bᵀ·aᵀ.
+    cblas_sgemv(CblasRowMajor, transposeB ? CblasNoTrans : CblasTrans, transposeB ? n : k,
+                transposeB ? k : n, alpha, b, ldb, a, 1, beta, c, 1);
+}
+
 static void configureBackend() {
     // Our threads, not OpenBLAS's: its own threading changes results with the thread count.
     openblas_set_num_threads(1);
@@ -64,6 +73,11 @@ static void blockGemm(bool transposeA, bool transposeB, int m, int n, int k, flo
     }
 }
 
+static static void blockGemv(bool transposeB, int n, int k, float alpha, const float* a,
+                             const float* b, int ldb, float beta, float* c) {
+    blockGemm(false, transposeB, 1, n, k, alpha, a, k, b, ldb, beta, c, n);
+}
+
 static void configureBackend() {}
 
 const char* gemmBackend() {
@@ -73,11 +87,15 @@ const char* gemmBackend() {
 #endif
 
 namespace {
-// The product is cut into blocks of this many rows or columns of C (whichever C has more
-// of), and the blocks are spread over the engine's threads. The cut depends only on the
-// shape, never on the thread count, and each element of C is summed inside one block, so
-// results are identical whatever the thread count.
-constexpr int kBlock = 256;
+// The product is cut into blocks of rows or columns of C (whichever C has more of), and the
+// blocks are spread over the engine's threads. The cut depends only on the shape, never on the
+// thread count, and each element of C is summed inside one block, so results are identical
+// whatever the thread count. About four blocks (of 16 to 256 lines) keep two cores busy even
+// for the small products of a single image.
+int blockSize(int extent) {
+    const int quarter = (extent + 3) / 4;
+    return std::clamp((quarter + 15) / 16 * 16, 16, 256);
+}
 }  // namespace
 
 void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, const float* a,
@@ -86,6 +104,7 @@ void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, co
     (void)configured;
     const bool byColumns = n >= m;
     const int extent = byColumns ? n : m;
+    const int kBlock = blockSize(extent);
     const int blocks = (extent + kBlock - 1) / kBlock;
     const std::size_t workPerBlock = static_cast<std::size_t>(kBlock) *
                                      static_cast<std::size_t>(byColumns ? m : n) *
@@ -98,8 +117,12 @@ void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, co
             if (byColumns) {
                 const float* bBlock =
                     b + (transposeB ? static_cast<std::ptrdiff_t>(first) * ldb : first);
-                blockGemm(transposeA, transposeB, m, size, k, alpha, a, lda, bBlock, ldb, beta,
-                          c + first, ldc);
+                if (m == 1 && !transposeA) {
+                    blockGemv(transposeB, size, k, alpha, a, bBlock, ldb, beta, c + first);
+                } else {
+                    blockGemm(transposeA, transposeB, m, size, k, alpha, a, lda, bBlock, ldb, beta,
+                              c + first, ldc);
+                }
             } else {
                 const float* aBlock =
                     a + (transposeA ? first : static_cast<std::ptrdiff_t>(first) * lda);
@@ -109,7 +132,5 @@ void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, co
         },
         workPerBlock);
 }
-
-void setGemmThreads(int /*threads*/) {}
 
 }  // namespace calligraphy::nn

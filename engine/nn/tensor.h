@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "nn/large_buffer.h"
+
 namespace calligraphy::nn {
 
 /// The shape of a batch of feature maps, NCHW: batch, channels, height, width. A vector of
@@ -51,12 +53,12 @@ class Tensor {
     float& operator[](std::size_t i) { return data_[i]; }
     float operator[](std::size_t i) const { return data_[i]; }
     void fill(float value);
-    std::vector<float>& values() { return data_; }
-    const std::vector<float>& values() const { return data_; }
+    FloatBuffer& values() { return data_; }
+    const FloatBuffer& values() const { return data_; }
 
   private:
     Shape shape_;
-    std::vector<float> data_;
+    FloatBuffer data_;
 };
 
 }  // namespace calligraphy::nn

@@ -36,6 +36,7 @@ static void BM_ScoreBatch(benchmark::State& state) {
     StrokeEvaluator evaluator(StrokeClass::Na);
     evaluator.autoEncoder().initialize(1);
     const std::vector<GrayImage> images = strokeImages(static_cast<std::size_t>(state.range(0)));
+    evaluator.score(images);  // warm-up: the learner scores with the same evaluator again and again
     for (auto _ : state) {
         benchmark::DoNotOptimize(evaluator.score(images));
     }

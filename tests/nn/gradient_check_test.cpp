@@ -19,7 +19,8 @@ using namespace calligraphy::nn;
 
 namespace {
 
-void randomize(std::vector<float>& values, Random& random, double scale = 1.0) {
+template <typename Buffer>
+void randomize(Buffer& values, Random& random, double scale = 1.0) {
     for (float& value : values) {
         value = static_cast<float>(scale * random.uniform(-1, 1));
     }
