@@ -7,6 +7,7 @@
 #include "batch/batch_command.h"
 #include "batch/batch_main.h"
 #include "batch/command_line.h"
+#include "batch/common_options.h"
 #include "core/errors.h"
 #include "io/image_file.h"
 #include "robot/stroke_writer.h"
@@ -31,7 +32,7 @@ int writeStroke(const std::vector<std::string>& arguments) {
          "as-given"},
         {"--seed", "N", "seed of the camera's sensor noise (default 1)"},
     };
-    if (!arguments.empty() && arguments[0] == "--help") {
+    if (wantsHelp(arguments)) {
         std::cout << usageText(
             "write",
             "--trajectory FILE --out FILE.png [--writer kinematic|simulated] [--raw-out FILE.png] "
