@@ -1,0 +1,1 @@
+target_sources(calligraphy_engine PRIVATE differential_evolution.cpp test_problems.cpp)

@@ -1,0 +1,7 @@
+calligraphy_add_test(NAME differential_evolution_test LABELS unit
+  SOURCES differential_evolution_test.cpp LIBS calligraphy_engine)
+
+# The peer pagmo2 (Debian's libpagmo-dev) is a test dependency only, never the product's.
+find_package(Pagmo REQUIRED)
+calligraphy_add_test(NAME pagmo_comparison_test LABELS unit
+  SOURCES pagmo_comparison_test.cpp LIBS calligraphy_engine Pagmo::pagmo)
