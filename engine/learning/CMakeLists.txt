@@ -1,1 +1,8 @@
-target_sources(calligraphy_engine PRIVATE differential_evolution.cpp test_problems.cpp)
+target_sources(calligraphy_engine PRIVATE
+  differential_evolution.cpp
+  stroke_fitness.cpp
+  stroke_learner.cpp
+  test_problems.cpp
+  trajectory_model.cpp
+)
+target_link_libraries(calligraphy_engine PRIVATE nlohmann_json::nlohmann_json)

@@ -5,3 +5,6 @@ calligraphy_add_test(NAME differential_evolution_test LABELS unit
 find_package(Pagmo REQUIRED)
 calligraphy_add_test(NAME pagmo_comparison_test LABELS unit
   SOURCES pagmo_comparison_test.cpp LIBS calligraphy_engine Pagmo::pagmo)
+
+calligraphy_add_test(NAME stroke_learner_test LABELS unit
+  SOURCES stroke_learner_test.cpp LIBS calligraphy_engine)

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/gray_image.h"
+#include "evaluation/stroke_evaluator.h"
+#include "learning/differential_evolution.h"
+#include "learning/stroke_fitness.h"
+#include "robot/stroke_writer.h"
+#include "strokes/stroke_class.h"
+
+namespace calligraphy {
+
+/// The settings of one stroke's learning run (Algorithm 1). Defaults: the paper's §4.3
+/// (T = 6, Np = 60, G = 2000, F = 0.9, Cr = 0.6) and l = 8 samples per model.
+struct LearnSettings {
+    StrokeClass stroke = StrokeClass::Heng;
+    int generations = 2000;
+    int populationSize = 60;
+    int samples = 8;
+    int points = kDefaultTrajectoryPoints;
+    double F = 0.9;
+    double Cr = 0.6;
+    std::uint64_t seed = 1;
+    PointOrder order = PointOrder::SortedXY;
+    WriterKind writer = WriterKind::Kinematic;
+};
+
+/// InputError naming the bad setting: G < 1, Np < 4, l < 1, T < 2, F ∉ (0, 2], Cr ∉ [0, 1].
+void checkLearnSettings(const LearnSettings& settings);
+
+/// The DE configuration Algorithm 1 uses: targets re-evaluated on fresh samples each generation
+/// (lines 12–14), bounce-back repair (the spreads' optimum lies near their lower bound).
+DeSettings learnerDeSettings(const LearnSettings& settings);
+
+inline constexpr int kLearningStages = 15;  ///< the paper's Fig. 7
+/// The generation after which stage k (1…15) is recorded: round(k·G/15), at least 1.
+int stageGeneration(int stage, int generations);
+
+/// Everything a run has produced so far; what a checkpoint holds.
+struct LearnState {
+    LearnSettings settings;
+    DePopulation population;
+    std::vector<DeLogLine> history;      ///< one line per generation, 1…population.generation
+    std::vector<GrayImage> bestSamples;  ///< the l strokes of ω_Δ (Algorithm 1, line 18)
+    std::vector<GrayImage> stages;       ///< first best sample at each stage passed so far
+    bool finished() const { return population.generation >= settings.generations; }
+};
+
+/// Checkpoint file (binary, little-endian; `CSLEARN\n` magic, format version 1): the settings,
+/// the population, the history and the images. Deliberately no timings, so an interrupted and
+/// an uninterrupted run leave identical checkpoints.
+std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state);
+/// InputError naming `source` for a bad magic or version, a truncated file or an inconsistent
+/// population.
+LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::string& source);
+
+/// Runs Algorithm 1 one generation at a time (so a caller can checkpoint, report, stop).
+class StrokeLearner {
+  public:
+    /// Checks the settings; the writer and the evaluator must outlive the learner.
+    StrokeLearner(const LearnSettings& settings, const StrokeWriter& writer,
+                  StrokeEvaluator& evaluator);
+
+    /// Line 1: the initial population (Eq. 6), evaluated.
+    void start();
+    /// Continues from a checkpoint; InputError when its settings differ from this learner's.
+    void resume(LearnState state);
+    /// One generation (lines 3–21); returns its log line.
+    DeLogLine step();
+
+    const LearnState& state() const { return state_; }
+    /// `count` fresh samples of ω_Δ, written and scored (the final gallery; seeded by the run's
+    /// seed, so identical for a resumed run).
+    std::vector<GrayImage> gallery(int count, std::vector<double>* scores = nullptr);
+
+    double writingSeconds() const { return fitness_.writingSeconds(); }
+    double scoringSeconds() const { return fitness_.scoringSeconds(); }
+    double deSeconds() const { return totalSeconds_ - writingSeconds() - scoringSeconds(); }
+
+  private:
+    void recordStages();
+
+    LearnState state_;
+    StrokeFitness fitness_;
+    double totalSeconds_ = 0;
+};
+
+/// model.json: the best model ω_Δ as means and spreads per point, with its fitness and settings.
+std::string trajectoryModelJson(const LearnState& state);
+
+}  // namespace calligraphy

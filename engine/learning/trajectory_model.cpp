@@ -1,0 +1,74 @@
+#include "learning/trajectory_model.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace calligraphy {
+
+std::size_t trajectoryModelDimension(int points) {
+    if (points < 2) {
+        throw std::invalid_argument("A trajectory model needs T ≥ 2 points (got " +
+                                    std::to_string(points) + ")");
+    }
+    return 6u * static_cast<std::size_t>(points);
+}
+
+DeBounds trajectoryModelBounds(int points) {
+    const std::size_t d = trajectoryModelDimension(points);
+    DeBounds bounds{std::vector<double>(d, 0.0), std::vector<double>(d, 0.0)};
+    const std::size_t half = d / 2;
+    for (std::size_t t = 0; t < half / 3; ++t) {
+        bounds.upper[3 * t + 0] = 1.0;
+        bounds.upper[3 * t + 1] = 1.0;
+        bounds.upper[3 * t + 2] = kMaxPressure;
+        bounds.upper[half + 3 * t + 0] = kMaxCoordinateSpread;
+        bounds.upper[half + 3 * t + 1] = kMaxCoordinateSpread;
+        bounds.upper[half + 3 * t + 2] = kMaxPressureSpread;
+    }
+    return bounds;
+}
+
+TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega) {
+    if (omega.size() % 6 != 0 || omega.size() < 12) {
+        throw std::invalid_argument("A trajectory model vector has 6T values, T ≥ 2 (got " +
+                                    std::to_string(omega.size()) + ")");
+    }
+    const std::size_t points = omega.size() / 6;
+    const std::size_t half = omega.size() / 2;
+    TrajectoryModel model;
+    for (std::size_t t = 0; t < points; ++t) {
+        model.mean.push_back({omega[3 * t], omega[3 * t + 1], omega[3 * t + 2]});
+        model.spread.push_back(
+            {omega[half + 3 * t], omega[half + 3 * t + 1], omega[half + 3 * t + 2]});
+    }
+    return model;
+}
+
+std::vector<double> encodeTrajectoryModel(const TrajectoryModel& model) {
+    std::vector<double> omega;
+    for (const TrajectoryPoint& p : model.mean) {
+        omega.insert(omega.end(), {p.x, p.y, p.pressure});
+    }
+    for (const TrajectoryPoint& s : model.spread) {
+        omega.insert(omega.end(), {s.x, s.y, s.pressure});
+    }
+    return omega;
+}
+
+StrokeTrajectory sampleTrajectory(const TrajectoryModel& model, PointOrder order, Random& random) {
+    StrokeTrajectory trajectory;
+    trajectory.order = order;
+    for (std::size_t t = 0; t < model.mean.size(); ++t) {
+        const TrajectoryPoint& m = model.mean[t];
+        const TrajectoryPoint& s = model.spread[t];
+        TrajectoryPoint p;
+        p.x = std::clamp(m.x + s.x * random.normal(), 0.0, 1.0);
+        p.y = std::clamp(m.y + s.y * random.normal(), 0.0, 1.0);
+        p.pressure = std::clamp(m.pressure + s.pressure * random.normal(), 0.0, kMaxPressure);
+        trajectory.points.push_back(p);
+    }
+    return trajectory;
+}
+
+}  // namespace calligraphy

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/random.h"
+#include "learning/de_problem.h"
+#include "trajectory/stroke_trajectory.h"
+
+namespace calligraphy {
+
+/// The writing trajectory model of §3.3.1: a 3T-dimensional normal N(μ, Σ) (Eq. 12–13) over T
+/// points of (x, y, pressure) with a diagonal Σ, held as standard deviations.
+///
+/// As a DE individual (a vector ω of 6T numbers) the layout is
+///   ω[3t + 0, 1, 2]       = μ of point t's x, y, pressure   (t = 0 … T−1; Eq. 11's order)
+///   ω[3T + 3t + 0, 1, 2]  = σ of point t's x, y, pressure
+/// Bounds (Eq. 5, our choice where the paper is silent):
+///   μ_x, μ_y ∈ [0, 1]   the stroke frame (see TrajectoryPoint; 1 = γ = 60 mm by default)
+///   μ_p ∈ [0, 5]        the paper's p_z ∈ (0, 5), closed so the box is one DE can sample
+///   σ_x, σ_y ∈ [0, kMaxCoordinateSpread]   at most 3 mm at γ = 60 mm: samples of one model
+///                        stay the same stroke, yet differ visibly (Fig. 10–11)
+///   σ_p ∈ [0, kMaxPressureSpread]
+struct TrajectoryModel {
+    std::vector<TrajectoryPoint> mean;
+    std::vector<TrajectoryPoint> spread;  ///< standard deviations, same units as mean
+};
+
+inline constexpr double kMaxCoordinateSpread = 0.05;
+inline constexpr double kMaxPressureSpread = 0.5;
+inline constexpr int kDefaultTrajectoryPoints = 6;  ///< the paper's T (§4.3)
+
+/// 6T. Throws std::invalid_argument for T < 2.
+std::size_t trajectoryModelDimension(int points);
+DeBounds trajectoryModelBounds(int points);
+
+/// ω ↔ model, in the layout above. decode throws std::invalid_argument for a size that is not
+/// 6T with T ≥ 2.
+TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega);
+std::vector<double> encodeTrajectoryModel(const TrajectoryModel& model);
+
+/// One sample m ~ N(μ, diag σ²) (Eq. 13), each component drawn from `random` in Eq. 11's order
+/// (x₁, y₁, p₁, x₂, …). A component the normal carries outside the writable range (x, y ∈ [0, 1],
+/// pressure ∈ [0, 5]) is clamped to it: the robot cannot write outside its stroke box.
+StrokeTrajectory sampleTrajectory(const TrajectoryModel& model, PointOrder order, Random& random);
+
+}  // namespace calligraphy

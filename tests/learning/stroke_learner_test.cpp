@@ -1,0 +1,201 @@
+// The trajectory model (Eq. 11–13), the Eq. 14 fitness and Algorithm 1 on a small real
+// evaluator (one class, trained for 2 epochs on 120 strokes: enough to rank strokes, small
+// enough for the sanitiser build).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/errors.h"
+#include "evaluation/evaluator_training.h"
+#include "learning/stroke_learner.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
+
+using namespace calligraphy;
+
+namespace {
+
+StrokeEvaluator& evaluator() {
+    static StrokeEvaluator trained = [] {
+        StrokeEvaluator e(StrokeClass::Heng);
+        const StrokeDataset& dataset = defaultDataset();
+        std::vector<SampleSpec> specs = selectClassSamples(dataset, StrokeClass::Heng).train;
+        specs.resize(120);
+        TrainingOptions options;
+        options.maxEpochs = 2;
+        trainEvaluator(e, renderSamples(dataset, specs), options, {});
+        return e;
+    }();
+    return trained;
+}
+
+const StrokeWriter& writer() {
+    static const std::unique_ptr<StrokeWriter> w = makeStrokeWriter(WriterKind::Kinematic);
+    return *w;
+}
+
+LearnSettings smallRun() {
+    LearnSettings s;
+    s.stroke = StrokeClass::Heng;
+    s.generations = 12;
+    s.populationSize = 8;
+    s.samples = 2;
+    s.seed = 7;
+    return s;
+}
+
+}  // namespace
+
+TEST(TrajectoryModel, LayoutBoundsAndSampling) {
+    const DeBounds bounds = trajectoryModelBounds(6);
+    ASSERT_EQ(bounds.lower.size(), 36u);
+    EXPECT_EQ(bounds.upper[2], 5.0);                    // μ_p of point 1
+    EXPECT_EQ(bounds.upper[18], kMaxCoordinateSpread);  // σ_x of point 1
+    EXPECT_EQ(bounds.upper[20], kMaxPressureSpread);
+    EXPECT_THROW(trajectoryModelBounds(1), std::invalid_argument);
+
+    std::vector<double> omega(36);
+    for (std::size_t j = 0; j < omega.size(); ++j) {
+        omega[j] = bounds.lower[j] + (bounds.upper[j] - bounds.lower[j]) * (0.1 + 0.02 * j);
+    }
+    const TrajectoryModel model = decodeTrajectoryModel(omega);
+    EXPECT_EQ(encodeTrajectoryModel(model), omega);
+    EXPECT_DOUBLE_EQ(model.mean[1].y, omega[4]);
+    EXPECT_DOUBLE_EQ(model.spread[1].y, omega[22]);
+    EXPECT_THROW(decodeTrajectoryModel(std::vector<double>(35)), std::invalid_argument);
+
+    // Zero spread samples the mean; a mean at the frame's edge with spread stays in the frame.
+    TrajectoryModel fixed = model;
+    for (auto& s : fixed.spread) {
+        s = {0, 0, 0};
+    }
+    Random random(1);
+    const StrokeTrajectory exact = sampleTrajectory(fixed, PointOrder::AsGiven, random);
+    EXPECT_EQ(exact.points[3].x, model.mean[3].x);
+    TrajectoryModel edge = model;
+    for (auto& p : edge.mean) {
+        p = {1.0, 0.0, 5.0};
+    }
+    for (int k = 0; k < 50; ++k) {
+        for (const TrajectoryPoint& p :
+             sampleTrajectory(edge, PointOrder::SortedXY, random).points) {
+            EXPECT_LE(p.x, 1.0);
+            EXPECT_GE(p.y, 0.0);
+            EXPECT_LE(p.pressure, 5.0);
+        }
+    }
+}
+
+TEST(StrokeFitness, TheParallelBatchEqualsStrokesWrittenOneByOne) {
+    StrokeFitness fitness(writer(), evaluator(), 6, 3, PointOrder::SortedXY);
+    const DeBounds bounds = fitness.bounds();
+    Random random(3);
+    std::vector<std::vector<double>> candidates(5, std::vector<double>(36));
+    for (auto& c : candidates) {
+        for (std::size_t j = 0; j < c.size(); ++j) {
+            c[j] = random.uniform(bounds.lower[j], bounds.upper[j]);
+        }
+    }
+    const std::vector<double> batch = fitness.fitness(candidates, 99);
+    ASSERT_EQ(batch.size(), 5u);
+    // The same strokes, sampled and written serially with the documented seeds, scored alone.
+    std::vector<GrayImage> images;
+    for (std::size_t s = 0; s < 15; ++s) {
+        Random r(mix64(99) ^ mix64(s));
+        const StrokeTrajectory t =
+            sampleTrajectory(decodeTrajectoryModel(candidates[s / 3]), PointOrder::SortedXY, r);
+        images.push_back(writer().write(t, r.next()).scored);
+    }
+    const std::vector<double> scores = evaluator().score(images);
+    for (std::size_t i = 0; i < 5; ++i) {
+        EXPECT_DOUBLE_EQ(batch[i], (scores[3 * i] + scores[3 * i + 1] + scores[3 * i + 2]) / 3.0);
+        EXPECT_GE(batch[i], 0.0);
+        EXPECT_LE(batch[i], 1.0);
+    }
+    EXPECT_EQ(fitness.fitness(candidates, 99), batch);
+    EXPECT_NE(fitness.fitness(candidates, 100), batch);  // fresh samples, other scores
+}
+
+TEST(StrokeLearner, AShortRunRaisesTheBestWellAboveTheFirstGenerationsMean) {
+    LearnSettings s = smallRun();
+    s.generations = 30;
+    StrokeLearner learner(s, writer(), evaluator());
+    learner.start();
+    const double initialMean = deLogLine(learner.state().population, trajectoryModelBounds(6)).mean;
+    for (int g = 0; g < s.generations; ++g) {
+        learner.step();
+    }
+    const LearnState& state = learner.state();
+    EXPECT_TRUE(state.finished());
+    EXPECT_EQ(state.history.size(), 30u);
+    EXPECT_GT(state.population.bestEverFitness, initialMean + 0.05)
+        << "initial mean " << initialMean;
+    EXPECT_EQ(state.stages.size(), 15u);
+    ASSERT_EQ(state.bestSamples.size(), 2u);
+    EXPECT_EQ(state.bestSamples[0].width, 28);
+    EXPECT_EQ(state.population.evaluations, 8u + 30u * 16u);
+    std::vector<double> scores;
+    const std::vector<GrayImage> gallery = learner.gallery(25, &scores);
+    EXPECT_EQ(gallery.size(), 25u);
+    EXPECT_NE(gallery[0].pixels, gallery[1].pixels) << "samples of one model must differ";
+}
+
+TEST(StrokeLearner, CheckpointRoundTripAndResumeAreBitIdentical) {
+    const LearnSettings s = smallRun();
+    StrokeLearner whole(s, writer(), evaluator());
+    whole.start();
+    for (int g = 0; g < s.generations; ++g) {
+        whole.step();
+    }
+
+    StrokeLearner first(s, writer(), evaluator());
+    first.start();
+    for (int g = 0; g < 5; ++g) {
+        first.step();
+    }
+    const std::vector<std::uint8_t> checkpoint = encodeCheckpoint(first.state());
+    StrokeLearner second(s, writer(), evaluator());
+    second.resume(decodeCheckpoint(checkpoint, "checkpoint"));
+    EXPECT_EQ(encodeCheckpoint(second.state()), checkpoint);
+    while (!second.state().finished()) {
+        second.step();
+    }
+    EXPECT_EQ(encodeCheckpoint(second.state()), encodeCheckpoint(whole.state()));
+    EXPECT_EQ(trajectoryModelJson(second.state()), trajectoryModelJson(whole.state()));
+    EXPECT_EQ(second.gallery(4)[3].pixels, whole.gallery(4)[3].pixels);
+
+    // Damaged and mismatched checkpoints are refused with a reason.
+    std::vector<std::uint8_t> cut(checkpoint.begin(), checkpoint.end() - 9);
+    EXPECT_THROW(decodeCheckpoint(cut, "cut"), InputError);
+    std::vector<std::uint8_t> bad = checkpoint;
+    bad[0] = 'X';
+    EXPECT_THROW(decodeCheckpoint(bad, "bad"), InputError);
+    LearnSettings other = s;
+    other.seed = 8;
+    StrokeLearner mismatch(other, writer(), evaluator());
+    EXPECT_THROW(mismatch.resume(decodeCheckpoint(checkpoint, "checkpoint")), InputError);
+}
+
+TEST(StrokeLearner, ImpossibleSettingsAreRefusedByName) {
+    const auto message = [](LearnSettings s) {
+        try {
+            StrokeLearner learner(s, writer(), evaluator());
+        } catch (const InputError& error) {
+            return std::string(error.what());
+        }
+        return std::string("accepted");
+    };
+    LearnSettings s = smallRun();
+    s.populationSize = 3;
+    EXPECT_NE(message(s).find("Np must be at least 4"), std::string::npos) << message(s);
+    s = smallRun();
+    s.samples = 0;
+    EXPECT_NE(message(s).find("samples per model l"), std::string::npos);
+    s = smallRun();
+    s.Cr = 2;
+    EXPECT_NE(message(s).find("Cr"), std::string::npos);
+    s = smallRun();
+    s.stroke = StrokeClass::Na;  // the evaluator is heng's
+    EXPECT_NE(message(s).find("evaluator is for class 'heng'"), std::string::npos) << message(s);
+}
