@@ -7,6 +7,7 @@ add_library(calligraphy_batch STATIC
   batch/common_options.cpp
   batch/dataset_commands.cpp
   batch/evaluator_commands.cpp
+  batch/learn_command.cpp
   batch/write_command.cpp
 )
 calligraphy_target(calligraphy_batch)

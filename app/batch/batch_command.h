@@ -20,5 +20,7 @@ std::vector<BatchCommand> datasetCommands();
 std::vector<BatchCommand> evaluatorCommands();
 /// `write` (app/batch/write_command.cpp): the robot writes a trajectory file.
 std::vector<BatchCommand> robotCommands();
+/// `learn` (app/batch/learn_command.cpp): Algorithm 1, the stroke learner.
+std::vector<BatchCommand> learningCommands();
 
 }  // namespace calligraphy::batch

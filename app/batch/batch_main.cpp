@@ -20,6 +20,9 @@ std::vector<BatchCommand> allCommands() {
     for (BatchCommand& command : robotCommands()) {
         commands.push_back(std::move(command));
     }
+    for (BatchCommand& command : learningCommands()) {
+        commands.push_back(std::move(command));
+    }
     return commands;
 }
 

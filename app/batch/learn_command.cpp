@@ -1,0 +1,197 @@
+// `--batch learn`: Algorithm 1 for one or more stroke classes, with checkpoints and --resume.
+//
+// RUN/<class>/history.csv    generation,mean,min,max,best (Fig. 8; best = best-ever fitness)
+// RUN/<class>/gallery/NNN.png 25 fresh samples of the best model, 28×28 as scored (Fig. 10)
+// RUN/<class>/stages/NN.png  15 learning stages (Fig. 7): a sample of the best model so far at
+//                            generation round(k·G/15)
+// RUN/<class>/model.json     the best model (means and spreads per point)
+// RUN/<class>/checkpoint     the whole run state, every --checkpoint-every generations
+// plus gallery.png and stages.png, the two contact sheets.
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "batch/batch_command.h"
+#include "batch/batch_main.h"
+#include "batch/command_line.h"
+#include "batch/common_options.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/image_grid.h"
+#include "evaluation/model_file.h"
+#include "io/image_file.h"
+#include "learning/stroke_learner.h"
+
+namespace calligraphy::batch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string historyCsv(const LearnState& state) {
+    std::ostringstream csv;
+    csv << "generation,mean,min,max,best\n" << std::setprecision(9);
+    for (const DeLogLine& line : state.history) {
+        csv << line.generation << "," << line.mean << "," << line.min << "," << line.max << ","
+            << line.best << "\n";
+    }
+    return csv.str();
+}
+
+std::string numbered(int value, int width) {
+    std::ostringstream name;
+    name << std::setw(width) << std::setfill('0') << value << ".png";
+    return name.str();
+}
+
+double peakMemoryMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
+void writeResults(const fs::path& folder, StrokeLearner& learner) {
+    const LearnState& state = learner.state();
+    writeFileAtomically(folder / "history.csv", historyCsv(state));
+    writeFileAtomically(folder / "model.json", trajectoryModelJson(state));
+    std::vector<double> scores;
+    const std::vector<GrayImage> gallery = learner.gallery(25, &scores);
+    for (std::size_t i = 0; i < gallery.size(); ++i) {
+        writePngFile(gallery[i], folder / "gallery" / numbered(static_cast<int>(i), 3));
+    }
+    for (std::size_t k = 0; k < state.stages.size(); ++k) {
+        writePngFile(state.stages[k], folder / "stages" / numbered(static_cast<int>(k + 1), 2));
+    }
+    writePngFile(tileImages(gallery, 5, 3), folder / "gallery.png");
+    writePngFile(tileImages(state.stages, 15, 3), folder / "stages.png");
+    double sum = 0;
+    for (const double s : scores) {
+        sum += s;
+    }
+    std::cout << std::fixed << std::setprecision(4) << strokeClassInfo(state.settings.stroke).id
+              << ": best fitness " << state.population.bestEverFitness << " (generation "
+              << state.population.bestEverGeneration << "), final mean "
+              << (state.history.empty() ? 0.0 : state.history.back().mean)
+              << ", gallery mean score " << sum / static_cast<double>(scores.size()) << " → "
+              << folder.string() << "\n";
+}
+
+int learn(const std::vector<std::string>& arguments) {
+    const std::vector<OptionSpec> specs{
+        {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
+        {"--class", "ID", "the stroke class to learn (repeatable)", true},
+        {"--out", "RUN", "run folder: RUN/<class>/…"},
+        {"--generations", "G", "generations (default 2000, the paper's)"},
+        {"--population", "NP", "population size Np ≥ 4 (default 60)"},
+        {"--samples", "L", "strokes sampled per model and generation, l (default 8)"},
+        {"--points", "T", "trajectory points T ≥ 2 (default 6)"},
+        {"--seed", "S", "seed of the whole run (default 1)"},
+        {"--writer", "KIND", "kinematic (default) or simulated"},
+        {"--order", "ORDER", "point order: sorted-xy (the paper's, default) or as-given"},
+        {"--checkpoint-every", "N", "write RUN/<class>/checkpoint every N generations (50)"},
+        {"--resume", "", "continue from RUN/<class>/checkpoint where there is one"},
+        {"--stop-after", "G",
+         "stop after generation G with a checkpoint, to continue later with --resume"},
+    };
+    if (wantsHelp(arguments)) {
+        std::cout << usageText(
+            "learn",
+            "--models MODELS --class ID --out RUN [--generations G --population NP --samples L "
+            "--seed S --writer kinematic|simulated] [--resume]",
+            "Learns the trajectory model of a stroke by differential evolution (the paper's "
+            "Algorithm 1, F = 0.9, Cr = 0.6) against the class's evaluator, and writes "
+            "RUN/<class>/history.csv, gallery/NNN.png (25 samples), stages/NN.png (15), "
+            "model.json and checkpoint. A resumed run ends bit-identical to an uninterrupted one. "
+            "Prints the time per generation split into writing, scoring and DE.",
+            specs);
+        return kExitSuccess;
+    }
+    const ParsedOptions options(arguments, specs, "learn");
+    const fs::path models = options.required("--models");
+    const fs::path run = options.required("--out");
+    if (options.all("--class").empty()) {
+        throw InputError("learn needs --class ID (the stroke to learn)");
+    }
+    LearnSettings base;
+    base.generations = static_cast<int>(options.integer("--generations", 2000, 1, 100000000));
+    base.populationSize = static_cast<int>(options.integer("--population", 60, 4, 100000));
+    base.samples = static_cast<int>(options.integer("--samples", 8, 1, 100000));
+    base.points = static_cast<int>(options.integer("--points", 6, 2, 1000));
+    base.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
+    base.writer = writerKindFromName(options.value("--writer", "kinematic"));
+    base.order = pointOrderFromName(options.value("--order", "sorted-xy"));
+    const int every = static_cast<int>(options.integer("--checkpoint-every", 50, 1, 100000000));
+    const int stopAfter =
+        static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));
+    checkLearnSettings(base);
+
+    const std::vector<StrokeClass> classes = chooseClasses(options);
+    const auto writer = makeStrokeWriter(base.writer);
+    for (const StrokeClass stroke : classes) {
+        const std::string id(strokeClassInfo(stroke).id);
+        LearnSettings settings = base;
+        settings.stroke = stroke;
+        StrokeEvaluator evaluator = loadEvaluator(evaluatorPath(models, stroke));
+        StrokeLearner learner(settings, *writer, evaluator);
+        const fs::path folder = run / id;
+        const fs::path checkpoint = folder / "checkpoint";
+        const auto begin = std::chrono::steady_clock::now();
+        if (options.has("--resume") && fs::exists(checkpoint)) {
+            learner.resume(decodeCheckpoint(readFileBytes(checkpoint), checkpoint.string()));
+            std::cerr << "learn: " << id << ": resuming after generation "
+                      << learner.state().population.generation << "\n";
+        } else {
+            learner.start();
+        }
+        const int firstGeneration = learner.state().population.generation;
+        while (!learner.state().finished() && learner.state().population.generation < stopAfter) {
+            const DeLogLine line = learner.step();
+            if (line.generation % every == 0 || line.generation == stopAfter ||
+                learner.state().finished()) {
+                writeFileAtomically(checkpoint, encodeCheckpoint(learner.state()));
+            }
+            if (line.generation % 25 == 0 || learner.state().finished()) {
+                std::cerr << "learn: " << id << " generation " << line.generation << "/"
+                          << settings.generations << ": mean " << std::fixed << std::setprecision(4)
+                          << line.mean << ", max " << line.max << ", best " << line.best
+                          << ", spread " << line.spread << "\n";
+            }
+        }
+        const int ran = learner.state().population.generation - firstGeneration;
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        if (!learner.state().finished()) {
+            writeFileAtomically(checkpoint, encodeCheckpoint(learner.state()));
+            std::cout << id << ": stopped after generation "
+                      << learner.state().population.generation << "; continue with --resume\n";
+            continue;
+        }
+        writeResults(folder, learner);
+        if (ran > 0) {
+            const double perGeneration = 1000.0 / ran;
+            std::cout << std::fixed << std::setprecision(1) << id << ": timing: " << ran
+                      << " generations in " << seconds << " s; per generation "
+                      << seconds * perGeneration << " ms = writing "
+                      << learner.writingSeconds() * perGeneration << " ms + scoring "
+                      << learner.scoringSeconds() * perGeneration << " ms + DE and rest "
+                      << learner.deSeconds() * perGeneration << " ms; peak memory "
+                      << peakMemoryMiB() << " MiB\n";
+        }
+    }
+    return kExitSuccess;
+}
+
+}  // namespace
+
+std::vector<BatchCommand> learningCommands() {
+    return {{"learn", "learns a stroke's trajectory model by differential evolution (Algorithm 1)",
+             learn}};
+}
+
+}  // namespace calligraphy::batch
