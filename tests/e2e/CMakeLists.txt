@@ -14,3 +14,7 @@ set_tests_properties(dataset_rebuild_test PROPERTIES LABELS e2e SKIP_RETURN_CODE
 calligraphy_add_test(NAME batch_evaluator_test LABELS e2e SOURCES batch_evaluator_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_include_directories(batch_evaluator_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+calligraphy_add_test(NAME batch_learn_test LABELS e2e SOURCES batch_learn_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_include_directories(batch_learn_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
