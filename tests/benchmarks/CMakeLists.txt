@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(calligraphy-benchmarks
   dataset_benchmarks.cpp
   evaluator_benchmarks.cpp
+  learning_benchmarks.cpp
   robot_benchmarks.cpp
 )
 calligraphy_target(calligraphy-benchmarks)
