@@ -6,7 +6,8 @@
 //                            generation round(k·G/15)
 // RUN/<class>/model.json     the best model (means and spreads per point)
 // RUN/<class>/checkpoint     the whole run state, every --checkpoint-every generations
-// plus gallery.png and stages.png, the two contact sheets.
+// plus gallery.png and stages.png (the two contact sheets) and quality.json: the independent
+// stroke-type check's recognition rate of the gallery and its diversity beside real strokes'.
 
 #include <sys/resource.h>
 
@@ -27,6 +28,9 @@
 #include "evaluation/model_file.h"
 #include "io/image_file.h"
 #include "learning/stroke_learner.h"
+#include "learning/stroke_type_check.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
 
 namespace calligraphy::batch {
 
@@ -56,6 +60,19 @@ double peakMemoryMiB() {
     return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
 }
 
+// The independent check (built once: it renders the nine classes' test strokes).
+const StrokeTypeCheck& typeCheck() {
+    static const StrokeTypeCheck check(defaultDataset());
+    return check;
+}
+
+// The first 25 real test strokes of the class: the diversity the gallery is compared with.
+std::vector<GrayImage> realStrokes(StrokeClass stroke) {
+    std::vector<SampleSpec> test = selectClassSamples(defaultDataset(), stroke).test;
+    test.resize(std::min<std::size_t>(test.size(), 25));
+    return renderSamples(defaultDataset(), test);
+}
+
 void writeResults(const fs::path& folder, StrokeLearner& learner) {
     const LearnState& state = learner.state();
     writeFileAtomically(folder / "history.csv", historyCsv(state));
@@ -74,12 +91,25 @@ void writeResults(const fs::path& folder, StrokeLearner& learner) {
     for (const double s : scores) {
         sum += s;
     }
+    const StrokeClass stroke = state.settings.stroke;
+    const double recognised = typeCheck().recognitionRate(gallery, stroke);
+    const double diversity = meanPairwiseDifference(gallery);
+    const double realDiversity = meanPairwiseDifference(realStrokes(stroke));
+    std::ostringstream quality;
+    quality << std::setprecision(6) << "{\n  \"class\": \"" << strokeClassInfo(stroke).id
+            << "\",\n  \"gallery_mean_score\": " << sum / static_cast<double>(scores.size())
+            << ",\n  \"recognised_as_class\": " << recognised
+            << ",\n  \"gallery_mean_pairwise_difference\": " << diversity
+            << ",\n  \"real_mean_pairwise_difference\": " << realDiversity << "\n}\n";
+    writeFileAtomically(folder / "quality.json", quality.str());
     std::cout << std::fixed << std::setprecision(4) << strokeClassInfo(state.settings.stroke).id
               << ": best fitness " << state.population.bestEverFitness << " (generation "
               << state.population.bestEverGeneration << "), final mean "
               << (state.history.empty() ? 0.0 : state.history.back().mean)
-              << ", gallery mean score " << sum / static_cast<double>(scores.size()) << " → "
-              << folder.string() << "\n";
+              << ", gallery mean score " << sum / static_cast<double>(scores.size())
+              << ", recognised as " << strokeClassInfo(stroke).id << " " << std::setprecision(0)
+              << recognised * 100 << " %, diversity " << std::setprecision(4) << diversity
+              << " (real strokes " << realDiversity << ") → " << folder.string() << "\n";
 }
 
 int learn(const std::vector<std::string>& arguments) {

@@ -2,6 +2,7 @@ target_sources(calligraphy_engine PRIVATE
   differential_evolution.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
+  stroke_type_check.cpp
   test_problems.cpp
   trajectory_model.cpp
 )

@@ -95,6 +95,10 @@ TEST(BatchLearn, WritesTheRunFolderOfDesignMd) {
     EXPECT_EQ(model["class"], "hengxiegou");
     EXPECT_EQ(model["mean"].size(), 6u);
     EXPECT_EQ(model["spread"].size(), 6u);
+    const auto quality = nlohmann::json::parse(contents(folder / "quality.json"));
+    EXPECT_GE(quality["recognised_as_class"].get<double>(), 0.0);
+    EXPECT_LE(quality["recognised_as_class"].get<double>(), 1.0);
+    EXPECT_GT(quality["real_mean_pairwise_difference"].get<double>(), 0.0);
     EXPECT_NE(result.out.find("timing:"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("scoring"), std::string::npos);
 }

@@ -8,3 +8,6 @@ calligraphy_add_test(NAME pagmo_comparison_test LABELS unit
 
 calligraphy_add_test(NAME stroke_learner_test LABELS unit
   SOURCES stroke_learner_test.cpp LIBS calligraphy_engine)
+
+calligraphy_add_test(NAME stroke_type_check_test LABELS unit
+  SOURCES stroke_type_check_test.cpp LIBS calligraphy_engine)
