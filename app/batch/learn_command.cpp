@@ -202,16 +202,17 @@ int learn(const std::vector<std::string>& arguments) {
                       << learner.state().population.generation << "; continue with --resume\n";
             continue;
         }
+        // The split is taken before the gallery is written, so it covers the generations only.
+        const double writing = learner.writingSeconds(), scoring = learner.scoringSeconds(),
+                     de = learner.deSeconds();
         writeResults(folder, learner);
         if (ran > 0) {
             const double perGeneration = 1000.0 / ran;
             std::cout << std::fixed << std::setprecision(1) << id << ": timing: " << ran
                       << " generations in " << seconds << " s; per generation "
-                      << seconds * perGeneration << " ms = writing "
-                      << learner.writingSeconds() * perGeneration << " ms + scoring "
-                      << learner.scoringSeconds() * perGeneration << " ms + DE and rest "
-                      << learner.deSeconds() * perGeneration << " ms; peak memory "
-                      << peakMemoryMiB() << " MiB\n";
+                      << seconds * perGeneration << " ms = writing " << writing * perGeneration
+                      << " ms + scoring " << scoring * perGeneration << " ms + DE and the rest "
+                      << de * perGeneration << " ms; peak memory " << peakMemoryMiB() << " MiB\n";
         }
     }
     return kExitSuccess;
