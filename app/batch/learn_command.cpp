@@ -123,7 +123,8 @@ int learn(const std::vector<std::string>& arguments) {
         {"--points", "T", "trajectory points T ≥ 2 (default 6)"},
         {"--seed", "S", "seed of the whole run (default 1)"},
         {"--writer", "KIND", "kinematic (default) or simulated"},
-        {"--order", "ORDER", "point order: sorted-xy (the paper's, default) or as-given"},
+        {"--order", "ORDER",
+         "point order: as-given (default: the points' own order) or sorted-xy (the paper's)"},
         {"--checkpoint-every", "N", "write RUN/<class>/checkpoint every N generations (50)"},
         {"--resume", "", "continue from RUN/<class>/checkpoint where there is one"},
         {"--stop-after", "G",
@@ -155,7 +156,7 @@ int learn(const std::vector<std::string>& arguments) {
     base.points = static_cast<int>(options.integer("--points", 6, 2, 1000));
     base.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
     base.writer = writerKindFromName(options.value("--writer", "kinematic"));
-    base.order = pointOrderFromName(options.value("--order", "sorted-xy"));
+    base.order = pointOrderFromName(options.value("--order", "as-given"));
     const int every = static_cast<int>(options.integer("--checkpoint-every", 50, 1, 100000000));
     const int stopAfter =
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));

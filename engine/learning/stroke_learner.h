@@ -15,7 +15,8 @@
 namespace calligraphy {
 
 /// The settings of one stroke's learning run (Algorithm 1). Defaults: the paper's §4.3
-/// (T = 6, Np = 60, G = 2000, F = 0.9, Cr = 0.6) and l = 8 samples per model.
+/// (T = 6, Np = 60, G = 2000, F = 0.9, Cr = 0.6), l = 8 samples per model, and the points
+/// written in their own order (our choice, measured; see `order`).
 struct LearnSettings {
     StrokeClass stroke = StrokeClass::Heng;
     int generations = 2000;
@@ -25,7 +26,12 @@ struct LearnSettings {
     double F = 0.9;
     double Cr = 0.6;
     std::uint64_t seed = 1;
-    PointOrder order = PointOrder::SortedXY;
+    /// The points' own order, not the paper's sort by (x, y) (§3.3.1): measured on all nine
+    /// classes (Np = 30, l = 4, G = 150, seed 1), as-given reached a higher final mean fitness in
+    /// 8 of 9 classes (the ninth tied) and its galleries were recognised by the independent check
+    /// in every class, while sorted-xy cannot write strokes that double back in x: 横撇 0 %,
+    /// 横折钩 0 %, 长撇 12 % recognised (README.md, "The learner").
+    PointOrder order = PointOrder::AsGiven;
     WriterKind writer = WriterKind::Kinematic;
 };
 
