@@ -248,12 +248,12 @@ void StrokeLearner::resume(LearnState state) {
     const LearnSettings& b = state_.settings;
     if (a.stroke != b.stroke || a.populationSize != b.populationSize || a.samples != b.samples ||
         a.points != b.points || a.F != b.F || a.Cr != b.Cr || a.seed != b.seed ||
-        a.order != b.order || a.writer != b.writer || a.generations < state.population.generation) {
+        a.order != b.order || a.writer != b.writer || a.generations != b.generations) {
+        // G too: the 15 stages are placed at fractions of G, so a run cannot be stretched.
         throw InputError(
-            "the checkpoint was made with other settings (class, Np, l, T, F, Cr, seed, order or "
-            "writer) or has run past the requested generations; start afresh without --resume");
+            "the checkpoint was made with other settings (class, G, Np, l, T, F, Cr, seed, order "
+            "or writer); give the same ones, or start afresh without --resume");
     }
-    state.settings.generations = b.generations;
     state_ = std::move(state);
     fitness_.setBestSamples(state_.bestSamples);
 }

@@ -73,7 +73,8 @@ class StrokeLearner {
 
     /// Line 1: the initial population (Eq. 6), evaluated.
     void start();
-    /// Continues from a checkpoint; InputError when its settings differ from this learner's.
+    /// Continues from a checkpoint; InputError when its settings (G included) differ from this
+    /// learner's.
     void resume(LearnState state);
     /// One generation (lines 3–21); returns its log line.
     DeLogLine step();

@@ -175,6 +175,10 @@ TEST(StrokeLearner, CheckpointRoundTripAndResumeAreBitIdentical) {
     other.seed = 8;
     StrokeLearner mismatch(other, writer(), evaluator());
     EXPECT_THROW(mismatch.resume(decodeCheckpoint(checkpoint, "checkpoint")), InputError);
+    other = s;
+    other.generations = s.generations + 1;  // the stages' schedule depends on G
+    StrokeLearner longer(other, writer(), evaluator());
+    EXPECT_THROW(longer.resume(decodeCheckpoint(checkpoint, "checkpoint")), InputError);
 }
 
 TEST(StrokeLearner, ImpossibleSettingsAreRefusedByName) {
