@@ -1,6 +1,7 @@
 target_sources(calligraphy_engine PRIVATE
   activations.cpp
   adam.cpp
+  batch_chunks.cpp
   conv2d.cpp
   conv_transpose2d.cpp
   dense.cpp

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "nn/batch_chunks.h"
 #include "nn/gemm.h"
 
 namespace calligraphy::nn {
@@ -42,19 +43,26 @@ void Conv2d::forward(const Tensor& input, Tensor& output) {
     const int n = input.shape().n;
     const int spatial = g.outHeight * g.outWidth;
     const int rows = in_ * k_ * k_;
-    const int columns = n * spatial;
-    cols_.resize(static_cast<std::size_t>(rows) * columns);
-    im2col(input.data(), n, g, cols_.data());
-    // product (F × N·spatial) = W (F × C·K·K) · cols, starting from the bias.
-    product_.resize(static_cast<std::size_t>(out_) * columns);
-    for (int f = 0; f < out_; ++f) {
-        std::fill_n(product_.data() + static_cast<std::size_t>(f) * columns, columns,
-                    bias_[static_cast<std::size_t>(f)]);
-    }
-    gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols_.data(), columns, 1.0f,
-         product_.data(), columns);
     output.resize(outputShape(input.shape()));
-    channelMajorToBatch(product_.data(), n, out_, spatial, output.data());
+    const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
+    const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
+    forEachChunk(n, chunk, [&](int first, int count) {
+        // Per-thread scratch: chunks run concurrently on the pool's threads.
+        static thread_local FloatBuffer cols, product;
+        const int columns = count * spatial;
+        cols.resize(static_cast<std::size_t>(rows) * columns);
+        im2col(input.data() + first * inputItem, count, g, cols.data());
+        // product (F × count·spatial) = W (F × C·K·K) · cols, starting from the bias.
+        product.resize(static_cast<std::size_t>(out_) * columns);
+        for (int f = 0; f < out_; ++f) {
+            std::fill_n(product.data() + static_cast<std::size_t>(f) * columns, columns,
+                        bias_[static_cast<std::size_t>(f)]);
+        }
+        gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols.data(), columns,
+             1.0f, product.data(), columns);
+        channelMajorToBatch(product.data(), count, out_, spatial,
+                            output.data() + first * outputItem);
+    });
 }
 
 void Conv2d::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,

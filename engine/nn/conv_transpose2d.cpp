@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "nn/batch_chunks.h"
 #include "nn/gemm.h"
 
 namespace calligraphy::nn {
@@ -43,23 +44,31 @@ void ConvTranspose2d::forward(const Tensor& input, Tensor& output) {
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = input.shape().h * input.shape().w;
-    const int columns = n * spatial;
     const int rows = out_ * k_ * k_;
-    channelMajor_.resize(static_cast<std::size_t>(in_) * columns);
-    batchToChannelMajor(input.data(), n, in_, spatial, channelMajor_.data());
-    // cols (Cout·K·K × N·spatial) = Wᵀ (Cout·K·K × Cin) · X (Cin × N·spatial)
-    cols_.resize(static_cast<std::size_t>(rows) * columns);
-    gemm(true, false, rows, columns, in_, 1.0f, weight_.data(), rows, channelMajor_.data(), columns,
-         0.0f, cols_.data(), columns);
     output.resize(outputShape(input.shape()));
+    const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
     const std::size_t map = static_cast<std::size_t>(g.height) * g.width;
-    for (int i = 0; i < n; ++i) {
-        for (int c = 0; c < out_; ++c) {
-            std::fill_n(output.data() + (static_cast<std::size_t>(i) * out_ + c) * map, map,
-                        bias_[static_cast<std::size_t>(c)]);
+    const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
+    forEachChunk(n, chunk, [&](int first, int count) {
+        // Per-thread scratch: chunks run concurrently on the pool's threads.
+        static thread_local FloatBuffer channelMajor, cols;
+        const int columns = count * spatial;
+        channelMajor.resize(static_cast<std::size_t>(in_) * columns);
+        batchToChannelMajor(input.data() + first * inputItem, count, in_, spatial,
+                            channelMajor.data());
+        // cols (Cout·K·K × count·spatial) = Wᵀ (Cout·K·K × Cin) · X (Cin × count·spatial)
+        cols.resize(static_cast<std::size_t>(rows) * columns);
+        gemm(true, false, rows, columns, in_, 1.0f, weight_.data(), rows, channelMajor.data(),
+             columns, 0.0f, cols.data(), columns);
+        float* target = output.data() + first * outputItem;
+        for (int i = 0; i < count; ++i) {
+            for (int c = 0; c < out_; ++c) {
+                std::fill_n(target + (static_cast<std::size_t>(i) * out_ + c) * map, map,
+                            bias_[static_cast<std::size_t>(c)]);
+            }
         }
-    }
-    col2im(cols_.data(), n, g, output.data());
+        col2im(cols.data(), count, g, target);
+    });
 }
 
 void ConvTranspose2d::backward(const Tensor& input, const Tensor& /*output*/,

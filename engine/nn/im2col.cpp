@@ -1,5 +1,6 @@
 #include "nn/im2col.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 
@@ -8,9 +9,27 @@
 namespace calligraphy::nn {
 
 namespace {
+
 std::size_t index(std::size_t a, std::size_t stride, std::size_t b) {
     return a * stride + b;
 }
+
+// The output columns ox whose input column x = ox·stride − pad + k lies inside [0, width):
+// [first, last). Computing the range once keeps the bounds test out of the inner loops,
+// which then run branch-free (and vectorise) over thousands of columns.
+struct ValidRange {
+    int first, last;
+};
+
+ValidRange validRange(int out, int stride, int pad, int k, int size) {
+    const int offset = k - pad;  // x = ox·stride + offset
+    int first = offset >= 0 ? 0 : (-offset + stride - 1) / stride;
+    int last = (size - 1 - offset) >= 0 ? (size - 1 - offset) / stride + 1 : 0;
+    first = std::min(first, out);
+    last = std::clamp(last, first, out);
+    return {first, last};
+}
+
 }  // namespace
 
 void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
@@ -25,6 +44,7 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
             const int c = static_cast<int>(row) / (g.kernel * g.kernel);
             const int ky = (static_cast<int>(row) / g.kernel) % g.kernel;
             const int kx = static_cast<int>(row) % g.kernel;
+            const ValidRange xs = validRange(g.outWidth, g.stride, g.pad, kx, g.width);
             float* out = cols + row * columns;
             for (int n = 0; n < batch; ++n) {
                 const float* map = input + (static_cast<std::size_t>(n) * g.channels + c) * mapSize;
@@ -37,9 +57,15 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
                         continue;
                     }
                     const float* src = map + static_cast<std::size_t>(y) * g.width;
-                    for (int ox = 0; ox < g.outWidth; ++ox) {
-                        const int x = ox * g.stride - g.pad + kx;
-                        dst[ox] = (x >= 0 && x < g.width) ? src[x] : 0.0f;
+                    const int offset = kx - g.pad;
+                    for (int ox = 0; ox < xs.first; ++ox) {
+                        dst[ox] = 0.0f;
+                    }
+                    for (int ox = xs.first; ox < xs.last; ++ox) {
+                        dst[ox] = src[ox * g.stride + offset];
+                    }
+                    for (int ox = xs.last; ox < g.outWidth; ++ox) {
+                        dst[ox] = 0.0f;
                     }
                 }
             }
@@ -61,6 +87,7 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
             float* map = output + (static_cast<std::size_t>(n) * g.channels + c) * mapSize;
             for (int ky = 0; ky < g.kernel; ++ky) {
                 for (int kx = 0; kx < g.kernel; ++kx) {
+                    const ValidRange xs = validRange(g.outWidth, g.stride, g.pad, kx, g.width);
                     const std::size_t row =
                         (static_cast<std::size_t>(c) * g.kernel + ky) * g.kernel + kx;
                     const float* src = cols + row * columns + static_cast<std::size_t>(n) * spatial;
@@ -70,12 +97,10 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
                             continue;
                         }
                         float* dst = map + static_cast<std::size_t>(y) * g.width;
+                        const int offset = kx - g.pad;
                         const float* line = src + static_cast<std::size_t>(oy) * g.outWidth;
-                        for (int ox = 0; ox < g.outWidth; ++ox) {
-                            const int x = ox * g.stride - g.pad + kx;
-                            if (x >= 0 && x < g.width) {
-                                dst[x] += line[ox];
-                            }
+                        for (int ox = xs.first; ox < xs.last; ++ox) {
+                            dst[ox * g.stride + offset] += line[ox];
                         }
                     }
                 }

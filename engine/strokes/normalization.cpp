@@ -11,6 +11,13 @@
 
 namespace calligraphy {
 
+namespace {
+// The engine parallelises across images with its own pool (core/parallel.h); OpenCV's threads
+// inside a single small resize would only contend with it (the learner writes and normalises
+// a thousand strokes per generation in parallel). Set once, before any OpenCV call here.
+[[maybe_unused]] const bool kOpenCvSingleThreaded = (cv::setNumThreads(1), true);
+}  // namespace
+
 GrayImage normalizeInkImage(const GrayImage& ink, const NormalizationSpec& spec) {
     if (spec.frameSize <= 0 || spec.longerSide <= 0 || spec.longerSide > spec.frameSize) {
         throw InputError("normalisation: longer side " + std::to_string(spec.longerSide) +
