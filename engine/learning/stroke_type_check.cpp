@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/parallel.h"
+#include "core/statistics.h"
 #include "strokes/training_sets.h"
 
 namespace calligraphy {
@@ -44,9 +45,18 @@ std::vector<float> features(const GrayImage& image) {
     return f;
 }
 
+double cosineDistance(const std::vector<float>& a, const std::vector<float>& b) {
+    double dot = 0;
+    for (std::size_t p = 0; p < a.size(); ++p) {
+        dot += static_cast<double>(a[p]) * b[p];
+    }
+    return 1.0 - dot;
+}
+
 }  // namespace
 
-StrokeTypeCheck::StrokeTypeCheck(const StrokeDataset& dataset, std::size_t perClass, int k)
+StrokeTypeCheck::StrokeTypeCheck(const StrokeDataset& dataset, std::size_t perClass, int k,
+                                 double rejectQuantile)
     : k_(std::max(1, k)) {
     for (const StrokeClassInfo& info : strokeClassTable()) {
         std::vector<SampleSpec> test = selectClassSamples(dataset, info.stroke).test;
@@ -58,21 +68,41 @@ StrokeTypeCheck::StrokeTypeCheck(const StrokeDataset& dataset, std::size_t perCl
             labels_.push_back(info.stroke);
         }
     }
+    // Leave-one-out nearest distance of each reference within its class → per-class threshold.
+    std::vector<double> nearest(references_.size(), 2.0);
+    parallelFor(
+        references_.size(),
+        [&](std::size_t a) {
+            for (std::size_t b = 0; b < references_.size(); ++b) {
+                if (b != a && labels_[b] == labels_[a]) {
+                    nearest[a] =
+                        std::min(nearest[a], cosineDistance(references_[a], references_[b]));
+                }
+            }
+        },
+        perClass * 784);
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        std::vector<double> own;
+        for (std::size_t r = 0; r < references_.size(); ++r) {
+            if (labels_[r] == info.stroke) {
+                own.push_back(nearest[r]);
+            }
+        }
+        threshold_[static_cast<std::size_t>(info.stroke)] =
+            own.empty() ? 2.0 : quantile(own, rejectQuantile);
+    }
 }
 
-std::vector<StrokeClass> StrokeTypeCheck::classify(const std::vector<GrayImage>& images) const {
-    std::vector<StrokeClass> result(images.size(), StrokeClass::Heng);
+std::vector<std::optional<StrokeClass>> StrokeTypeCheck::classify(
+    const std::vector<GrayImage>& images) const {
+    std::vector<std::optional<StrokeClass>> result(images.size());
     parallelFor(
         images.size(),
         [&](std::size_t i) {
             const std::vector<float> query = features(images[i]);
             std::vector<std::pair<double, std::size_t>> distances(references_.size());
             for (std::size_t r = 0; r < references_.size(); ++r) {
-                double dot = 0;
-                for (std::size_t p = 0; p < query.size(); ++p) {
-                    dot += static_cast<double>(query[p]) * references_[r][p];
-                }
-                distances[r] = {1.0 - dot, r};
+                distances[r] = {cosineDistance(query, references_[r]), r};
             }
             const std::size_t k =
                 std::min<std::size_t>(static_cast<std::size_t>(k_), distances.size());
@@ -87,7 +117,10 @@ std::vector<StrokeClass> StrokeTypeCheck::classify(const std::vector<GrayImage>&
             for (std::size_t n = 0; n < k; ++n) {
                 const StrokeClass c = labels_[distances[n].second];
                 if (votes[static_cast<std::size_t>(c)] == most) {
-                    result[i] = c;
+                    // distances[n] is the nearest of class c: as close as real strokes are?
+                    if (distances[n].first <= threshold_[static_cast<std::size_t>(c)]) {
+                        result[i] = c;
+                    }
                     break;
                 }
             }
@@ -101,8 +134,9 @@ double StrokeTypeCheck::recognitionRate(const std::vector<GrayImage>& images,
     if (images.empty()) {
         return 0.0;
     }
-    const std::vector<StrokeClass> found = classify(images);
-    return static_cast<double>(std::count(found.begin(), found.end(), expected)) /
+    const std::vector<std::optional<StrokeClass>> found = classify(images);
+    return static_cast<double>(
+               std::count(found.begin(), found.end(), std::optional<StrokeClass>(expected))) /
            static_cast<double>(found.size());
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/gray_image.h"
@@ -18,13 +19,19 @@ namespace calligraphy {
 /// L2 norm (ink amount does not decide); distance = 1 − cosine. Each class contributes at most
 /// `perClass` references (the first in dataset order), so the big classes do not outvote the
 /// small ones by sheer numbers. Vote: the majority of the k nearest, ties to the nearest.
+///
+/// A forced choice among nine would call any scribble some class, so an image also has to be as
+/// close to its class as real strokes are: it is unrecognised (no class) when its distance to
+/// the nearest reference of the voted class exceeds that class's `rejectQuantile` of the real
+/// references' leave-one-out nearest distances within the class.
 class StrokeTypeCheck {
   public:
     /// Renders the test strokes of all nine classes from `dataset`.
-    explicit StrokeTypeCheck(const StrokeDataset& dataset, std::size_t perClass = 200, int k = 5);
+    explicit StrokeTypeCheck(const StrokeDataset& dataset, std::size_t perClass = 200, int k = 5,
+                             double rejectQuantile = 0.98);
 
-    /// The recognised class of each normalised 28×28 image (parallel over images).
-    std::vector<StrokeClass> classify(const std::vector<GrayImage>& images) const;
+    /// The recognised class of each normalised 28×28 image, or none (parallel over images).
+    std::vector<std::optional<StrokeClass>> classify(const std::vector<GrayImage>& images) const;
     /// The fraction of `images` recognised as `expected`, in [0, 1].
     double recognitionRate(const std::vector<GrayImage>& images, StrokeClass expected) const;
 
@@ -33,6 +40,7 @@ class StrokeTypeCheck {
   private:
     std::vector<std::vector<float>> references_;
     std::vector<StrokeClass> labels_;
+    std::array<double, kStrokeClassCount> threshold_{};  ///< per-class rejection distance
     int k_;
 };
 

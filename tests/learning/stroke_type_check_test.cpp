@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+
+#include "core/random.h"
 
 #include "learning/stroke_type_check.h"
 #include "strokes/dataset_file.h"
@@ -28,6 +31,21 @@ TEST(StrokeTypeCheck, RecognisesUnseenRealStrokesOfEveryClass) {
         EXPECT_GE(rate, 0.8) << info.id;  // chance is 1/9
     }
     EXPECT_GE(total / 9.0, 0.9);
+
+    // What is no stroke at all is no class: a filled box, a ring, noise.
+    GrayImage box(28, 28, 0.0f), ring(28, 28, 0.0f), noise(28, 28, 0.0f);
+    Random random(5);
+    for (int y = 0; y < 28; ++y) {
+        for (int x = 0; x < 28; ++x) {
+            const double r = std::hypot(x - 13.5, y - 13.5);
+            box.at(x, y) = (x >= 4 && x < 24 && y >= 4 && y < 24) ? 1.0f : 0.0f;
+            ring.at(x, y) = (r > 8 && r < 11) ? 1.0f : 0.0f;
+            noise.at(x, y) = static_cast<float>(random.uniform());
+        }
+    }
+    for (const auto& found : check.classify({box, ring, noise})) {
+        EXPECT_FALSE(found.has_value()) << strokeClassInfo(*found).id;
+    }
 }
 
 TEST(StrokeTypeCheck, PairwiseDifference) {
