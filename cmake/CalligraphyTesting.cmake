@@ -8,6 +8,8 @@ function(calligraphy_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   calligraphy_target(${ARG_NAME})
   target_link_libraries(${ARG_NAME} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  # Shared helpers live in tests/support/ (#include "support/…").
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${ARG_NAME} PRIVATE
     CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CALLIGRAPHY_STUDIO="$<TARGET_FILE:calligraphy-studio>")

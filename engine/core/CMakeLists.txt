@@ -4,4 +4,6 @@ target_sources(calligraphy_engine PRIVATE
   image_grid.cpp
   statistics.cpp
   parallel.cpp
+  sealed_file.cpp
 )
+target_link_libraries(calligraphy_engine PRIVATE ZLIB::ZLIB)

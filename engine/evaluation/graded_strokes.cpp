@@ -131,6 +131,22 @@ GrayImage scribble(Random& random) {
     return canvas;
 }
 
+struct Range {
+    double low, high;
+};
+
+// The stroke rotated, sheared (each by a magnitude in its range, either sign) and scaled
+// along each axis (by a factor in `scale`), rendered as scored.
+GrayImage warpedImage(const std::vector<Polyline>& polygons, Random& random, Range rotation,
+                      Range shear, Range scale) {
+    Augmentation warp;
+    warp.rotationDegrees = signedUniform(random, rotation.low, rotation.high);
+    warp.shear = signedUniform(random, shear.low, shear.high);
+    warp.scaleX = random.uniform(scale.low, scale.high);
+    warp.scaleY = random.uniform(scale.low, scale.high);
+    return normalizeInkImage(rasterizeOutlines(transformPolygons(polygons, warp), kResolution));
+}
+
 // One moderately distorted copy of a real test stroke, kind chosen by `index`.
 GradedStroke acceptableStroke(const StrokeDataset& dataset, StrokeRef source, std::size_t index,
                               Random& random) {
@@ -139,13 +155,7 @@ GradedStroke acceptableStroke(const StrokeDataset& dataset, StrokeRef source, st
     switch (index % 3) {
         case 0: {
             item.kind = "warp";
-            Augmentation warp;
-            warp.rotationDegrees = signedUniform(random, 10, 18);
-            warp.shear = signedUniform(random, 0.2, 0.35);
-            warp.scaleX = random.uniform(0.8, 1.25);
-            warp.scaleY = random.uniform(0.8, 1.25);
-            item.image = normalizeInkImage(
-                rasterizeOutlines(transformPolygons(polygons, warp), kResolution));
+            item.image = warpedImage(polygons, random, {10, 18}, {0.2, 0.35}, {0.8, 1.25});
             break;
         }
         case 1: {
@@ -174,13 +184,7 @@ GradedStroke poorStroke(const StrokeDataset& dataset, StrokeRef source, std::siz
     switch (index % 6) {
         case 0: {
             item.kind = "strong-warp";
-            Augmentation warp;
-            warp.rotationDegrees = signedUniform(random, 35, 80);
-            warp.shear = signedUniform(random, 0.6, 1.0);
-            warp.scaleX = random.uniform(0.5, 1.6);
-            warp.scaleY = random.uniform(0.5, 1.6);
-            item.image = normalizeInkImage(
-                rasterizeOutlines(transformPolygons(polygons, warp), kResolution));
+            item.image = warpedImage(polygons, random, {35, 80}, {0.6, 1.0}, {0.5, 1.6});
             break;
         }
         case 1: {

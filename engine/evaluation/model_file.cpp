@@ -3,24 +3,19 @@
 #include <cmath>
 #include <cstring>
 
-#include <zlib.h>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
+#include "core/sealed_file.h"
 
 namespace calligraphy {
 
 namespace {
 
-constexpr char kMagic[8] = {'C', 'S', 'C', 'A', 'E', '\r', '\n', '\x1a'};
-constexpr std::size_t kHeaderSize = sizeof(kMagic) + 12;
-
-std::uint32_t crc32Of(const std::uint8_t* data, std::size_t size) {
-    return static_cast<std::uint32_t>(
-        ::crc32(::crc32(0L, Z_NULL, 0), data, static_cast<uInt>(size)));
-}
+const SealedFormat kModelFormat{
+    {'C', 'S', 'C', 'A', 'E', '\r', '\n', '\x1a'}, kModelFormatVersion, "evaluator model", "model"};
 
 nlohmann::json trainingToJson(const TrainingRecord& record) {
     nlohmann::json history = nlohmann::json::array();
@@ -105,14 +100,7 @@ std::vector<std::uint8_t> encodeEvaluator(StrokeEvaluator& evaluator) {
         static_assert(sizeof(float) == 4, "model files store IEEE float32");
         payload.raw(parameter.value->data(), parameter.value->size() * sizeof(float));
     }
-    const std::vector<std::uint8_t>& body = payload.bytes();
-    ByteWriter file;
-    file.raw(kMagic, sizeof(kMagic));
-    file.u32(kModelFormatVersion);
-    file.u32(static_cast<std::uint32_t>(body.size()));
-    file.u32(crc32Of(body.data(), body.size()));
-    file.raw(body.data(), body.size());
-    return file.take();
+    return sealPayload(kModelFormat, payload.bytes());
 }
 
 void saveEvaluator(StrokeEvaluator& evaluator, const std::filesystem::path& path) {
@@ -120,28 +108,8 @@ void saveEvaluator(StrokeEvaluator& evaluator, const std::filesystem::path& path
 }
 
 StrokeEvaluator decodeEvaluator(const std::vector<std::uint8_t>& bytes, const std::string& source) {
-    if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
-        throw InputError(source + ": not a Calligraphy Studio evaluator model (bad magic)");
-    }
-    ByteReader header(bytes.data() + sizeof(kMagic), 12, source);
-    const std::uint32_t version = header.u32();
-    if (version != kModelFormatVersion) {
-        throw InputError(source + ": model format version " + std::to_string(version) +
-                         " is not supported (this build reads version " +
-                         std::to_string(kModelFormatVersion) + ")");
-    }
-    const std::uint32_t size = header.u32();
-    const std::uint32_t checksum = header.u32();
-    if (bytes.size() - kHeaderSize != size) {
-        throw InputError(source + ": is truncated or has trailing bytes (payload of " +
-                         std::to_string(bytes.size() - kHeaderSize) + " bytes, header says " +
-                         std::to_string(size) + ")");
-    }
-    const std::uint8_t* body = bytes.data() + kHeaderSize;
-    if (crc32Of(body, size) != checksum) {
-        throw InputError(source + ": checksum mismatch (the file is corrupt)");
-    }
-    ByteReader in(body, size, source);
+    const PayloadView payload = openSealedPayload(bytes, kModelFormat, source);
+    ByteReader in(payload.data, payload.size, source);
     const std::string id = in.string();
     const auto stroke = strokeClassFromId(id);
     if (!stroke) {

@@ -4,26 +4,20 @@
 #include <cstring>
 #include <limits>
 
-#include <zlib.h>
-
 #include "core/atomic_file.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
+#include "core/sealed_file.h"
 #include "strokes/embedded_dataset.h"
 
 namespace calligraphy {
 
 namespace {
 
-constexpr char kMagic[8] = {'C', 'S', 'D', 'S', 'E', 'T', '\r', '\n'};
-constexpr std::size_t kHeaderSize = sizeof(kMagic) + 3 * 4;
+const SealedFormat kDatasetFormat{
+    {'C', 'S', 'D', 'S', 'E', 'T', '\r', '\n'}, kDatasetFormatVersion, "dataset file", "dataset"};
 constexpr std::uint8_t kNoClass = 255;
 constexpr std::uint64_t kMaxPoints = 1u << 16;  // far above any real stroke, guards allocations
-
-std::uint32_t crc32Of(const std::uint8_t* data, std::size_t size) {
-    return static_cast<std::uint32_t>(
-        ::crc32(::crc32(0L, Z_NULL, 0), data, static_cast<uInt>(size)));
-}
 
 // Coordinates are stored in quarter font units: hanzi-writer-data's are integers except a
 // few dozen halves and quarters, which this keeps exact (a handful of repeating decimals in
@@ -93,43 +87,12 @@ std::vector<std::uint8_t> encodeDataset(const StrokeDataset& dataset) {
             writePoints(payload, stroke.median);
         }
     }
-    const std::vector<std::uint8_t>& body = payload.bytes();
-    ByteWriter file;
-    file.raw(kMagic, sizeof(kMagic));
-    file.u32(kDatasetFormatVersion);
-    file.u32(static_cast<std::uint32_t>(body.size()));
-    file.u32(crc32Of(body.data(), body.size()));
-    file.raw(body.data(), body.size());
-    return file.take();
+    return sealPayload(kDatasetFormat, payload.bytes());
 }
 
 StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::string& source) {
-    ByteReader header(bytes.data(), bytes.size(), source);
-    if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
-        throw InputError(source + ": not a Calligraphy Studio dataset file (bad magic)");
-    }
-    for (std::size_t i = 0; i < sizeof(kMagic); ++i) {
-        header.u8();
-    }
-    const std::uint32_t version = header.u32();
-    if (version != kDatasetFormatVersion) {
-        throw InputError(source + ": dataset format version " + std::to_string(version) +
-                         " is not supported (this build reads version " +
-                         std::to_string(kDatasetFormatVersion) + ")");
-    }
-    const std::uint32_t size = header.u32();
-    const std::uint32_t checksum = header.u32();
-    if (header.remaining() != size) {
-        throw InputError(source + ": is truncated or has trailing bytes (payload of " +
-                         std::to_string(header.remaining()) + " bytes, header says " +
-                         std::to_string(size) + ")");
-    }
-    const std::uint8_t* body = bytes.data() + kHeaderSize;
-    if (crc32Of(body, size) != checksum) {
-        throw InputError(source + ": checksum mismatch (the file is corrupt)");
-    }
-
-    ByteReader in(body, size, source);
+    const PayloadView payload = openSealedPayload(bytes, kDatasetFormat, source);
+    ByteReader in(payload.data, payload.size, source);
     std::map<std::string, std::string> provenance;
     for (std::uint64_t n = in.bounded(in.remaining(), "provenance count"); n > 0; --n) {
         std::string key = in.string();
