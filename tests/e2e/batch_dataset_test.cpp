@@ -7,18 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_studio.h"
+#include "support/test_files.h"
 
+using calligraphy::testing::freshFolder;
 using calligraphy::testing::runStudio;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path freshFolder(const std::string& name) {
-    const fs::path folder = fs::temp_directory_path() / ("calligraphy-e2e-" + name);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 std::size_t countFiles(const fs::path& folder, const std::string& extension) {
     std::size_t count = 0;

@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_studio.h"
+#include "support/test_files.h"
 
+using calligraphy::testing::quoted;
+using calligraphy::testing::readLines;
 using calligraphy::testing::runStudio;
 namespace fs = std::filesystem;
 
@@ -24,19 +27,6 @@ const fs::path& workFolder() {
         return path;
     }();
     return folder;
-}
-
-std::string quoted(const fs::path& path) {
-    return "'" + path.string() + "'";
-}
-
-std::vector<std::string> lines(const fs::path& file) {
-    std::ifstream stream(file);
-    std::vector<std::string> all;
-    for (std::string line; std::getline(stream, line);) {
-        all.push_back(line);
-    }
-    return all;
 }
 
 // Trains once for the whole suite.
@@ -55,7 +45,7 @@ const fs::path& models() {
 
 TEST(BatchEvaluator, TrainWritesTheModelAndItsLossHistory) {
     EXPECT_TRUE(fs::exists(models() / "hengxiegou.cae"));
-    const auto history = lines(models() / "hengxiegou.history.csv");
+    const auto history = readLines(models() / "hengxiegou.history.csv");
     ASSERT_EQ(history.size(), 4u);
     EXPECT_EQ(history[0], "epoch,train_loss,validation_loss,seconds");
     EXPECT_EQ(history[3].rfind("3,", 0), 0u);
@@ -79,7 +69,7 @@ TEST(BatchEvaluator, ScoreReadsFoldersAndSkipsWhatIsNotAnImage) {
                   quoted(csv) + " " + quoted(images));
     EXPECT_EQ(result.status, 2) << "a bad input must be reported";
     EXPECT_NE(result.err.find("notes.jpg: is not an image"), std::string::npos) << result.err;
-    const auto rows = lines(csv);
+    const auto rows = readLines(csv);
     ASSERT_EQ(rows.size(), 3u) << "the good images are still scored";
     EXPECT_EQ(rows[0], "path,class,score");
     EXPECT_NE(rows[1].find("a.png,hengxiegou,0."), std::string::npos) << rows[1];
@@ -122,7 +112,7 @@ TEST(BatchEvaluator, EvaluateWritesTheFigureSixReport) {
     EXPECT_TRUE(fs::exists(out / "box_plots.png"));
     EXPECT_TRUE(fs::exists(out / "hengxiegou" / "box_plot.png"));
     EXPECT_TRUE(fs::exists(out / "hengxiegou" / "poor-sheet.png"));
-    EXPECT_EQ(lines(out / "hengxiegou" / "scores.csv").size(), 1u + 3 * 29);
+    EXPECT_EQ(readLines(out / "hengxiegou" / "scores.csv").size(), 1u + 3 * 29);
     std::ifstream json(out / "summary.json");
     const auto summary = nlohmann::json::parse(json);
     ASSERT_EQ(summary.size(), 1u);

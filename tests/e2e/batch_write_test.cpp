@@ -5,18 +5,13 @@
 
 #include "io/image_file.h"
 #include "support/run_studio.h"
+#include "support/test_files.h"
 
+using calligraphy::testing::freshFolder;
 using calligraphy::testing::runStudio;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path freshFolder(const std::string& name) {
-    const fs::path folder = fs::temp_directory_path() / ("calligraphy-e2e-" + name);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 std::string fixture(const std::string& name) {
     return "'" + std::string(CALLIGRAPHY_SOURCE_DIR) + "/resources/trajectories/" + name + ".json'";

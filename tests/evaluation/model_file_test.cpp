@@ -4,11 +4,10 @@
 #include <cstring>
 #include <filesystem>
 
-#include <zlib.h>
-
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "evaluation/model_file.h"
+#include "support/test_files.h"
 
 using namespace calligraphy;
 
@@ -43,14 +42,6 @@ std::string decodeError(const std::vector<std::uint8_t>& bytes) {
         return error.what();
     }
     return "";
-}
-
-void fixChecksum(std::vector<std::uint8_t>& bytes) {
-    const auto crc = static_cast<std::uint32_t>(
-        ::crc32(::crc32(0L, Z_NULL, 0), bytes.data() + 20, static_cast<uInt>(bytes.size() - 20)));
-    for (int i = 0; i < 4; ++i) {
-        bytes[16 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
-    }
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -108,7 +99,7 @@ TEST(ModelFile, OtherArchitectureIsRejectedEvenWithAValidChecksum) {
     const auto at = std::search(bytes.begin(), bytes.end(), needle.begin(), needle.end());
     ASSERT_NE(at, bytes.end());
     *(at + static_cast<long>(needle.size()) - 1) = '5';
-    fixChecksum(bytes);
+    calligraphy::testing::resealChecksum(bytes);
     const std::string error = decodeError(bytes);
     EXPECT_TRUE(contains(error, "of another architecture")) << error;
     EXPECT_TRUE(contains(error, "conv2d 1->32 k5")) << error;
@@ -119,7 +110,7 @@ TEST(ModelFile, NonFiniteWeightIsRejected) {
     std::vector<std::uint8_t> bytes = encodeEvaluator(evaluator);
     const float nan = std::nanf("");
     std::memcpy(bytes.data() + bytes.size() - 4, &nan, sizeof nan);  // the last bias
-    fixChecksum(bytes);
+    calligraphy::testing::resealChecksum(bytes);
     EXPECT_TRUE(contains(decodeError(bytes), "non-finite weight")) << decodeError(bytes);
 }
 

@@ -4,11 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include <zlib.h>
-
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "strokes/dataset_file.h"
+#include "support/test_files.h"
 
 using namespace calligraphy;
 
@@ -29,15 +28,6 @@ std::string decodeError(const std::vector<std::uint8_t>& bytes) {
         return error.what();
     }
     return "";
-}
-
-// Rewrites the header's CRC-32 (bytes 16–19) to match the payload (from byte 20).
-void fixChecksum(std::vector<std::uint8_t>& bytes) {
-    const std::uint32_t crc = static_cast<std::uint32_t>(
-        ::crc32(::crc32(0L, Z_NULL, 0), bytes.data() + 20, static_cast<uInt>(bytes.size() - 20)));
-    for (int i = 0; i < 4; ++i) {
-        bytes[16 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
-    }
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -161,7 +151,7 @@ TEST(DatasetFile, ImpossibleContentBehindAValidChecksumIsRejected) {
     for (std::size_t i = 20; i < bytes.size() && !sawValidationError; ++i) {
         std::vector<std::uint8_t> patched = bytes;
         patched[i] = 200;
-        fixChecksum(patched);
+        calligraphy::testing::resealChecksum(patched);
         const std::string error = decodeError(patched);
         sawValidationError = contains(error, "unknown stroke class");
     }

@@ -3,8 +3,10 @@
 // Runs the real calligraphy-studio binary, as scripts and CI do, and captures what it says.
 
 #include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace calligraphy::testing {
@@ -17,8 +19,12 @@ struct ProcessResult {
 
 /// Runs `calligraphy-studio <arguments>` through the shell (quote arguments yourself).
 inline ProcessResult runStudio(const std::string& arguments) {
+    // Unique per process and call: CTest runs several test executables in one folder at once.
     static int counter = 0;
-    const std::string errFile = "studio-stderr-" + std::to_string(++counter) + ".txt";
+    const std::string errFile = (std::filesystem::temp_directory_path() /
+                                 ("calligraphy-stderr-" + std::to_string(::getpid()) + "-" +
+                                  std::to_string(++counter) + ".txt"))
+                                    .string();
     const std::string command =
         std::string("'") + CALLIGRAPHY_STUDIO + "' " + arguments + " 2>" + errFile;
     ProcessResult result;
