@@ -10,6 +10,7 @@
 #include "support/test_files.h"
 
 using namespace calligraphy;
+using calligraphy::testing::contains;
 
 namespace {
 
@@ -36,16 +37,8 @@ StrokeEvaluator trainedLookingEvaluator() {
 }
 
 std::string decodeError(const std::vector<std::uint8_t>& bytes) {
-    try {
-        decodeEvaluator(bytes, "heng.cae");
-    } catch (const InputError& error) {
-        return error.what();
-    }
-    return "";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
+    return calligraphy::testing::errorMessage<InputError>(
+        [&] { decodeEvaluator(bytes, "heng.cae"); });
 }
 
 }  // namespace

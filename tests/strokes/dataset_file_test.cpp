@@ -10,6 +10,7 @@
 #include "support/test_files.h"
 
 using namespace calligraphy;
+using calligraphy::testing::contains;
 
 namespace {
 
@@ -22,16 +23,8 @@ StrokeDataset smallDataset(std::size_t characters) {
 }
 
 std::string decodeError(const std::vector<std::uint8_t>& bytes) {
-    try {
-        decodeDataset(bytes, "test.csds");
-    } catch (const InputError& error) {
-        return error.what();
-    }
-    return "";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
+    return calligraphy::testing::errorMessage<InputError>(
+        [&] { decodeDataset(bytes, "test.csds"); });
 }
 
 }  // namespace

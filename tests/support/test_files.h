@@ -36,6 +36,21 @@ inline std::vector<std::string> readLines(const std::filesystem::path& file) {
     return lines;
 }
 
+inline bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+/// The message of the exception of type Error that `action` throws, or "" when it throws none.
+template <typename Error, typename Action>
+std::string errorMessage(Action action) {
+    try {
+        action();
+    } catch (const Error& error) {
+        return error.what();
+    }
+    return "";
+}
+
 /// Rewrites the CRC-32 of a sealed file (core/sealed_file.h: bytes 16–19 cover the payload
 /// from byte 20) after a test has changed its payload on purpose.
 inline void resealChecksum(std::vector<std::uint8_t>& bytes) {
