@@ -143,6 +143,62 @@ BrushModel brushFromProfile(const BrushProfile& profile, const BrushModel& base)
     return brush;
 }
 
+namespace {
+
+// Direction of travel at each sample (unit, in the samples' own frame, y up): towards the
+// next sample at least kDirectionTravelMm away (an in-place press takes the direction the
+// brush then leaves in, and the hairs do not swing with a simulated arm's sub-millimetre
+// tremor); the last known direction where the brush never moves on.
+std::vector<Vec2> travelDirections(const std::vector<BrushSample>& samples) {
+    const std::size_t n = samples.size();
+    std::vector<Vec2> direction(n, Vec2{1, 0});
+    std::size_t ahead = 0;
+    Vec2 last{1, 0};
+    bool known = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        ahead = std::max(ahead, i + 1);
+        auto far = [&](std::size_t j) {
+            return std::hypot(samples[j].x - samples[i].x, samples[j].y - samples[i].y) >
+                   kDirectionTravelMm;
+        };
+        while (ahead < n && !far(ahead)) {
+            ++ahead;
+        }
+        if (ahead < n) {
+            const double dx = samples[ahead].x - samples[i].x, dy = samples[ahead].y - samples[i].y;
+            const double length = std::hypot(dx, dy);
+            last = {static_cast<float>(dx / length), static_cast<float>(dy / length)};
+            known = true;
+        }
+        direction[i] = last;
+    }
+    if (!known) {
+        std::fill(direction.begin(), direction.end(), Vec2{1, 0});
+    }
+    return direction;
+}
+
+}  // namespace
+
+InkBounds brushInkBounds(const std::vector<BrushSample>& samples, const BrushModel& brush) {
+    const std::vector<Vec2> direction = travelDirections(samples);
+    InkBounds bounds;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (!(samples[i].depth > 0)) {
+            continue;
+        }
+        const double radius = footprintRadius(brush, samples[i].depth);
+        const double tail = brush.tailLength * radius, tailRadius = brush.tailRadius * radius;
+        const double tipX = samples[i].x - tail * direction[i].x;
+        const double tipY = samples[i].y - tail * direction[i].y;
+        bounds.left = std::min({bounds.left, samples[i].x - radius, tipX - tailRadius});
+        bounds.right = std::max({bounds.right, samples[i].x + radius, tipX + tailRadius});
+        bounds.bottom = std::min({bounds.bottom, samples[i].y - radius, tipY - tailRadius});
+        bounds.top = std::max({bounds.top, samples[i].y + radius, tipY + tailRadius});
+    }
+    return bounds;
+}
+
 void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
                     const std::vector<BrushSample>& samples, const BrushModel& brush) {
     const std::size_t n = samples.size();
@@ -155,41 +211,12 @@ void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
         pixel[i] = {static_cast<float>((samples[i].x - frame.left) * ppm),
                     static_cast<float>((frame.top - samples[i].y) * ppm)};
     }
-    // Direction of travel at each sample: towards the next sample at least kDirectionTravelMm
-    // away (an in-place press takes the direction the brush then leaves in, and the hairs do not
-    // swing with a simulated arm's sub-millimetre tremor); the last known direction where the
-    // brush never moves on.
-    const float travel = static_cast<float>(kDirectionTravelMm * ppm);
-    std::vector<Vec2> direction(n, Vec2{1, 0});
-    {
-        std::size_t ahead = 0;
-        Vec2 last{1, 0};
-        bool known = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            ahead = std::max(ahead, i + 1);
-            auto far = [&](std::size_t j) {
-                return std::hypot(pixel[j].x - pixel[i].x, pixel[j].y - pixel[i].y) > travel;
-            };
-            while (ahead < n && !far(ahead)) {
-                ++ahead;
-            }
-            if (ahead < n) {
-                const float dx = pixel[ahead].x - pixel[i].x, dy = pixel[ahead].y - pixel[i].y;
-                const float length = std::hypot(dx, dy);
-                last = {dx / length, dy / length};
-                known = true;
-            }
-            direction[i] = last;
-        }
-        if (!known) {
-            std::fill(direction.begin(), direction.end(), Vec2{1, 0});
-        }
-    }
+    const std::vector<Vec2> direction = travelDirections(samples);  // rows run down: flip y
     auto makeStamp = [&](std::size_t i) {
         const float radius = static_cast<float>(footprintRadius(brush, samples[i].depth) * ppm);
         const float tail = static_cast<float>(brush.tailLength) * radius;
         return Stamp{pixel[i], radius,
-                     Vec2{pixel[i].x - tail * direction[i].x, pixel[i].y - tail * direction[i].y},
+                     Vec2{pixel[i].x - tail * direction[i].x, pixel[i].y + tail * direction[i].y},
                      static_cast<float>(brush.tailRadius) * radius};
     };
 

@@ -62,6 +62,19 @@ struct CanvasFrame {
     double pixelsPerMm = 1;
 };
 
+/// A box in the plane of the samples (mm, y up); empty (left > right) when nothing is in it.
+struct InkBounds {
+    double left = 1e300, right = -1e300, bottom = 1e300, top = -1e300;
+    bool empty() const { return left > right; }
+    double width() const { return right - left; }
+    double height() const { return top - bottom; }
+};
+
+/// Where stampBrushPath leaves ink for these samples, from the geometry alone (the belly and the
+/// tail of every sample in contact), so at no canvas's resolution: what a stroke's ink extent is
+/// when it is framed for scoring. Empty when no sample touches the paper.
+InkBounds brushInkBounds(const std::vector<BrushSample>& samples, const BrushModel& brush);
+
 /// Stamps the brush along consecutive samples onto `canvas` (ink coverage, 1 = full ink, 0 =
 /// bare paper; combined by maximum, since ink over ink stays ink). Between two stamps the
 /// belly is swept exactly (a capsule whose radius varies linearly); stamps are placed every

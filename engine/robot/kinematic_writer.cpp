@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/errors.h"
 #include "robot/brush.h"
 #include "strokes/normalization.h"
 #include "trajectory/smooth_path.h"
@@ -13,12 +15,29 @@ namespace {
 
 // Stamps per canvas pixel of travel along the path (the brush itself re-stamps at 1 px).
 constexpr double kSamplesPerPixel = 1.25;
-// Canvas pixels left around the ink for the anti-aliasing ramp.
-constexpr double kMarginPixels = 2;
+
+// The mean of each factor×factor block: the supersampled canvas down to the scored image.
+GrayImage averageBlocks(const GrayImage& canvas, int factor) {
+    GrayImage result(canvas.width / factor, canvas.height / factor, 0.0f);
+    const float weight = 1.0f / static_cast<float>(factor * factor);
+    for (int y = 0; y < canvas.height; ++y) {
+        const float* row = canvas.pixels.data() + static_cast<std::size_t>(y) * canvas.width;
+        float* out = result.pixels.data() + static_cast<std::size_t>(y / factor) * result.width;
+        for (int x = 0; x < canvas.width; ++x) {
+            out[x / factor] += weight * row[x];
+        }
+    }
+    return result;
+}
 
 }  // namespace
 
-KinematicWriter::KinematicWriter(const WritingSetup& setup) : setup_(setup) {
+KinematicWriter::KinematicWriter(const WritingSetup& setup, int supersampling)
+    : setup_(setup), supersampling_(supersampling) {
+    if (supersampling < 1 || supersampling > 16) {
+        throw InputError("kinematic writer: the supersampling must be 1 to 16 (got " +
+                         std::to_string(supersampling) + ")");
+    }
     checkWritingSetup(setup_);
 }
 
@@ -27,8 +46,11 @@ WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::ui
     const SmoothPath path(orderedPoints(trajectory));
     const StrokeToBoard& mapping = setup_.mapping;
     const BrushModel& brush = setup_.brush;
+    const NormalizationSpec spec;
+    const int k = supersampling_;
 
-    // Frame the stroke: the path's bounds grown by the largest footprint (belly or tail).
+    // The sampling density along the path needs the scale only roughly: from the path's
+    // bounds grown by the largest footprint (belly or tail).
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300, maxPressure = 0;
     for (const TrajectoryPoint& point : path.table()) {
         minX = std::min(minX, point.x);
@@ -39,21 +61,10 @@ WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::ui
     }
     const double reach = footprintRadius(brush, mapping.depthPerPressure * maxPressure) *
                          std::max(1.0, brush.tailLength + brush.tailRadius);
-    const double left = mapping.originX + mapping.gamma * minX - reach;
-    const double right = mapping.originX + mapping.gamma * maxX + reach;
-    const double bottom = mapping.originY + mapping.gamma * minY - reach;
-    const double top = mapping.originY + mapping.gamma * maxY + reach;
-    const double extent = std::max({right - left, top - bottom, 1e-3});
-    CanvasFrame frame;
-    frame.pixelsPerMm = (kKinematicCanvasPixels - 2 * kMarginPixels) / extent;
-    frame.left = left - kMarginPixels / frame.pixelsPerMm;
-    frame.top = top + kMarginPixels / frame.pixelsPerMm;
-    const int width =
-        static_cast<int>(std::ceil((right - left) * frame.pixelsPerMm + 2 * kMarginPixels));
-    const int height =
-        static_cast<int>(std::ceil((top - bottom) * frame.pixelsPerMm + 2 * kMarginPixels));
-
-    const double lengthPixels = path.length() * mapping.gamma * frame.pixelsPerMm;
+    const double roughExtent =
+        std::max({mapping.gamma * std::max(maxX - minX, maxY - minY) + 2 * reach, 1e-3});
+    const double roughPixelsPerMm = k * spec.longerSide / roughExtent;
+    const double lengthPixels = path.length() * mapping.gamma * roughPixelsPerMm;
     const std::size_t count =
         static_cast<std::size_t>(std::ceil(lengthPixels * kSamplesPerPixel)) + 1;
     std::vector<BrushSample> samples(count);
@@ -65,17 +76,32 @@ WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::ui
     }
 
     WrittenStroke result;
-    result.raw = GrayImage(width, height, 0.0f);
-    stampBrushPath(result.raw, frame, samples, brush);
-    const NormalizationSpec spec;
-    const bool inked = std::any_of(result.raw.pixels.begin(), result.raw.pixels.end(),
-                                   [&](float value) { return value > spec.inkThreshold; });
-    if (!inked) {
+    const InkBounds ink = brushInkBounds(samples, brush);
+    if (ink.empty()) {
         result.blank = true;
         result.scored = GrayImage(spec.frameSize, spec.frameSize, 0.0f);
+        result.raw = GrayImage(k * spec.frameSize, k * spec.frameSize, 0.0f);
         return result;
     }
-    result.scored = normalizeInkImage(result.raw, spec);
+    // Frame the ink exactly as normalizeInkImage frames a picture (longer side to 24 px, the
+    // shorter in proportion, the box at the same whole-pixel offset in the 28×28 frame), but
+    // from the ink's true extent: cropping a picture to its inked pixels rounds the extent to
+    // whole pixels, which on a small canvas shrinks the stroke by a pixel or more.
+    const double longer = std::max({ink.width(), ink.height(), 1e-6});
+    const auto scaledSide = [&](double side) {
+        return std::clamp(static_cast<int>(std::lround(side / longer * spec.longerSide)), 1,
+                          spec.longerSide);
+    };
+    const int boxWidth = scaledSide(ink.width()), boxHeight = scaledSide(ink.height());
+    const double centreX = (spec.frameSize - boxWidth) / 2 + 0.5 * boxWidth;
+    const double centreY = (spec.frameSize - boxHeight) / 2 + 0.5 * boxHeight;
+    CanvasFrame frame;
+    frame.pixelsPerMm = k * spec.longerSide / longer;
+    frame.left = 0.5 * (ink.left + ink.right) - k * centreX / frame.pixelsPerMm;
+    frame.top = 0.5 * (ink.bottom + ink.top) + k * centreY / frame.pixelsPerMm;
+    result.raw = GrayImage(k * spec.frameSize, k * spec.frameSize, 0.0f);
+    stampBrushPath(result.raw, frame, samples, brush);
+    result.scored = averageBlocks(result.raw, k);
     return result;
 }
 

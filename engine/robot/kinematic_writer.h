@@ -6,21 +6,27 @@ namespace calligraphy {
 
 /// The fast writer: the brush tip follows the smooth path exactly (the set-up check guarantees
 /// the inverse kinematics exists for every point, so it is not solved per sample). The brush is
-/// stamped straight onto a small canvas framing the stroke — its longer side
-/// `kKinematicCanvasPixels` — which is then normalised. Descent and lift are vertical and add
+/// stamped straight into the scored 28×28 frame, supersampled: the ink's extent comes from the
+/// brush geometry (brushInkBounds), is framed as normalizeInkImage frames a picture, and each
+/// scored pixel is the mean of k×k canvas pixels, each holding its exact covered fraction
+/// (analytic anti-aliasing). So the result does not depend on a canvas resolution — the tests
+/// compare k = 2 with k = 8 — and costs a 56×56 canvas. Descent and lift are vertical and add
 /// nothing a stamp at the end points does not, so only the stroke phase is stamped.
 class KinematicWriter : public StrokeWriter {
   public:
-    /// Longer side of the stamping canvas: 4 samples per pixel of the 24-pixel normalised
-    /// stroke, enough for the analytic anti-aliasing to survive the area-averaging.
-    static constexpr int kKinematicCanvasPixels = 96;
+    /// Canvas pixels per scored pixel, each way.
+    static constexpr int kDefaultSupersampling = 2;
 
-    explicit KinematicWriter(const WritingSetup& setup);
+    /// InputError for a supersampling outside 1–16.
+    explicit KinematicWriter(const WritingSetup& setup,
+                             int supersampling = kDefaultSupersampling);
     WriterKind kind() const override { return WriterKind::Kinematic; }
+    /// `raw` is the supersampled canvas (28k × 28k) the scored image is averaged from.
     WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const override;
 
   private:
     WritingSetup setup_;
+    int supersampling_;
 };
 
 }  // namespace calligraphy
