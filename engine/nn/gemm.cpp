@@ -5,6 +5,9 @@
 
 #ifdef CALLIGRAPHY_GEMM_OPENBLAS
 #include <cblas.h>
+
+#include <cstdlib>
+#include <string>
 #else
 #include <Eigen/Core>
 #endif
@@ -16,7 +19,56 @@ namespace calligraphy::nn {
 #ifdef CALLIGRAPHY_GEMM_OPENBLAS
 
 // OpenBLAS picks its kernels for the CPU at run time (Debian builds it with DYNAMIC_ARCH), so
-// one binary is fast on AVX-512 and still runs on any x86-64.
+// one binary runs on any x86-64 — but Debian 12's OpenBLAS (0.3.21) gives every AMD Zen its AVX2
+// "Haswell" kernels, also the Zen 4 and later cores that have AVX-512, and some environments pin
+// OPENBLAS_CORETYPE=Haswell (ours does). On our 2-core EPYC the AVX-512 "SkylakeX" sgemm reaches
+// 320 GFLOP/s against Haswell's 195: the network scores 1.4× faster. So the engine chooses:
+// SkylakeX wherever the CPU has the AVX-512 subsets those kernels use, else OpenBLAS's own
+// choice; CALLIGRAPHY_BLAS_CORETYPE (an OpenBLAS core name, e.g. Haswell) overrides both.
+// OpenBLAS reads OPENBLAS_CORETYPE in its library constructor, before main() (and OpenCV loads
+// it anyway), so the choice is re-made with its own dynamic-arch entry points, during static
+// initialisation — single-threaded, before anything has called a BLAS routine. They are weak:
+// an OpenBLAS built without DYNAMIC_ARCH keeps its one set of kernels.
+extern "C" void gotoblas_dynamic_init(void) __attribute__((weak));
+extern "C" void gotoblas_dynamic_quit(void) __attribute__((weak));
+
+namespace {
+
+const char* preferredOpenBlasKernels() {
+    if (const char* chosen = std::getenv("CALLIGRAPHY_BLAS_CORETYPE")) {
+        return chosen;
+    }
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
+        __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512vl")) {
+        return "SkylakeX";
+    }
+    return nullptr;
+}
+
+bool chooseOpenBlasKernels() {
+    const char* preferred = preferredOpenBlasKernels();
+    if (preferred == nullptr || gotoblas_dynamic_init == nullptr ||
+        gotoblas_dynamic_quit == nullptr) {
+        return false;
+    }
+    const char* pinned = std::getenv("OPENBLAS_CORETYPE");
+    const std::string previous = pinned ? pinned : "";
+    ::setenv("OPENBLAS_CORETYPE", preferred, 1);
+    gotoblas_dynamic_quit();
+    gotoblas_dynamic_init();  // an unknown name: OpenBLAS warns and detects the CPU itself
+    if (pinned) {
+        ::setenv("OPENBLAS_CORETYPE", previous.c_str(), 1);  // child processes see what we saw
+    } else {
+        ::unsetenv("OPENBLAS_CORETYPE");
+    }
+    return true;
+}
+
+const bool kOpenBlasKernelsChosen = chooseOpenBlasKernels();
+
+}  // namespace
+
 static void blockGemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha,
                       const float* a, int lda, const float* b, int ldb, float beta, float* c,
                       int ldc) {
@@ -40,7 +92,8 @@ static void configureBackend() {
 }
 
 const char* gemmBackend() {
-    return "openblas";
+    static const std::string name = std::string("openblas ") + openblas_get_corename();
+    return name.c_str();
 }
 
 #else

@@ -10,7 +10,8 @@ namespace calligraphy::nn {
 void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, const float* a,
           int lda, const float* b, int ldb, float beta, float* c, int ldc);
 
-/// The backend's name, for benchmarks and reports ("openblas" or "eigen").
+/// The backend's name, for benchmarks and reports: "openblas <its kernels>" (e.g. "openblas
+/// SkylakeX") or "eigen".
 const char* gemmBackend();
 
 }  // namespace calligraphy::nn
