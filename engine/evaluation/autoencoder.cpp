@@ -82,7 +82,7 @@ void AutoEncoder::setOutputPrior(double meanPixel) {
 }
 
 const Tensor& AutoEncoder::reconstruct(const Tensor& images) {
-    return network_.forward(images);
+    return network_.infer(images);  // no backward follows: no activations kept
 }
 
 }  // namespace calligraphy

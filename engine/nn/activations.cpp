@@ -1,17 +1,44 @@
 #include "nn/activations.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "core/parallel.h"
+
 namespace calligraphy::nn {
+
+namespace {
+
+// out[i] = f(in[i]) over both cores in fixed blocks (in may be out); elementwise, so the
+// result does not depend on the thread count.
+template <typename Function>
+void mapElements(const float* in, float* out, std::size_t n, Function f) {
+    constexpr std::size_t kBlock = std::size_t{1} << 15;
+    parallelFor(
+        (n + kBlock - 1) / kBlock,
+        [&](std::size_t block) {
+            const std::size_t end = std::min(n, (block + 1) * kBlock);
+            for (std::size_t i = block * kBlock; i < end; ++i) {
+                out[i] = f(in[i]);
+            }
+        },
+        kBlock);
+}
+
+// Lambdas, not functions: each is its own type, so mapElements inlines (and vectorises) it.
+const auto relu = [](float x) { return x > 0.0f ? x : 0.0f; };
+const auto sigmoid = [](float x) { return 1.0f / (1.0f + std::exp(-x)); };
+
+}  // namespace
 
 void ReLU::forward(const Tensor& input, Tensor& output) {
     output.resize(input.shape());
-    const float* in = input.data();
-    float* out = output.data();
-    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-        out[i] = in[i] > 0.0f ? in[i] : 0.0f;
-    }
+    mapElements(input.data(), output.data(), input.size(), relu);
+}
+
+void ReLU::forwardInPlace(Tensor& data) {
+    mapElements(data.data(), data.data(), data.size(), relu);
 }
 
 void ReLU::backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
@@ -27,11 +54,11 @@ void ReLU::backward(const Tensor& input, const Tensor& output, const Tensor& gra
 
 void Sigmoid::forward(const Tensor& input, Tensor& output) {
     output.resize(input.shape());
-    const float* in = input.data();
-    float* out = output.data();
-    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-        out[i] = 1.0f / (1.0f + std::exp(-in[i]));
-    }
+    mapElements(input.data(), output.data(), input.size(), sigmoid);
+}
+
+void Sigmoid::forwardInPlace(Tensor& data) {
+    mapElements(data.data(), data.data(), data.size(), sigmoid);
 }
 
 void Sigmoid::backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
@@ -60,6 +87,10 @@ Shape Reshape::outputShape(const Shape& input) const {
 void Reshape::forward(const Tensor& input, Tensor& output) {
     output = input;
     output.reshape(outputShape(input.shape()));
+}
+
+void Reshape::forwardInPlace(Tensor& data) {
+    data.reshape(outputShape(data.shape()));
 }
 
 void Reshape::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,

@@ -10,6 +10,8 @@ class ReLU : public Layer {
     std::string describe() const override { return "relu"; }
     Shape outputShape(const Shape& input) const override { return input; }
     void forward(const Tensor& input, Tensor& output) override;
+    bool worksInPlace() const override { return true; }
+    void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
 };
@@ -20,6 +22,8 @@ class Sigmoid : public Layer {
     std::string describe() const override { return "sigmoid"; }
     Shape outputShape(const Shape& input) const override { return input; }
     void forward(const Tensor& input, Tensor& output) override;
+    bool worksInPlace() const override { return true; }
+    void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
 };
@@ -31,6 +35,8 @@ class Reshape : public Layer {
     std::string describe() const override;
     Shape outputShape(const Shape& input) const override;
     void forward(const Tensor& input, Tensor& output) override;
+    bool worksInPlace() const override { return true; }
+    void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
 

@@ -36,6 +36,17 @@ class Layer {
     virtual void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                           Tensor& gradInput) = 0;
     virtual std::vector<Parameter> parameters() { return {}; }
+
+    /// True for the elementwise layers (and reshapes), which can write their forward result
+    /// over their input: inference (Sequential::infer) then keeps no copy and moves half the
+    /// memory. forwardInPlace is forward() with `data` as both input and output; this default
+    /// is correct for any layer, the in-place ones override it.
+    virtual bool worksInPlace() const { return false; }
+    virtual void forwardInPlace(Tensor& data) {
+        Tensor output;
+        forward(data, output);
+        data = std::move(output);
+    }
 };
 
 using LayerPtr = std::unique_ptr<Layer>;

@@ -17,6 +17,22 @@ const Tensor& Sequential::forward(const Tensor& input) {
     return activations_.back();
 }
 
+const Tensor& Sequential::infer(const Tensor& input) {
+    // One output buffer per layer that needs one, kept between calls: a buffer shared by
+    // layers of different sizes would be re-grown — and zero-filled — at every layer.
+    inference_.resize(layers_.size());
+    Tensor* latest = nullptr;  // our latest output; until there is one, the caller's input
+    for (std::size_t i = 0; i < layers_.size(); ++i) {
+        if (latest != nullptr && layers_[i]->worksInPlace()) {
+            layers_[i]->forwardInPlace(*latest);
+            continue;
+        }
+        layers_[i]->forward(latest != nullptr ? *latest : input, inference_[i]);
+        latest = &inference_[i];
+    }
+    return latest != nullptr ? *latest : input;
+}
+
 const Tensor& Sequential::backward(const Tensor& gradOutput) {
     if (activations_.size() != layers_.size() + 1 ||
         gradOutput.shape() != activations_.back().shape()) {

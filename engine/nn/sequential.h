@@ -14,6 +14,10 @@ class Sequential {
 
     /// Runs the batch through every layer; the result stays valid until the next forward().
     const Tensor& forward(const Tensor& input);
+    /// The output alone, for inference: no activations are kept (no backward() may follow),
+    /// and elementwise layers run in place. Same values as forward(); valid until the next
+    /// infer().
+    const Tensor& infer(const Tensor& input);
     /// Back-propagates dL/d(output of the last forward()) and accumulates parameter gradients.
     /// Returns dL/d(input).
     const Tensor& backward(const Tensor& gradOutput);
@@ -35,6 +39,7 @@ class Sequential {
     std::vector<LayerPtr> layers_;
     std::vector<Tensor> activations_;
     Tensor gradient_, gradientScratch_;
+    std::vector<Tensor> inference_;
 };
 
 }  // namespace calligraphy::nn

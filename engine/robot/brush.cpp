@@ -240,7 +240,7 @@ void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
         const float grew = std::abs(stamp.radius - previous.radius);
         // The belly is swept exactly between stamps, so spacing only samples the tails: every
         // 2 px, or every half radius for a thin brush, at least every pixel.
-        const float spacing = std::clamp(0.5f * stamp.radius, 1.0f, 2.0f);
+        const float spacing = std::clamp(0.75f * stamp.radius, 1.0f, 3.0f);
         if (moved >= spacing || grew >= 0.5f || lastOfRun) {
             drawStamp(canvas, &previous, stamp);
             previous = stamp;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -21,12 +22,29 @@ TEST(AutoEncoder, ShapesOfTableOne) {
     };
     nn::Tensor input({2, 1, 28, 28}, 0.5f);
     autoEncoder.initialize(3);
-    autoEncoder.reconstruct(input);
+    network.forward(input);
     for (const auto& [layer, shape] : expected) {
         EXPECT_EQ(network.activation(layer + 1).shape(), shape) << network.layer(layer).describe();
     }
     EXPECT_EQ(network.parameterCount(), AutoEncoder::kParameterCount);
     EXPECT_EQ(network.parameterCount(), 5519169u);
+}
+
+// Scoring uses the inference pass (elementwise layers in place, no activations kept): it must
+// give exactly what training's forward pass gives, and leave its input alone.
+TEST(AutoEncoder, InferenceEqualsTheTrainingForwardPass) {
+    AutoEncoder autoEncoder;
+    autoEncoder.initialize(5);
+    nn::Tensor input({3, 1, 28, 28}, 0.0f);
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        input.data()[i] = static_cast<float>((i * 7919) % 101) / 100.0f;
+    }
+    const nn::Tensor copy = input;
+    const nn::Tensor trained = autoEncoder.network().forward(input);
+    const nn::Tensor& inferred = autoEncoder.reconstruct(input);
+    ASSERT_EQ(inferred.shape(), trained.shape());
+    EXPECT_TRUE(std::equal(trained.data(), trained.data() + trained.size(), inferred.data()));
+    EXPECT_TRUE(std::equal(copy.data(), copy.data() + copy.size(), input.data()));
 }
 
 TEST(AutoEncoder, InitialisationIsSeeded) {
