@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <vector>
 
 #include "core/parallel.h"
 
@@ -10,24 +11,29 @@ namespace calligraphy::nn {
 
 namespace {
 
-std::size_t index(std::size_t a, std::size_t stride, std::size_t b) {
-    return a * stride + b;
-}
-
-// The output columns ox whose input column x = ox·stride − pad + k lies inside [0, width):
-// [first, last). Computing the range once keeps the bounds test out of the inner loops,
-// which then run branch-free (and vectorise) over thousands of columns.
-struct ValidRange {
-    int first, last;
-};
-
-ValidRange validRange(int out, int stride, int pad, int k, int size) {
-    const int offset = k - pad;  // x = ox·stride + offset
-    int first = offset >= 0 ? 0 : (-offset + stride - 1) / stride;
-    int last = (size - 1 - offset) >= 0 ? (size - 1 - offset) / stride + 1 : 0;
-    first = std::min(first, out);
-    last = std::clamp(last, first, out);
-    return {first, last};
+// Where each output position of each kernel offset meets the input map: for kernel offset
+// k = ky·K + kx and output position j = oy·outW + ox, table[k·spatial + j] is the index of
+// in[oy·s − p + ky][ox·s − p + kx] in its map, or mapSize where that falls in the padding.
+// One indirection per element replaces the clipping of ever shorter rows (the deep layers'
+// maps are 7×7 and 4×4, so the rows' bookkeeping used to cost as much as the copying), and the
+// table is the same for every image and channel.
+std::vector<int> offsetTable(const ConvGeometry& g) {
+    const int spatial = g.outHeight * g.outWidth;
+    const int mapSize = g.height * g.width;
+    std::vector<int> table(static_cast<std::size_t>(g.kernel) * g.kernel * spatial);
+    for (int ky = 0; ky < g.kernel; ++ky) {
+        for (int kx = 0; kx < g.kernel; ++kx) {
+            int* row = table.data() + static_cast<std::size_t>(ky * g.kernel + kx) * spatial;
+            for (int oy = 0; oy < g.outHeight; ++oy) {
+                for (int ox = 0; ox < g.outWidth; ++ox) {
+                    const int y = oy * g.stride - g.pad + ky, x = ox * g.stride - g.pad + kx;
+                    const bool inside = y >= 0 && y < g.height && x >= 0 && x < g.width;
+                    row[oy * g.outWidth + ox] = inside ? y * g.width + x : mapSize;
+                }
+            }
+        }
+    }
+    return table;
 }
 
 }  // namespace
@@ -36,77 +42,88 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
     const std::size_t spatial = static_cast<std::size_t>(g.outHeight) * g.outWidth;
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
-    const int rows = g.channels * g.kernel * g.kernel;
-    // Rows are independent: each thread fills whole rows, so the result is thread-count free.
+    const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
+    const std::vector<int> table = offsetTable(g);
+    // Images are independent (each fills its own columns): the result is thread-count free.
     parallelFor(
-        static_cast<std::size_t>(rows),
-        [&](std::size_t row) {
-            const int c = static_cast<int>(row) / (g.kernel * g.kernel);
-            const int ky = (static_cast<int>(row) / g.kernel) % g.kernel;
-            const int kx = static_cast<int>(row) % g.kernel;
-            const ValidRange xs = validRange(g.outWidth, g.stride, g.pad, kx, g.width);
-            float* out = cols + row * columns;
-            for (int n = 0; n < batch; ++n) {
-                const float* map = input + (static_cast<std::size_t>(n) * g.channels + c) * mapSize;
-                for (int oy = 0; oy < g.outHeight; ++oy) {
-                    const int y = oy * g.stride - g.pad + ky;
-                    float* dst = out + index(static_cast<std::size_t>(n), spatial,
-                                             static_cast<std::size_t>(oy) * g.outWidth);
-                    if (y < 0 || y >= g.height) {
-                        std::memset(dst, 0, sizeof(float) * static_cast<std::size_t>(g.outWidth));
-                        continue;
-                    }
-                    const float* src = map + static_cast<std::size_t>(y) * g.width;
-                    const int offset = kx - g.pad;
-                    for (int ox = 0; ox < xs.first; ++ox) {
-                        dst[ox] = 0.0f;
-                    }
-                    for (int ox = xs.first; ox < xs.last; ++ox) {
-                        dst[ox] = src[ox * g.stride + offset];
-                    }
-                    for (int ox = xs.last; ox < g.outWidth; ++ox) {
-                        dst[ox] = 0.0f;
+        static_cast<std::size_t>(batch),
+        [&](std::size_t n) {
+            static thread_local std::vector<float> map;  // the map and one padding zero
+            map.assign(mapSize + 1, 0.0f);
+            for (int c = 0; c < g.channels; ++c) {
+                std::memcpy(map.data(), input + (n * g.channels + c) * mapSize,
+                            sizeof(float) * mapSize);
+                for (std::size_t k = 0; k < offsets; ++k) {
+                    const int* from = table.data() + k * spatial;
+                    float* out = cols + (c * offsets + k) * columns + n * spatial;
+                    for (std::size_t j = 0; j < spatial; ++j) {
+                        out[j] = map[static_cast<std::size_t>(from[j])];
                     }
                 }
             }
         },
-        columns);
+        static_cast<std::size_t>(g.channels) * offsets * spatial);
 }
+
+namespace {
+
+// col2im as a gather: for each map position, the column entries that fold onto it, as offsets
+// k·columns + j from the (image, channel)'s first entry, in ascending kernel offset k — the
+// order a scatter over k would add them in, so the sums are the same to the bit. Gathering
+// keeps each map value in a register instead of re-reading and re-writing it per offset.
+struct FoldTable {
+    std::vector<std::size_t> offsets;  // per map position, `first[p]` to `first[p + 1]`
+    std::vector<std::size_t> first;
+};
+
+FoldTable foldTable(const ConvGeometry& g, std::size_t columns) {
+    const std::vector<int> table = offsetTable(g);
+    const std::size_t spatial = static_cast<std::size_t>(g.outHeight) * g.outWidth;
+    const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
+    std::vector<std::vector<std::size_t>> sources(mapSize);
+    for (std::size_t k = 0; k < table.size() / spatial; ++k) {
+        for (std::size_t j = 0; j < spatial; ++j) {
+            const std::size_t p = static_cast<std::size_t>(table[k * spatial + j]);
+            if (p < mapSize) {
+                sources[p].push_back(k * columns + j);
+            }
+        }
+    }
+    FoldTable fold;
+    fold.first.reserve(mapSize + 1);
+    for (const auto& list : sources) {
+        fold.first.push_back(fold.offsets.size());
+        fold.offsets.insert(fold.offsets.end(), list.begin(), list.end());
+    }
+    fold.first.push_back(fold.offsets.size());
+    return fold;
+}
+
+}  // namespace
 
 void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) {
     const std::size_t spatial = static_cast<std::size_t>(g.outHeight) * g.outWidth;
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
-    // Parallel over (image, channel) maps: each map receives only its own rows' entries, so
-    // no two threads write one value and the summation order is fixed.
+    const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
+    const FoldTable fold = foldTable(g, columns);
+    // Parallel over (image, channel) maps: each map is written by one job only, and each value
+    // sums its entries in a fixed order whatever the thread count.
     parallelFor(
         static_cast<std::size_t>(batch) * g.channels,
         [&](std::size_t job) {
-            const int n = static_cast<int>(job) / g.channels;
-            const int c = static_cast<int>(job) % g.channels;
-            float* map = output + (static_cast<std::size_t>(n) * g.channels + c) * mapSize;
-            for (int ky = 0; ky < g.kernel; ++ky) {
-                for (int kx = 0; kx < g.kernel; ++kx) {
-                    const ValidRange xs = validRange(g.outWidth, g.stride, g.pad, kx, g.width);
-                    const std::size_t row =
-                        (static_cast<std::size_t>(c) * g.kernel + ky) * g.kernel + kx;
-                    const float* src = cols + row * columns + static_cast<std::size_t>(n) * spatial;
-                    for (int oy = 0; oy < g.outHeight; ++oy) {
-                        const int y = oy * g.stride - g.pad + ky;
-                        if (y < 0 || y >= g.height) {
-                            continue;
-                        }
-                        float* dst = map + static_cast<std::size_t>(y) * g.width;
-                        const int offset = kx - g.pad;
-                        const float* line = src + static_cast<std::size_t>(oy) * g.outWidth;
-                        for (int ox = xs.first; ox < xs.last; ++ox) {
-                            dst[ox * g.stride + offset] += line[ox];
-                        }
-                    }
+            const std::size_t n = job / g.channels, c = job % g.channels;
+            const float* base = cols + c * offsets * columns + n * spatial;
+            float* map = output + job * mapSize;
+            for (std::size_t p = 0; p < mapSize; ++p) {
+                float sum = map[p];
+                for (std::size_t e = fold.first[p]; e < fold.first[p + 1]; ++e) {
+                    sum += base[fold.offsets[e]];
                 }
+                map[p] = sum;
             }
         },
-        static_cast<std::size_t>(g.kernel) * g.kernel * spatial);
+        offsets * spatial);
 }
 
 void batchToChannelMajor(const float* nchw, int batch, int channels, int spatial, float* cm) {
