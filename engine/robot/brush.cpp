@@ -25,6 +25,10 @@ class UnevenCapsule {
     UnevenCapsule(Vec2 a, Vec2 b, float ra, float rb) : a_(a), ra_(ra), rb_(rb) {
         ab_ = {b.x - a.x, b.y - a.y};
         h_ = ab_.x * ab_.x + ab_.y * ab_.y;
+        middleX_ = 0.5f * (a.x + b.x);
+        middleY_ = 0.5f * (a.y + b.y);
+        const float reach = 0.5f * std::sqrt(h_) + std::max(ra, rb) + 0.5f;
+        reachSquared_ = reach * reach * 1.0001f + 1e-4f;  // rounding of the test's own terms
         const float dr = ra - rb;
         // One disc holds the other (or both are at one place): the bigger disc is the shape.
         nested_ = h_ <= dr * dr;
@@ -38,6 +42,14 @@ class UnevenCapsule {
         inverseH_ = 1 / h_;
         cx_ = std::sqrt(h_ - dr * dr);
         cy_ = dr;
+    }
+
+    /// False only where the capsule is surely more than half a pixel away (no coverage): the
+    /// disc about the segment's middle that holds it, grown by the anti-aliasing half pixel.
+    /// Three multiply-adds instead of a square root and the branches of distance().
+    bool mayCover(float px, float py) const {
+        const float dx = px - middleX_, dy = py - middleY_;
+        return dx * dx + dy * dy <= reachSquared_;
     }
 
     float distance(float px, float py) const {
@@ -63,6 +75,7 @@ class UnevenCapsule {
     Vec2 ab_{0, 0};
     float ra_, rb_;
     float h_ = 0, inverseH_ = 0, cx_ = 0, cy_ = 0;
+    float middleX_ = 0, middleY_ = 0, reachSquared_ = 0;
     bool nested_ = false;
 };
 
@@ -101,8 +114,13 @@ void drawStamp(GrayImage& canvas, const Stamp* from, const Stamp& to) {
                 continue;  // already full ink: nothing to add (most of a dense stroke's inside)
             }
             const float px = x + 0.5f;
-            float distance = sweep.distance(px, py);
-            if (distance > -0.5f && from != nullptr) {
+            const bool nearSweep = sweep.mayCover(px, py);
+            const bool nearTail = from != nullptr && tail.mayCover(px, py);
+            if (!nearSweep && !nearTail) {
+                continue;
+            }
+            float distance = nearSweep ? sweep.distance(px, py) : 1.0f;
+            if (distance > -0.5f && nearTail) {
                 distance = std::min(distance, tail.distance(px, py));
             }
             const float coverage = std::clamp(0.5f - distance, 0.0f, 1.0f);
