@@ -1,7 +1,8 @@
 # calligraphy_add_test(NAME <name> LABELS <label>… SOURCES <file>… [LIBS <target>…])
 # One GoogleTest executable per concept, registered with CTest under its labels:
 #   unit (engine, fast), ui (Qt, offscreen), e2e (the calligraphy-studio binary), gl, slow.
-# Runs from the test's build folder with CALLIGRAPHY_SOURCE_DIR / CALLIGRAPHY_STUDIO set.
+# Runs from the test's build folder with CALLIGRAPHY_SOURCE_DIR / CALLIGRAPHY_STUDIO set, and
+# CALLIGRAPHY_TEST_SCRATCH_DIR for its scratch files (support/test_files.h freshFolder).
 find_package(GTest REQUIRED)
 function(calligraphy_add_test)
   cmake_parse_arguments(ARG "" "NAME" "LABELS;SOURCES;LIBS" ${ARGN})
@@ -12,6 +13,7 @@ function(calligraphy_add_test)
   target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${ARG_NAME} PRIVATE
     CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CALLIGRAPHY_TEST_SCRATCH_DIR="${PROJECT_BINARY_DIR}/test-scratch"
     CALLIGRAPHY_STUDIO="$<TARGET_FILE:calligraphy-studio>")
   add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)

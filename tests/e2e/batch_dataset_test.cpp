@@ -59,7 +59,7 @@ TEST(BatchCli, DatasetInfoListsNineClassesOfFiveHundredTrainingImages) {
 }
 
 TEST(BatchCli, DatasetExportWritesEveryImageOfAClass) {
-    const fs::path out = freshFolder("export");
+    const fs::path out = freshFolder("dataset-export");
     const auto result =
         runStudio("--batch dataset export --class hengxiegou --out '" + out.string() + "'");
     ASSERT_EQ(result.status, 0) << result.err;

@@ -20,12 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path& workFolder() {
-    static const fs::path folder = [] {
-        const fs::path path = fs::temp_directory_path() / "calligraphy-e2e-evaluator";
-        fs::remove_all(path);
-        fs::create_directories(path);
-        return path;
-    }();
+    static const fs::path folder = calligraphy::testing::freshFolder("evaluator");
     return folder;
 }
 

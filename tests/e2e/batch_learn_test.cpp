@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_studio.h"
+#include "support/test_files.h"
 
 using calligraphy::testing::runStudio;
 namespace fs = std::filesystem;
@@ -19,12 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path& workFolder() {
-    static const fs::path folder = [] {
-        const fs::path path = fs::temp_directory_path() / "calligraphy-e2e-learn";
-        fs::remove_all(path);
-        fs::create_directories(path);
-        return path;
-    }();
+    static const fs::path folder = calligraphy::testing::freshFolder("learn");
     return folder;
 }
 
@@ -99,6 +95,13 @@ TEST(BatchLearn, WritesTheRunFolderOfDesignMd) {
     EXPECT_GE(quality["recognised_as_class"].get<double>(), 0.0);
     EXPECT_LE(quality["recognised_as_class"].get<double>(), 1.0);
     EXPECT_GT(quality["real_mean_pairwise_difference"].get<double>(), 0.0);
+    int readAs = 0;  // every gallery sample was read as one class or none
+    for (const auto& [name, count] : quality["read_as"].items()) {
+        readAs += count.get<int>();
+    }
+    EXPECT_EQ(readAs, 25);
+    EXPECT_DOUBLE_EQ(quality["read_as"]["hengxiegou"].get<int>() / 25.0,
+                     quality["recognised_as_class"].get<double>());
     EXPECT_NE(result.out.find("timing:"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("scoring"), std::string::npos);
 }

@@ -45,8 +45,7 @@ std::string decodeError(const std::vector<std::uint8_t>& bytes) {
 
 TEST(ModelFile, SaveThenLoadGivesIdenticalScores) {
     StrokeEvaluator original = trainedLookingEvaluator();
-    const auto path =
-        std::filesystem::temp_directory_path() / "calligraphy-model-test" / "hengzhegou.cae";
+    const auto path = calligraphy::testing::freshFolder("model-file") / "hengzhegou.cae";
     saveEvaluator(original, path);
     StrokeEvaluator loaded = loadEvaluator(path);
     EXPECT_EQ(loaded.strokeClass(), StrokeClass::HengZheGou);

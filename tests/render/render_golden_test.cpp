@@ -25,6 +25,7 @@
 #include "render/offscreen_renderer.h"
 #include "render/writing_render.h"
 #include "render_fixture.h"
+#include "support/test_files.h"
 
 using namespace calligraphy;
 using namespace calligraphy::render;
@@ -142,8 +143,7 @@ TEST(RenderGolden, ResizesAndRejectsBadSizes) {
 }
 
 TEST(RenderLearnedStroke, ReadsTheRunAndDrawsItsMeanStroke) {
-    const fs::path run = fs::temp_directory_path() / "calligraphy-render-learned" / "run";
-    fs::remove_all(run.parent_path());
+    const fs::path run = calligraphy::testing::freshFolder("render-learned") / "run";
     writeFileAtomically(run / "hengzhegou" / "model.json", ct::hengzhegouModelJson());
     WritingRenderOptions options;
     options.width = 96;

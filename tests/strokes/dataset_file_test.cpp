@@ -79,8 +79,7 @@ TEST(DatasetFile, EncodeDecodeRoundTripIsExact) {
 }
 
 TEST(DatasetFile, SaveWritesAtomicallyAndLoads) {
-    const auto folder = std::filesystem::temp_directory_path() / "calligraphy-dataset-test";
-    std::filesystem::remove_all(folder);
+    const auto folder = calligraphy::testing::freshFolder("dataset-file");
     const auto path = folder / "nested" / "small.csds";
     saveDatasetFile(smallDataset(20), path);
     EXPECT_EQ(loadDatasetFile(path).characters().size(), 20u);

@@ -10,6 +10,7 @@
 #include "strokes/dataset_file.h"
 #include "strokes/image_import.h"
 #include "strokes/stroke_rendering.h"
+#include "support/test_files.h"
 
 using namespace calligraphy;
 
@@ -144,8 +145,7 @@ TEST(Normalization, BlankPicturesAreClearErrors) {
 }
 
 TEST(ImageImport, FilesThatAreNotImagesAreNamed) {
-    const auto folder = std::filesystem::temp_directory_path() / "calligraphy-import-test";
-    std::filesystem::create_directories(folder);
+    const auto folder = calligraphy::testing::freshFolder("image-import");
     const auto text = folder / "notes.png";
     std::ofstream(text) << "this is not a picture";
     const auto empty = folder / "empty.jpg";

@@ -13,10 +13,13 @@
 
 namespace calligraphy::testing {
 
-/// An empty folder under the system temp folder, named calligraphy-e2e-<name>.
+/// An empty folder `<build>/test-scratch/<name>` (emptied if it was there). Under the build
+/// tree, not the system temp folder: CTest runs several test executables at once, and two
+/// checkouts (a worktree and a CI clone) may run their tests at once; names are unique across
+/// the test executables of one tree.
 inline std::filesystem::path freshFolder(const std::string& name) {
     const std::filesystem::path folder =
-        std::filesystem::temp_directory_path() / ("calligraphy-e2e-" + name);
+        std::filesystem::path(CALLIGRAPHY_TEST_SCRATCH_DIR) / name;
     std::filesystem::remove_all(folder);
     std::filesystem::create_directories(folder);
     return folder;
