@@ -20,11 +20,18 @@ constexpr double kSamplesPerPixel = 1.25;
 GrayImage averageBlocks(const GrayImage& canvas, int factor) {
     GrayImage result(canvas.width / factor, canvas.height / factor, 0.0f);
     const float weight = 1.0f / static_cast<float>(factor * factor);
-    for (int y = 0; y < canvas.height; ++y) {
-        const float* row = canvas.pixels.data() + static_cast<std::size_t>(y) * canvas.width;
-        float* out = result.pixels.data() + static_cast<std::size_t>(y / factor) * result.width;
-        for (int x = 0; x < canvas.width; ++x) {
-            out[x / factor] += weight * row[x];
+    for (int y = 0; y < result.height; ++y) {
+        float* out = result.pixels.data() + static_cast<std::size_t>(y) * result.width;
+        for (int dy = 0; dy < factor; ++dy) {
+            const float* row =
+                canvas.pixels.data() + static_cast<std::size_t>(y * factor + dy) * canvas.width;
+            for (int x = 0; x < result.width; ++x) {
+                float sum = 0;
+                for (int dx = 0; dx < factor; ++dx) {
+                    sum += row[x * factor + dx];
+                }
+                out[x] += weight * sum;
+            }
         }
     }
     return result;
