@@ -41,6 +41,13 @@ const StrokeTypeCheck& typeCheck() {
     return check;
 }
 
+// " (the rest: 横折钩 hengzhegou 20, unrecognised 2)", or nothing when every sample was read
+// as the class.
+std::string misreadingsInBrackets(const LearningQuality& quality, StrokeClass stroke) {
+    const std::string misreadings = describeMisreadings(quality, stroke);
+    return misreadings.empty() ? "" : " (the rest: " + misreadings + ")";
+}
+
 void writeResults(const fs::path& folder, StrokeLearner& learner) {
     const LearnState& state = learner.state();
     const StrokeClass stroke = state.settings.stroke;
@@ -52,7 +59,8 @@ void writeResults(const fs::path& folder, StrokeLearner& learner) {
               << (state.history.empty() ? 0.0 : state.history.back().mean)
               << ", gallery mean score " << quality.galleryMeanScore << ", recognised as "
               << strokeClassInfo(stroke).id << " " << std::setprecision(0)
-              << quality.recognisedAsClass * 100 << " %, diversity " << std::setprecision(4)
+              << quality.recognisedAsClass * 100 << " %" << misreadingsInBrackets(quality, stroke)
+              << ", diversity " << std::setprecision(4)
               << quality.galleryPairwiseDifference << " (real strokes "
               << quality.realPairwiseDifference << ") → " << folder.string() << "\n";
 }
@@ -60,7 +68,7 @@ void writeResults(const fs::path& folder, StrokeLearner& learner) {
 int learn(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
-        {"--class", "ID", "the stroke class to learn (repeatable)", true},
+        {"--class", "ID", "the stroke class to learn", true},
         {"--out", "RUN", "run folder: RUN/<class>/…"},
         {"--generations", "G", "generations (default 2000, the paper's)"},
         {"--population", "NP", "population size Np ≥ 4 (default 60)"},

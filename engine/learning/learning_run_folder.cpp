@@ -1,5 +1,6 @@
 #include "learning/learning_run_folder.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -46,7 +47,13 @@ std::string qualityJson(StrokeClass stroke, const LearningQuality& quality) {
          << "\",\n  \"gallery_mean_score\": " << quality.galleryMeanScore
          << ",\n  \"recognised_as_class\": " << quality.recognisedAsClass
          << ",\n  \"gallery_mean_pairwise_difference\": " << quality.galleryPairwiseDifference
-         << ",\n  \"real_mean_pairwise_difference\": " << quality.realPairwiseDifference << "\n}\n";
+         << ",\n  \"real_mean_pairwise_difference\": " << quality.realPairwiseDifference
+         << ",\n  \"read_as\": {";
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        json << "\"" << info.id << "\": " << quality.readAs[static_cast<std::size_t>(info.stroke)]
+             << ", ";
+    }
+    json << "\"none\": " << quality.readAsNone << "}\n}\n";
     return json.str();
 }
 
@@ -79,7 +86,13 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     const StrokeClass stroke = state.settings.stroke;
     LearningQuality quality;
     quality.galleryMeanScore = scores.empty() ? 0.0 : sum / static_cast<double>(scores.size());
-    quality.recognisedAsClass = typeCheck.recognitionRate(gallery, stroke);
+    for (const std::optional<StrokeClass>& verdict : typeCheck.classify(gallery)) {
+        ++(verdict ? quality.readAs[static_cast<std::size_t>(*verdict)] : quality.readAsNone);
+    }
+    quality.recognisedAsClass =
+        gallery.empty() ? 0.0
+                        : quality.readAs[static_cast<std::size_t>(stroke)] /
+                              static_cast<double>(gallery.size());
     quality.galleryPairwiseDifference = meanPairwiseDifference(gallery);
     quality.realPairwiseDifference = meanPairwiseDifference(realStrokes(dataset, stroke));
     // Last: its presence marks the folder as a finished run.
@@ -88,6 +101,26 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
         *galleryOut = gallery;
     }
     return quality;
+}
+
+std::string describeMisreadings(const LearningQuality& quality, StrokeClass stroke) {
+    std::vector<std::pair<int, std::string>> misreadings;
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        const int count = quality.readAs[static_cast<std::size_t>(info.stroke)];
+        if (info.stroke != stroke && count > 0) {
+            misreadings.emplace_back(count, std::string(info.hanzi) + " " + std::string(info.id));
+        }
+    }
+    if (quality.readAsNone > 0) {
+        misreadings.emplace_back(quality.readAsNone, "unrecognised");
+    }
+    std::stable_sort(misreadings.begin(), misreadings.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::string text;
+    for (const auto& [count, name] : misreadings) {
+        text += (text.empty() ? "" : ", ") + name + " " + std::to_string(count);
+    }
+    return text;
 }
 
 bool isFinishedLearningFolder(const fs::path& folder) {
@@ -105,6 +138,14 @@ LearningQuality readLearningQuality(const fs::path& folder) {
         quality.galleryPairwiseDifference =
             json.at("gallery_mean_pairwise_difference").get<double>();
         quality.realPairwiseDifference = json.at("real_mean_pairwise_difference").get<double>();
+        if (json.contains("read_as")) {
+            const auto& readAs = json.at("read_as");
+            for (const StrokeClassInfo& info : strokeClassTable()) {
+                quality.readAs[static_cast<std::size_t>(info.stroke)] =
+                    readAs.value(std::string(info.id), 0);
+            }
+            quality.readAsNone = readAs.value("none", 0);
+        }
         return quality;
     } catch (const nlohmann::json::exception& error) {
         throw InputError(file.string() + ": not a learning run's quality.json (" + error.what() +

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/gray_image.h"
@@ -38,7 +40,16 @@ struct LearningQuality {
     double recognisedAsClass = 0;          ///< fraction the independent check recognises, [0, 1]
     double galleryPairwiseDifference = 0;  ///< diversity of the gallery (meanPairwiseDifference)
     double realPairwiseDifference = 0;     ///< the same for 25 real test strokes of the class
+    /// What the check read each gallery sample as: counts per class (the intended one
+    /// included) and of samples it recognised as no class. All zero in a quality.json written
+    /// before these were recorded.
+    std::array<int, kStrokeClassCount> readAs{};
+    int readAsNone = 0;
 };
+
+/// The samples the check did not recognise as `stroke`, most frequent first: e.g.
+/// "横折钩 hengzhegou 20, unrecognised 2"; empty when there are none (or none recorded).
+std::string describeMisreadings(const LearningQuality& quality, StrokeClass stroke);
 
 /// Writes the finished run's results (everything above but the checkpoint) into `folder`.
 /// The type check and the real strokes it compares the gallery with come from `dataset`.

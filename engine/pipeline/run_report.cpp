@@ -277,7 +277,12 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << ", found in generation " << r.bestGeneration << "; learnt in "
              << duration(r.learningSeconds) << ". The independent check recognises "
              << fixed(r.quality.recognisedAsClass * 100, 0) << " % of the gallery as "
-             << info(r).hanzi << ".</p>\n";
+             << info(r).hanzi;
+        const std::string misreadings = describeMisreadings(r.quality, r.stroke);
+        if (!misreadings.empty()) {
+            html << " and reads the rest as: " << escape(misreadings);
+        }
+        html << ".</p>\n";
     }
     if (figures.has("fig7_" + name + ".png")) {
         html << "<figure>" << figures.img("fig7_" + name + ".png", name + " stages", "strokes")
@@ -459,6 +464,13 @@ std::string runSummaryJson(const RunResults& results) {
                                {"mean_pairwise_difference", r.quality.galleryPairwiseDifference},
                                {"real_mean_pairwise_difference", r.quality.realPairwiseDifference},
                                {"style_sizes", styles}};
+            nlohmann::json readAs = nlohmann::json::object();
+            for (const StrokeClassInfo& classInfo : strokeClassTable()) {
+                readAs[std::string(classInfo.id)] =
+                    r.quality.readAs[static_cast<std::size_t>(classInfo.stroke)];
+            }
+            readAs["none"] = r.quality.readAsNone;
+            item["gallery"]["read_as"] = readAs;
         }
         item["render"] = r.render ? Json(r.render->filename().string()) : Json(nullptr);
         classes.push_back(item);

@@ -8,6 +8,7 @@
 
 #include "core/random.h"
 
+#include "learning/learning_run_folder.h"
 #include "learning/stroke_type_check.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
@@ -55,4 +56,19 @@ TEST(StrokeTypeCheck, PairwiseDifference) {
     EXPECT_DOUBLE_EQ(meanPairwiseDifference({a, b}), 1.0);
     EXPECT_NEAR(meanPairwiseDifference({a, a, b}), 2.0 / 3.0, 1e-12);
     EXPECT_EQ(meanPairwiseDifference({a}), 0.0);
+}
+
+// What the gallery was taken for, as learn, the report and summary.json say it.
+TEST(LearningQuality, MisreadingsAreListedMostFrequentFirst) {
+    LearningQuality quality;
+    quality.readAs[static_cast<std::size_t>(StrokeClass::HengXieGou)] = 3;
+    quality.readAs[static_cast<std::size_t>(StrokeClass::HengZheGou)] = 20;
+    quality.readAsNone = 2;
+    EXPECT_EQ(describeMisreadings(quality, StrokeClass::HengXieGou),
+              "横折钩 hengzhegou 20, unrecognised 2");
+    EXPECT_EQ(describeMisreadings(quality, StrokeClass::HengZheGou),
+              "横斜钩 hengxiegou 3, unrecognised 2");
+    LearningQuality perfect;
+    perfect.readAs[static_cast<std::size_t>(StrokeClass::Na)] = 25;
+    EXPECT_EQ(describeMisreadings(perfect, StrokeClass::Na), "");
 }
