@@ -60,9 +60,9 @@ void writeResults(const fs::path& folder, StrokeLearner& learner) {
               << ", gallery mean score " << quality.galleryMeanScore << ", recognised as "
               << strokeClassInfo(stroke).id << " " << std::setprecision(0)
               << quality.recognisedAsClass * 100 << " %" << misreadingsInBrackets(quality, stroke)
-              << ", diversity " << std::setprecision(4)
-              << quality.galleryPairwiseDifference << " (real strokes "
-              << quality.realPairwiseDifference << ") → " << folder.string() << "\n";
+              << ", diversity " << std::setprecision(4) << quality.galleryPairwiseDifference
+              << " (real strokes " << quality.realPairwiseDifference << ") → " << folder.string()
+              << "\n";
 }
 
 int learn(const std::vector<std::string>& arguments) {

@@ -89,10 +89,9 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     for (const std::optional<StrokeClass>& verdict : typeCheck.classify(gallery)) {
         ++(verdict ? quality.readAs[static_cast<std::size_t>(*verdict)] : quality.readAsNone);
     }
-    quality.recognisedAsClass =
-        gallery.empty() ? 0.0
-                        : quality.readAs[static_cast<std::size_t>(stroke)] /
-                              static_cast<double>(gallery.size());
+    quality.recognisedAsClass = gallery.empty() ? 0.0
+                                                : quality.readAs[static_cast<std::size_t>(stroke)] /
+                                                      static_cast<double>(gallery.size());
     quality.galleryPairwiseDifference = meanPairwiseDifference(gallery);
     quality.realPairwiseDifference = meanPairwiseDifference(realStrokes(dataset, stroke));
     // Last: its presence marks the folder as a finished run.

@@ -15,15 +15,14 @@ namespace {
 template <typename Function>
 void mapElements(const float* in, float* out, std::size_t n, Function f) {
     constexpr std::size_t kBlock = std::size_t{1} << 15;
-    parallelFor(
-        (n + kBlock - 1) / kBlock,
-        [&](std::size_t block) {
-            const std::size_t end = std::min(n, (block + 1) * kBlock);
-            for (std::size_t i = block * kBlock; i < end; ++i) {
-                out[i] = f(in[i]);
-            }
-        },
-        kBlock);
+    parallelFor((n + kBlock - 1) / kBlock,
+                [&](std::size_t block) {
+                    const std::size_t end = std::min(n, (block + 1) * kBlock);
+                    for (std::size_t i = block * kBlock; i < end; ++i) {
+                        out[i] = f(in[i]);
+                    }
+                },
+                kBlock);
 }
 
 // Lambdas, not functions: each is its own type, so mapElements inlines (and vectorises) it.

@@ -18,8 +18,7 @@ class KinematicWriter : public StrokeWriter {
     static constexpr int kDefaultSupersampling = 2;
 
     /// InputError for a supersampling outside 1–16.
-    explicit KinematicWriter(const WritingSetup& setup,
-                             int supersampling = kDefaultSupersampling);
+    explicit KinematicWriter(const WritingSetup& setup, int supersampling = kDefaultSupersampling);
     WriterKind kind() const override { return WriterKind::Kinematic; }
     /// `raw` is the supersampled canvas (28k × 28k) the scored image is averaged from.
     WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const override;

@@ -18,8 +18,7 @@ namespace calligraphy::testing {
 /// checkouts (a worktree and a CI clone) may run their tests at once; names are unique across
 /// the test executables of one tree.
 inline std::filesystem::path freshFolder(const std::string& name) {
-    const std::filesystem::path folder =
-        std::filesystem::path(CALLIGRAPHY_TEST_SCRATCH_DIR) / name;
+    const std::filesystem::path folder = std::filesystem::path(CALLIGRAPHY_TEST_SCRATCH_DIR) / name;
     std::filesystem::remove_all(folder);
     std::filesystem::create_directories(folder);
     return folder;
