@@ -18,7 +18,12 @@ unsigned workerThreadCount() {
             return static_cast<unsigned>(value);
         }
     }
-    return std::max(1u, std::thread::hardware_concurrency());
+    // Asked once: glibc answers hardware_concurrency() by reading /sys/devices/system/cpu/online
+    // (open, read, close) every time, about 5 µs on our virtual machines, and every parallel
+    // loop asks — hundreds of times per network pass. The environment is read each time (a
+    // test changes it), a scan of a few dozen strings.
+    static const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    return hardware;
 }
 
 namespace {

@@ -80,22 +80,29 @@ FoldTable foldTable(const ConvGeometry& g, std::size_t columns) {
     const std::vector<int> table = offsetTable(g);
     const std::size_t spatial = static_cast<std::size_t>(g.outHeight) * g.outWidth;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
-    std::vector<std::vector<std::size_t>> sources(mapSize);
-    for (std::size_t k = 0; k < table.size() / spatial; ++k) {
+    const std::size_t offsets = table.size() / spatial;
+    // Two passes, count then place, in one array: a list per map position would cost an
+    // allocation each, which for a single image is most of the layer's time.
+    FoldTable fold;
+    fold.first.assign(mapSize + 1, 0);
+    for (const int p : table) {
+        if (static_cast<std::size_t>(p) < mapSize) {
+            ++fold.first[static_cast<std::size_t>(p) + 1];
+        }
+    }
+    for (std::size_t p = 0; p < mapSize; ++p) {
+        fold.first[p + 1] += fold.first[p];
+    }
+    fold.offsets.resize(fold.first[mapSize]);
+    std::vector<std::size_t> next(fold.first.begin(), fold.first.end() - 1);
+    for (std::size_t k = 0; k < offsets; ++k) {  // ascending k: the order of the sums
         for (std::size_t j = 0; j < spatial; ++j) {
             const std::size_t p = static_cast<std::size_t>(table[k * spatial + j]);
             if (p < mapSize) {
-                sources[p].push_back(k * columns + j);
+                fold.offsets[next[p]++] = k * columns + j;
             }
         }
     }
-    FoldTable fold;
-    fold.first.reserve(mapSize + 1);
-    for (const auto& list : sources) {
-        fold.first.push_back(fold.offsets.size());
-        fold.offsets.insert(fold.offsets.end(), list.begin(), list.end());
-    }
-    fold.first.push_back(fold.offsets.size());
     return fold;
 }
 
