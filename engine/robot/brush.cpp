@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 
@@ -198,44 +199,58 @@ std::vector<Vec2> travelDirections(const std::vector<BrushSample>& samples) {
 
 }  // namespace
 
-InkBounds brushInkBounds(const std::vector<BrushSample>& samples, const BrushModel& brush) {
-    const std::vector<Vec2> direction = travelDirections(samples);
+BrushPath::BrushPath(std::vector<BrushSample> samples, const BrushModel& brush)
+    : samples_(std::move(samples)), brush_(brush) {
+    const std::vector<Vec2> direction = travelDirections(samples_);
+    radius_.resize(samples_.size());
+    directionX_.resize(samples_.size());
+    directionY_.resize(samples_.size());
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+        radius_[i] = footprintRadius(brush_, samples_[i].depth);
+        directionX_[i] = direction[i].x;
+        directionY_[i] = direction[i].y;
+    }
+}
+
+InkBounds BrushPath::inkBounds() const {
     InkBounds bounds;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        if (!(samples[i].depth > 0)) {
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+        if (!(samples_[i].depth > 0)) {
             continue;
         }
-        const double radius = footprintRadius(brush, samples[i].depth);
-        const double tail = brush.tailLength * radius, tailRadius = brush.tailRadius * radius;
-        const double tipX = samples[i].x - tail * direction[i].x;
-        const double tipY = samples[i].y - tail * direction[i].y;
-        bounds.left = std::min({bounds.left, samples[i].x - radius, tipX - tailRadius});
-        bounds.right = std::max({bounds.right, samples[i].x + radius, tipX + tailRadius});
-        bounds.bottom = std::min({bounds.bottom, samples[i].y - radius, tipY - tailRadius});
-        bounds.top = std::max({bounds.top, samples[i].y + radius, tipY + tailRadius});
+        const double radius = radius_[i];
+        const double tail = brush_.tailLength * radius, tailRadius = brush_.tailRadius * radius;
+        const double tipX = samples_[i].x - tail * directionX_[i];
+        const double tipY = samples_[i].y - tail * directionY_[i];
+        bounds.left = std::min({bounds.left, samples_[i].x - radius, tipX - tailRadius});
+        bounds.right = std::max({bounds.right, samples_[i].x + radius, tipX + tailRadius});
+        bounds.bottom = std::min({bounds.bottom, samples_[i].y - radius, tipY - tailRadius});
+        bounds.top = std::max({bounds.top, samples_[i].y + radius, tipY + tailRadius});
     }
     return bounds;
 }
 
 void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
                     const std::vector<BrushSample>& samples, const BrushModel& brush) {
+    BrushPath(samples, brush).stamp(canvas, frame);
+}
+
+void BrushPath::stamp(GrayImage& canvas, const CanvasFrame& frame) const {
+    const std::vector<BrushSample>& samples = samples_;
     const std::size_t n = samples.size();
     if (n == 0 || canvas.empty()) {
         return;
     }
     const double ppm = frame.pixelsPerMm;
-    std::vector<Vec2> pixel(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        pixel[i] = {static_cast<float>((samples[i].x - frame.left) * ppm),
-                    static_cast<float>((frame.top - samples[i].y) * ppm)};
-    }
-    const std::vector<Vec2> direction = travelDirections(samples);  // rows run down: flip y
     auto makeStamp = [&](std::size_t i) {
-        const float radius = static_cast<float>(footprintRadius(brush, samples[i].depth) * ppm);
-        const float tail = static_cast<float>(brush.tailLength) * radius;
-        return Stamp{pixel[i], radius,
-                     Vec2{pixel[i].x - tail * direction[i].x, pixel[i].y + tail * direction[i].y},
-                     static_cast<float>(brush.tailRadius) * radius};
+        const Vec2 pixel{static_cast<float>((samples[i].x - frame.left) * ppm),
+                         static_cast<float>((frame.top - samples[i].y) * ppm)};
+        const float radius = static_cast<float>(radius_[i] * ppm);
+        const float tail = static_cast<float>(brush_.tailLength) * radius;
+        // Rows run down the canvas: the direction's y flips.
+        return Stamp{pixel, radius,
+                     Vec2{pixel.x - tail * directionX_[i], pixel.y + tail * directionY_[i]},
+                     static_cast<float>(brush_.tailRadius) * radius};
     };
 
     bool inContact = false;
@@ -257,7 +272,7 @@ void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
             std::hypot(stamp.centre.x - previous.centre.x, stamp.centre.y - previous.centre.y);
         const float grew = std::abs(stamp.radius - previous.radius);
         // The belly is swept exactly between stamps, so spacing only samples the tails: every
-        // 2 px, or every half radius for a thin brush, at least every pixel.
+        // 0.75 radius, at least every pixel and at most every 3 px.
         const float spacing = std::clamp(0.75f * stamp.radius, 1.0f, 3.0f);
         if (moved >= spacing || grew >= 0.5f || lastOfRun) {
             drawStamp(canvas, &previous, stamp);

@@ -70,18 +70,35 @@ struct InkBounds {
     double height() const { return top - bottom; }
 };
 
-/// Where stampBrushPath leaves ink for these samples, from the geometry alone (the belly and the
-/// tail of every sample in contact), so at no canvas's resolution: what a stroke's ink extent is
-/// when it is framed for scoring. Empty when no sample touches the paper.
-InkBounds brushInkBounds(const std::vector<BrushSample>& samples, const BrushModel& brush);
+/// The brush along consecutive samples, with what both its ink extent and its stamping need —
+/// each sample's belly radius and direction of travel — worked out once (the kinematic writer
+/// asks for both, for every stroke of the learning loop).
+class BrushPath {
+  public:
+    BrushPath(std::vector<BrushSample> samples, const BrushModel& brush);
 
-/// Stamps the brush along consecutive samples onto `canvas` (ink coverage, 1 = full ink, 0 =
-/// bare paper; combined by maximum, since ink over ink stays ink). Between two stamps the
-/// belly is swept exactly (a capsule whose radius varies linearly); stamps are placed every
-/// half radius of travel (1–2 px) or half a pixel of radius change, each with its tail along the
-/// local direction of motion (looked ahead over in-place presses). Edges are anti-aliased
-/// analytically from the signed distance (one pixel of ramp). Runs of samples without
-/// contact split the path into separate marks.
+    /// Where stamp() leaves ink, from the geometry alone (the belly and the tail of every sample
+    /// in contact), so at no canvas's resolution: what a stroke's ink extent is when it is
+    /// framed for scoring. Empty when no sample touches the paper.
+    InkBounds inkBounds() const;
+
+    /// Stamps the brush onto `canvas` (ink coverage, 1 = full ink, 0 = bare paper; combined by
+    /// maximum, since ink over ink stays ink). Between two stamps the belly is swept exactly (a
+    /// capsule whose radius varies linearly); stamps are placed every 0.75 radius of travel
+    /// (1–3 px) or half a pixel of radius change, each with its tail along the local direction
+    /// of motion (looked ahead over in-place presses). Edges are anti-aliased analytically from
+    /// the signed distance (one pixel of ramp). Runs of samples without contact split the path
+    /// into separate marks.
+    void stamp(GrayImage& canvas, const CanvasFrame& frame) const;
+
+  private:
+    std::vector<BrushSample> samples_;
+    BrushModel brush_;
+    std::vector<double> radius_;                  ///< mm; 0 where the brush is off the paper
+    std::vector<float> directionX_, directionY_;  ///< unit, in the samples' frame (y up)
+};
+
+/// BrushPath(samples, brush).stamp(canvas, frame).
 void stampBrushPath(GrayImage& canvas, const CanvasFrame& frame,
                     const std::vector<BrushSample>& samples, const BrushModel& brush);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 #include "robot/brush.h"
@@ -83,7 +84,8 @@ WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::ui
     }
 
     WrittenStroke result;
-    const InkBounds ink = brushInkBounds(samples, brush);
+    const BrushPath brushPath(std::move(samples), brush);
+    const InkBounds ink = brushPath.inkBounds();
     if (ink.empty()) {
         result.blank = true;
         result.scored = GrayImage(spec.frameSize, spec.frameSize, 0.0f);
@@ -107,7 +109,7 @@ WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::ui
     frame.left = 0.5 * (ink.left + ink.right) - k * centreX / frame.pixelsPerMm;
     frame.top = 0.5 * (ink.bottom + ink.top) + k * centreY / frame.pixelsPerMm;
     result.raw = GrayImage(k * spec.frameSize, k * spec.frameSize, 0.0f);
-    stampBrushPath(result.raw, frame, samples, brush);
+    brushPath.stamp(result.raw, frame);
     result.scored = averageBlocks(result.raw, k);
     return result;
 }

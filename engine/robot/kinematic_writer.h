@@ -7,7 +7,7 @@ namespace calligraphy {
 /// The fast writer: the brush tip follows the smooth path exactly (the set-up check guarantees
 /// the inverse kinematics exists for every point, so it is not solved per sample). The brush is
 /// stamped straight into the scored 28×28 frame, supersampled: the ink's extent comes from the
-/// brush geometry (brushInkBounds), is framed as normalizeInkImage frames a picture, and each
+/// brush geometry (BrushPath::inkBounds), is framed as normalizeInkImage frames a picture, and each
 /// scored pixel is the mean of k×k canvas pixels, each holding its exact covered fraction
 /// (analytic anti-aliasing). So the result does not depend on a canvas resolution — the tests
 /// compare k = 2 with k = 8 — and costs a 56×56 canvas. Descent and lift are vertical and add
