@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
@@ -28,9 +29,37 @@ unsigned workerThreadCount() {
 
 namespace {
 
-// Starting a thread costs tens of microseconds, which a batch-1 network pass (a dozen
-// parallel loops of ~50 µs each) cannot afford: the workers are started once and wait for
-// jobs. One job runs at a time; a parallelFor called from inside a job runs serially.
+// Waits briefly by spinning, for the hand-offs of a network pass: a batch-1 pass posts a
+// dozen jobs of 10–80 µs each, and putting a thread to sleep and waking it costs tens of
+// microseconds in our virtual machines — as much as the job. `pause` keeps the spin off the
+// memory bus and out of the kernel (std::this_thread::yield is a system call each time).
+// Returns whether ready() became true within about `budget`; after that the caller sleeps.
+template <typename Ready>
+bool spinUntil(Ready ready, std::chrono::microseconds budget) {
+    const auto deadline = std::chrono::steady_clock::now() + budget;
+    for (;;) {
+        for (int i = 0; i < 64; ++i) {
+            if (ready()) {
+                return true;
+            }
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#endif
+        }
+        if (std::chrono::steady_clock::now() > deadline) {
+            return ready();
+        }
+    }
+}
+
+// The caller's wait for its helpers is short (they started with it); a worker's wait for the
+// next job spans the serial parts between a pass's parallel loops, and a little more.
+constexpr std::chrono::microseconds kCallerSpin{2000};
+constexpr std::chrono::microseconds kWorkerSpin{200};
+
+// Starting a thread costs tens of microseconds, which a batch-1 network pass cannot afford:
+// the workers are started once and wait for jobs. One job runs at a time; a parallelFor
+// called from inside a job runs serially.
 class ThreadPool {
   public:
     static ThreadPool& instance() {
@@ -39,7 +68,7 @@ class ThreadPool {
     }
 
     void run(std::size_t count, const std::function<void(std::size_t)>& body, std::size_t threads) {
-        std::unique_lock<std::mutex> jobLock(jobMutex_);  // one job at a time
+        std::lock_guard<std::mutex> jobLock(jobMutex_);  // one job at a time
         {
             std::lock_guard<std::mutex> lock(mutex_);
             body_ = &body;
@@ -48,14 +77,17 @@ class ThreadPool {
             failed_ = false;
             error_ = nullptr;
             helpers_ = std::min(threads - 1, workers_.size());
-            active_ = helpers_;
+            pending_.store(helpers_, std::memory_order_relaxed);
             ++generation_;
             published_.store(generation_, std::memory_order_release);
         }
         wake_.notify_all();
         work();
-        std::unique_lock<std::mutex> lock(mutex_);
-        done_.wait(lock, [&] { return active_ == 0; });
+        const auto helpersDone = [&] { return pending_.load(std::memory_order_acquire) == 0; };
+        if (!spinUntil(helpersDone, kCallerSpin)) {
+            std::unique_lock<std::mutex> lock(mutex_);
+            done_.wait(lock, helpersDone);
+        }
         body_ = nullptr;
         if (error_) {
             std::rethrow_exception(error_);
@@ -88,12 +120,9 @@ class ThreadPool {
     void loop(std::size_t index) {
         std::uint64_t seen = 0;
         for (;;) {
-            // Spin a little before sleeping: a network pass posts a dozen jobs in quick
-            // succession, and waking a sleeping thread costs more than most of them.
-            for (int spin = 0; spin < 20000 && published_.load(std::memory_order_acquire) == seen;
-                 ++spin) {
-                std::this_thread::yield();
-            }
+            spinUntil([&] { return published_.load(std::memory_order_acquire) != seen; },
+                      kWorkerSpin);
+            bool helps = false;
             {
                 std::unique_lock<std::mutex> lock(mutex_);
                 wake_.wait(lock, [&] { return generation_ != seen; });
@@ -101,13 +130,16 @@ class ThreadPool {
                 if (stopping_) {
                     return;
                 }
-                if (index > helpers_) {
-                    continue;  // this job wants fewer threads
-                }
+                helps = index <= helpers_;  // else this job wants fewer threads
+            }
+            if (!helps) {
+                continue;
             }
             work();
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (--active_ == 0) {
+            if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+                // Under the lock, so a caller that has just found helpers pending and is about
+                // to sleep cannot miss this.
+                std::lock_guard<std::mutex> lock(mutex_);
                 done_.notify_all();
             }
         }
@@ -137,7 +169,8 @@ class ThreadPool {
     std::atomic<std::size_t> next_{0};
     std::atomic<bool> failed_{false};
     std::exception_ptr error_;
-    std::size_t helpers_ = 0, active_ = 0;
+    std::size_t helpers_ = 0;
+    std::atomic<std::size_t> pending_{0};  // helpers still working on the current job
     std::uint64_t generation_ = 0;
     std::atomic<std::uint64_t> published_{0};  // generation_, readable without the lock
     bool stopping_ = false;
@@ -146,7 +179,9 @@ class ThreadPool {
 
 thread_local bool ThreadPool::inJob_ = false;
 
-// Starting and joining work costs a few microseconds; below this much work it loses.
+// Handing a job to a spinning helper and waiting for it costs about 0.3 µs, to a sleeping one
+// tens of microseconds; but below this much work, splitting it also splits its data between
+// the two cores' caches, and the next step reads it back across: measured, it loses.
 constexpr std::size_t kMinimumParallelWork = 100000;
 
 }  // namespace

@@ -14,7 +14,7 @@ unsigned workerThreadCount();
 /// runs it; results written to index-owned slots are then identical for any thread count.
 /// The first exception thrown by a body is rethrown after all threads stop.
 /// `workPerItem` is a rough cost of one body call (e.g. elements touched): when the whole job
-/// is too small to pay for starting threads (under ~100k), it runs on the calling thread.
+/// is too small to pay for sharing (under ~100k), it runs on the calling thread.
 void parallelFor(std::size_t count, const std::function<void(std::size_t)>& body,
                  std::size_t workPerItem = 1u << 20);
 

@@ -1,8 +1,10 @@
 #include "nn/im2col.h"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstring>
+#include <map>
 #include <vector>
 
 #include "core/parallel.h"
@@ -36,6 +38,35 @@ std::vector<int> offsetTable(const ConvGeometry& g) {
     return table;
 }
 
+// The tables depend only on the geometry (and, for folding, the batch's column count), yet
+// building one costs as much as using it for a single image: each thread keeps the few it has
+// used (a network has half a dozen geometries), so the pool's threads never share one.
+template <typename Table, typename Build>
+const Table& cachedTable(const ConvGeometry& g, std::size_t columns, Build build) {
+    using Key = std::array<std::size_t, 9>;
+    static thread_local std::map<Key, Table> cache;
+    const Key key{static_cast<std::size_t>(g.channels),
+                  static_cast<std::size_t>(g.height),
+                  static_cast<std::size_t>(g.width),
+                  static_cast<std::size_t>(g.kernel),
+                  static_cast<std::size_t>(g.stride),
+                  static_cast<std::size_t>(g.pad),
+                  static_cast<std::size_t>(g.outHeight),
+                  static_cast<std::size_t>(g.outWidth),
+                  columns};
+    if (const auto found = cache.find(key); found != cache.end()) {
+        return found->second;
+    }
+    if (cache.size() >= 32) {
+        cache.clear();  // many batch sizes: start again rather than grow without bound
+    }
+    return cache.emplace(key, build()).first->second;
+}
+
+const std::vector<int>& cachedOffsetTable(const ConvGeometry& g) {
+    return cachedTable<std::vector<int>>(g, 0, [&] { return offsetTable(g); });
+}
+
 }  // namespace
 
 void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
@@ -43,7 +74,7 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
-    const std::vector<int> table = offsetTable(g);
+    const std::vector<int>& table = cachedOffsetTable(g);
     // Images are independent (each fills its own columns): the result is thread-count free.
     parallelFor(
         static_cast<std::size_t>(batch),
@@ -77,7 +108,7 @@ struct FoldTable {
 };
 
 FoldTable foldTable(const ConvGeometry& g, std::size_t columns) {
-    const std::vector<int> table = offsetTable(g);
+    const std::vector<int>& table = cachedOffsetTable(g);
     const std::size_t spatial = static_cast<std::size_t>(g.outHeight) * g.outWidth;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = table.size() / spatial;
@@ -113,7 +144,8 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
-    const FoldTable fold = foldTable(g, columns);
+    const FoldTable& fold =
+        cachedTable<FoldTable>(g, columns, [&] { return foldTable(g, columns); });
     // Parallel over (image, channel) maps: each map is written by one job only, and each value
     // sums its entries in a fixed order whatever the thread count.
     parallelFor(
