@@ -3,11 +3,13 @@
 timed the way calligraphy-benchmarks times ours, so the two can be compared side by side:
 
     /usr/bin/python3 tools/torch_reference_benchmark.py        # Debian's python3-torch
+    /usr/bin/python3 tools/torch_reference_benchmark.py --batches 1 --no-training
     build/release/bin/calligraphy-benchmarks --benchmark_filter='ScoreBatch|TrainEpoch'
 
 Needs Debian's python3-torch and libopenblas0-pthread (without OpenBLAS, Debian's torch falls
 back to the reference BLAS and is several times slower). Not a test: timings are for people.
 """
+import argparse
 import statistics
 import time
 
@@ -53,15 +55,22 @@ def median_seconds(function, repeats):
 
 
 def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--batches", type=int, nargs="+", default=[1, 60, 480],
+                        help="batch sizes to score (default: 1 60 480)")
+    parser.add_argument("--no-training", action="store_true", help="skip the training epoch")
+    arguments = parser.parse_args()
     torch.set_num_threads(THREADS)
     torch.manual_seed(1)
     net = autoencoder()
     parameters = sum(p.numel() for p in net.parameters())
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, {parameters:,} parameters")
-    for batch in (1, 60, 480):
+    for batch in arguments.batches:
         images = torch.rand(batch, 1, 28, 28)
         seconds = median_seconds(lambda: score(net, images), 200 if batch == 1 else 20)
         print(f"score batch {batch:4d}: {batch / seconds:9.1f} images/s (median of runs)")
+    if arguments.no_training:
+        return
     images = torch.rand(4500, 1, 28, 28)
     optimiser = torch.optim.Adam(net.parameters(), lr=1e-3)
 
