@@ -52,14 +52,19 @@ bool spinUntil(Ready ready, std::chrono::microseconds budget) {
     }
 }
 
-// The caller's wait for its helpers is short (they started with it); a worker's wait for the
-// next job spans the serial parts between a pass's parallel loops, and a little more.
-constexpr std::chrono::microseconds kCallerSpin{2000};
-constexpr std::chrono::microseconds kWorkerSpin{200};
+// Long enough to bridge the serial steps between a pass's parallel loops (a few to 15 µs),
+// short enough not to keep a core from other work for long when none comes.
+constexpr std::chrono::microseconds kSpin{50};
 
 // Starting a thread costs tens of microseconds, which a batch-1 network pass cannot afford:
 // the workers are started once and wait for jobs. One job runs at a time; a parallelFor
 // called from inside a job runs serially.
+//
+// A helper takes part in a job only if it joins while the job is open, and the caller, once
+// every index is handed out, closes the job and waits for the helpers that joined — never for
+// one that has not woken yet. So a helper that the operating system has not scheduled (two
+// processes' pools on two cores, as under `ctest -j2`) costs the caller nothing: it does the
+// indices itself.
 class ThreadPool {
   public:
     static ThreadPool& instance() {
@@ -69,24 +74,31 @@ class ThreadPool {
 
     void run(std::size_t count, const std::function<void(std::size_t)>& body, std::size_t threads) {
         std::lock_guard<std::mutex> jobLock(jobMutex_);  // one job at a time
+        // No helper is inside the job now (the last run waited for them), so its fields are
+        // ours; a helper that tried to join the last job too late may still hold a count in
+        // `members_`, so opening subtracts the closed mark instead of storing zero.
+        body_ = &body;
+        count_ = count;
+        next_.store(0, std::memory_order_relaxed);
+        failed_.store(false, std::memory_order_relaxed);
+        error_ = nullptr;
+        helpers_ = std::min(threads - 1, workers_.size());
+        members_.fetch_sub(kClosed, std::memory_order_release);  // open
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            body_ = &body;
-            count_ = count;
-            next_ = 0;
-            failed_ = false;
-            error_ = nullptr;
-            helpers_ = std::min(threads - 1, workers_.size());
-            pending_.store(helpers_, std::memory_order_relaxed);
             ++generation_;
             published_.store(generation_, std::memory_order_release);
         }
         wake_.notify_all();
         work();
-        const auto helpersDone = [&] { return pending_.load(std::memory_order_acquire) == 0; };
-        if (!spinUntil(helpersDone, kCallerSpin)) {
+        // Every index is handed out: let no one else join, then wait for those inside.
+        const auto joined = [&] {
+            return (members_.load(std::memory_order_acquire) & ~kClosed) == 0;
+        };
+        members_.fetch_add(kClosed, std::memory_order_acq_rel);
+        if (!spinUntil(joined, kSpin)) {
             std::unique_lock<std::mutex> lock(mutex_);
-            done_.wait(lock, helpersDone);
+            done_.wait(lock, joined);
         }
         body_ = nullptr;
         if (error_) {
@@ -97,6 +109,9 @@ class ThreadPool {
     static bool insideJob() { return inJob_; }
 
   private:
+    // members_ counts the helpers inside the current job, plus kClosed while no job is open.
+    static constexpr std::uint64_t kClosed = std::uint64_t{1} << 32;
+
     ThreadPool() {
         const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
         for (unsigned i = 1; i < std::max(threads, 2u); ++i) {
@@ -120,28 +135,31 @@ class ThreadPool {
     void loop(std::size_t index) {
         std::uint64_t seen = 0;
         for (;;) {
-            spinUntil([&] { return published_.load(std::memory_order_acquire) != seen; },
-                      kWorkerSpin);
-            bool helps = false;
-            {
+            if (!spinUntil([&] { return published_.load(std::memory_order_acquire) != seen; },
+                           kSpin)) {
                 std::unique_lock<std::mutex> lock(mutex_);
-                wake_.wait(lock, [&] { return generation_ != seen; });
-                seen = generation_;
-                if (stopping_) {
-                    return;
-                }
-                helps = index <= helpers_;  // else this job wants fewer threads
+                wake_.wait(lock, [&] { return generation_ != seen || stopping_; });
             }
-            if (!helps) {
-                continue;
+            seen = published_.load(std::memory_order_acquire);
+            if (stopping_.load(std::memory_order_acquire)) {
+                return;
             }
-            work();
-            if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-                // Under the lock, so a caller that has just found helpers pending and is about
-                // to sleep cannot miss this.
-                std::lock_guard<std::mutex> lock(mutex_);
-                done_.notify_all();
+            // Join: only if the job is still open (else it is done, or a later one is being
+            // set up); inside, its fields stay put until we leave.
+            if ((members_.fetch_add(1, std::memory_order_acq_rel) & kClosed) == 0 &&
+                index <= helpers_) {
+                work();
             }
+            leave();
+        }
+    }
+
+    void leave() {
+        if (members_.fetch_sub(1, std::memory_order_acq_rel) == kClosed + 1) {
+            // The last one out of a closed job: under the lock, so a caller that has just
+            // found us inside and is about to sleep cannot miss this.
+            std::lock_guard<std::mutex> lock(mutex_);
+            done_.notify_all();
         }
     }
 
@@ -170,10 +188,10 @@ class ThreadPool {
     std::atomic<bool> failed_{false};
     std::exception_ptr error_;
     std::size_t helpers_ = 0;
-    std::atomic<std::size_t> pending_{0};  // helpers still working on the current job
-    std::uint64_t generation_ = 0;
+    std::atomic<std::uint64_t> members_{kClosed};
+    std::uint64_t generation_ = 0;             // guarded by mutex_
     std::atomic<std::uint64_t> published_{0};  // generation_, readable without the lock
-    bool stopping_ = false;
+    std::atomic<bool> stopping_{false};
     static thread_local bool inJob_;
 };
 

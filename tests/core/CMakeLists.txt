@@ -1,1 +1,14 @@
 calligraphy_add_test(NAME statistics_test LABELS unit SOURCES statistics_test.cpp LIBS calligraphy_engine)
+calligraphy_add_test(NAME parallel_test LABELS unit SOURCES parallel_test.cpp LIBS calligraphy_engine)
+
+# The pool again under ThreadSanitizer: its hand-offs are lock-free, and a race there would not
+# show as a wrong sum every time. Built from the pool's own source (TSan mixes neither with the
+# ASan build nor with an uninstrumented engine), so it costs seconds to build.
+if(NOT CALLIGRAPHY_SANITIZE)
+  calligraphy_add_test(NAME parallel_tsan_test LABELS unit
+    SOURCES parallel_test.cpp ${PROJECT_SOURCE_DIR}/engine/core/parallel.cpp)
+  target_include_directories(parallel_tsan_test PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+  target_compile_options(parallel_tsan_test PRIVATE -fsanitize=thread)
+  target_link_options(parallel_tsan_test PRIVATE -fsanitize=thread)
+  set_tests_properties(parallel_tsan_test PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1")
+endif()
