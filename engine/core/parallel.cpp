@@ -86,8 +86,7 @@ class ThreadPool {
         members_.fetch_sub(kClosed, std::memory_order_release);  // open
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            ++generation_;
-            published_.store(generation_, std::memory_order_release);
+            published_.fetch_add(1, std::memory_order_release);
         }
         wake_.notify_all();
         work();
@@ -123,8 +122,7 @@ class ThreadPool {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             stopping_ = true;
-            ++generation_;
-            published_.store(generation_, std::memory_order_release);
+            published_.fetch_add(1, std::memory_order_release);
         }
         wake_.notify_all();
         for (std::thread& worker : workers_) {
@@ -134,11 +132,11 @@ class ThreadPool {
 
     void loop(std::size_t index) {
         std::uint64_t seen = 0;
+        const auto published = [&] { return published_.load(std::memory_order_acquire) != seen; };
         for (;;) {
-            if (!spinUntil([&] { return published_.load(std::memory_order_acquire) != seen; },
-                           kSpin)) {
+            if (!spinUntil(published, kSpin)) {
                 std::unique_lock<std::mutex> lock(mutex_);
-                wake_.wait(lock, [&] { return generation_ != seen || stopping_; });
+                wake_.wait(lock, published);
             }
             seen = published_.load(std::memory_order_acquire);
             if (stopping_.load(std::memory_order_acquire)) {
@@ -189,8 +187,9 @@ class ThreadPool {
     std::exception_ptr error_;
     std::size_t helpers_ = 0;
     std::atomic<std::uint64_t> members_{kClosed};
-    std::uint64_t generation_ = 0;             // guarded by mutex_
-    std::atomic<std::uint64_t> published_{0};  // generation_, readable without the lock
+    // Counts the jobs (and the stop) announced; changed under mutex_, so that a helper
+    // about to sleep on wake_ cannot miss one.
+    std::atomic<std::uint64_t> published_{0};
     std::atomic<bool> stopping_{false};
     static thread_local bool inJob_;
 };
