@@ -18,6 +18,8 @@ struct BatchCommand {
 std::vector<BatchCommand> datasetCommands();
 /// `train-evaluator`, `score` and `evaluate` (app/batch/evaluator_commands.cpp).
 std::vector<BatchCommand> evaluatorCommands();
+/// `train-classifier` (app/batch/classifier_command.cpp): the stroke-type classifier.
+std::vector<BatchCommand> classifierCommands();
 /// `write` (app/batch/write_command.cpp): the robot writes a trajectory file.
 std::vector<BatchCommand> robotCommands();
 /// `learn` (app/batch/learn_command.cpp): Algorithm 1, the stroke learner.

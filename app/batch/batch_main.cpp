@@ -14,14 +14,8 @@ namespace {
 
 std::vector<BatchCommand> allCommands() {
     std::vector<BatchCommand> commands = datasetCommands();
-    for (BatchCommand& command : evaluatorCommands()) {
-        commands.push_back(std::move(command));
-    }
-    for (BatchCommand& command : robotCommands()) {
-        commands.push_back(std::move(command));
-    }
-    for (auto group : {learningCommands, renderCommands, exportCommands, calibrationCommands,
-                       pipelineCommands}) {
+    for (auto group : {evaluatorCommands, classifierCommands, robotCommands, learningCommands,
+                       renderCommands, exportCommands, calibrationCommands, pipelineCommands}) {
         for (BatchCommand& command : group()) {
             commands.push_back(std::move(command));
         }

@@ -18,8 +18,10 @@
 #include "batch/common_options.h"
 #include "core/errors.h"
 #include "evaluation/model_file.h"
+#include "evaluation/stroke_type_classifier.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
+#include "learning/stroke_priors.h"
 #include "learning/stroke_type_check.h"
 #include "strokes/dataset_file.h"
 
@@ -48,11 +50,10 @@ std::string misreadingsInBrackets(const LearningQuality& quality, StrokeClass st
     return misreadings.empty() ? "" : " (the rest: " + misreadings + ")";
 }
 
-void writeResults(const fs::path& folder, StrokeLearner& learner) {
+void writeResults(const fs::path& folder, StrokeLearner& learner, const QualityJudge& judge) {
     const LearnState& state = learner.state();
     const StrokeClass stroke = state.settings.stroke;
-    const LearningQuality quality =
-        writeLearningResults(folder, learner, typeCheck(), defaultDataset());
+    const LearningQuality quality = writeLearningResults(folder, learner, judge);
     std::cout << std::fixed << std::setprecision(4) << strokeClassInfo(stroke).id
               << ": best fitness " << state.population.bestEverFitness << " (generation "
               << state.population.bestEverGeneration << "), final mean "
@@ -61,8 +62,10 @@ void writeResults(const fs::path& folder, StrokeLearner& learner) {
               << strokeClassInfo(stroke).id << " " << std::setprecision(0)
               << quality.recognisedAsClass * 100 << " %" << misreadingsInBrackets(quality, stroke)
               << ", diversity " << std::setprecision(4) << quality.galleryPairwiseDifference
-              << " (real strokes " << quality.realPairwiseDifference << ") → " << folder.string()
-              << "\n";
+              << " (real strokes " << quality.realPairwiseDifference << "), mean path direction "
+              << std::setprecision(2) << quality.meanPathDirection << " and path/centre line "
+              << quality.meanPathRetrace << ", true size in range " << std::setprecision(0)
+              << quality.extentInRange * 100 << " % → " << folder.string() << "\n";
 }
 
 int learn(const std::vector<std::string>& arguments) {
@@ -78,6 +81,9 @@ int learn(const std::vector<std::string>& arguments) {
         {"--writer", "KIND", "kinematic (default) or simulated"},
         {"--order", "ORDER",
          "point order: as-given (default: the points' own order) or sorted-xy (the paper's)"},
+        {"--fitness", "KIND",
+         "class (default: the class's evaluator with the stroke-type classifier, true size, "
+         "motion and variety) or paper (the paper's Eq. 14)"},
         {"--checkpoint-every", "N", "write RUN/<class>/checkpoint every N generations (50)"},
         {"--resume", "", "continue from RUN/<class>/checkpoint where there is one"},
         {"--stop-after", "G",
@@ -110,6 +116,7 @@ int learn(const std::vector<std::string>& arguments) {
     base.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
     base.writer = writerKindFromName(options.value("--writer", "kinematic"));
     base.order = pointOrderFromName(options.value("--order", "as-given"));
+    base.fitness = fitnessKindFromName(options.value("--fitness", "class"));
     const int every = static_cast<int>(options.integer("--checkpoint-every", 50, 1, 100000000));
     const int stopAfter =
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));
@@ -117,12 +124,27 @@ int learn(const std::vector<std::string>& arguments) {
 
     const std::vector<StrokeClass> classes = chooseClasses(options);
     const auto writer = makeStrokeWriter(base.writer);
+    // Both fitnesses need the classifier: the class fitness learns with it, and every gallery is
+    // judged by it.
+    const fs::path classifierFile = strokeTypeClassifierPath(models);
+    std::optional<StrokeTypeClassifier> classifier;
     for (const StrokeClass stroke : classes) {
         const std::string id(strokeClassInfo(stroke).id);
         LearnSettings settings = base;
         settings.stroke = stroke;
         StrokeEvaluator evaluator = loadEvaluator(evaluatorPath(models, stroke));
+        if (!classifier) {
+            if (!fs::exists(classifierFile)) {
+                throw InputError(classifierFile.string() +
+                                 ": not found; train it with `--batch train-classifier --out " +
+                                 models.string() + "`");
+            }
+            classifier = loadStrokeTypeClassifier(classifierFile);
+        }
         StrokeLearner learner(settings, *writer, evaluator);
+        const StrokePriors priors =
+            measureStrokePriors(defaultDataset(), stroke, writer->setup().mapping.gamma);
+        learner.setGuide({&*classifier, &priors});
         const fs::path folder = learningClassFolder(run, stroke);
         const auto begin = std::chrono::steady_clock::now();
         std::optional<LearnState> saved;
@@ -157,7 +179,7 @@ int learn(const std::vector<std::string>& arguments) {
         // The split is taken before the gallery is written, so it covers the generations only.
         const double writing = learner.writingSeconds(), scoring = learner.scoringSeconds(),
                      de = learner.deSeconds();
-        writeResults(folder, learner);
+        writeResults(folder, learner, {&*classifier, &typeCheck(), &priors});
         if (ran > 0) {
             const double perGeneration = 1000.0 / ran;
             std::cout << std::fixed << std::setprecision(1) << id << ": timing: " << ran

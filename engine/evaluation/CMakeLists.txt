@@ -6,6 +6,7 @@ target_sources(calligraphy_engine PRIVATE
   model_file.cpp
   stroke_evaluator.cpp
   stroke_score.cpp
+  stroke_type_classifier.cpp
 )
 target_link_libraries(calligraphy_engine PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_link_libraries(calligraphy_engine PRIVATE opencv_core opencv_imgproc)

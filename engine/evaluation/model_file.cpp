@@ -1,14 +1,12 @@
 #include "evaluation/model_file.h"
 
-#include <cmath>
-#include <cstring>
-
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
 #include "core/sealed_file.h"
+#include "nn/network_codec.h"
 
 namespace calligraphy {
 
@@ -62,17 +60,6 @@ TrainingRecord trainingFromJson(const std::string& text, const std::string& sour
     return record;
 }
 
-// Every weight tensor with its file name: "layer<index in the network>.<weight|bias>".
-std::vector<std::pair<std::string, nn::Parameter>> namedTensors(nn::Sequential& network) {
-    std::vector<std::pair<std::string, nn::Parameter>> tensors;
-    for (std::size_t layer = 0; layer < network.size(); ++layer) {
-        for (const nn::Parameter& parameter : network.layer(layer).parameters()) {
-            tensors.emplace_back("layer" + std::to_string(layer) + "." + parameter.name, parameter);
-        }
-    }
-    return tensors;
-}
-
 }  // namespace
 
 std::filesystem::path evaluatorPath(const std::filesystem::path& folder, StrokeClass stroke) {
@@ -82,24 +69,10 @@ std::filesystem::path evaluatorPath(const std::filesystem::path& folder, StrokeC
 std::vector<std::uint8_t> encodeEvaluator(StrokeEvaluator& evaluator) {
     ByteWriter payload;
     payload.string(strokeClassInfo(evaluator.strokeClass()).id);
-    const std::vector<std::string> architecture = evaluator.autoEncoder().architecture();
-    payload.varint(architecture.size());
-    for (const std::string& line : architecture) {
-        payload.string(line);
-    }
-    payload.string(trainingToJson(evaluator.training()).dump());
     nn::Sequential& network = evaluator.autoEncoder().network();
-    const std::vector<std::pair<std::string, nn::Parameter>> tensors = namedTensors(network);
-    payload.varint(tensors.size());
-    for (const auto& [name, parameter] : tensors) {
-        payload.string(name);
-        for (const int dim :
-             {parameter.shape.n, parameter.shape.c, parameter.shape.h, parameter.shape.w}) {
-            payload.varint(static_cast<std::uint64_t>(dim));
-        }
-        static_assert(sizeof(float) == 4, "model files store IEEE float32");
-        payload.raw(parameter.value->data(), parameter.value->size() * sizeof(float));
-    }
+    nn::writeArchitecture(payload, network);
+    payload.string(trainingToJson(evaluator.training()).dump());
+    nn::writeTensors(payload, network);
     return sealPayload(kModelFormat, payload.bytes());
 }
 
@@ -116,49 +89,10 @@ StrokeEvaluator decodeEvaluator(const std::vector<std::uint8_t>& bytes, const st
         throw InputError(source + ": unknown stroke class '" + id + "'");
     }
     StrokeEvaluator evaluator(*stroke);
-    const std::vector<std::string> expected = evaluator.autoEncoder().architecture();
-    std::vector<std::string> architecture(in.bounded(1000, "layer count"));
-    for (std::string& line : architecture) {
-        line = in.string();
-    }
-    if (architecture != expected) {
-        std::string first;
-        for (std::size_t i = 0; i < std::max(architecture.size(), expected.size()); ++i) {
-            const std::string a = i < architecture.size() ? architecture[i] : "(none)";
-            const std::string b = i < expected.size() ? expected[i] : "(none)";
-            if (a != b) {
-                first = "layer " + std::to_string(i) + " is '" + a + "', expected '" + b + "'";
-                break;
-            }
-        }
-        throw InputError(source + ": of another architecture (" + first + ")");
-    }
-    evaluator.training() = trainingFromJson(in.string(), source);
-
     nn::Sequential& network = evaluator.autoEncoder().network();
-    const std::vector<std::pair<std::string, nn::Parameter>> tensors = namedTensors(network);
-    if (in.bounded(1000, "tensor count") != tensors.size()) {
-        in.fail("has the wrong number of weight tensors");
-    }
-    for (const auto& [name, parameter] : tensors) {
-        const std::string stored = in.string();
-        nn::Shape shape;
-        shape.n = static_cast<int>(in.bounded(1 << 24, "dimension"));
-        shape.c = static_cast<int>(in.bounded(1 << 24, "dimension"));
-        shape.h = static_cast<int>(in.bounded(1 << 24, "dimension"));
-        shape.w = static_cast<int>(in.bounded(1 << 24, "dimension"));
-        if (stored != name || shape != parameter.shape) {
-            in.fail("has tensor '" + stored + "' of shape " + shape.str() + " where '" + name +
-                    "' of shape " + parameter.shape.str() + " belongs");
-        }
-        const std::size_t byteCount = parameter.value->size() * sizeof(float);
-        std::memcpy(parameter.value->data(), in.take(byteCount), byteCount);
-        for (const float value : *parameter.value) {
-            if (!std::isfinite(value)) {
-                in.fail("has a non-finite weight in " + name);
-            }
-        }
-    }
+    nn::readArchitecture(in, network);
+    evaluator.training() = trainingFromJson(in.string(), source);
+    nn::readTensors(in, network);
     if (in.remaining() != 0) {
         in.fail("has unexpected bytes after the last tensor");
     }

@@ -4,7 +4,9 @@ target_sources(calligraphy_engine PRIVATE
   learning_run_folder.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
+  stroke_priors.cpp
   stroke_type_check.cpp
+  stroke_type_training.cpp
   test_problems.cpp
   trajectory_model.cpp
 )

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/random.h"
+
 namespace calligraphy {
 
 /// The box of Eq. 5: lower[j] ≤ ω_j ≤ upper[j] for every dimension j. (Eq. 5 prints strict
@@ -35,6 +37,11 @@ class DeProblem {
     /// Called after a batch when its candidate `index` became the best-ever vector (Algorithm 1,
     /// lines 16–18: the problem may keep what it produced for it, e.g. the written strokes).
     virtual void onNewBest(std::size_t /*index*/) {}
+    /// Whether the problem draws the initial population itself (initialMember) instead of Eq. 6's
+    /// uniform draw over the box — a prior on where good vectors lie. Its members must lie within
+    /// bounds() and come from `random` alone (determinism).
+    virtual bool drawsInitialMembers() const { return false; }
+    virtual std::vector<double> initialMember(Random& /*random*/) const { return {}; }
 };
 
 }  // namespace calligraphy

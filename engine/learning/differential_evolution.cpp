@@ -1,5 +1,7 @@
 #include "learning/differential_evolution.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -149,6 +151,13 @@ DePopulation initialiseDe(DeProblem& problem, const DeSettings& settings) {
     DePopulation population;
     population.members.assign(np, std::vector<double>(d));
     for (auto& member : population.members) {
+        if (problem.drawsInitialMembers()) {
+            member = problem.initialMember(random);
+            for (std::size_t j = 0; j < d; ++j) {
+                member[j] = std::clamp(member[j], bounds.lower[j], bounds.upper[j]);
+            }
+            continue;
+        }
         for (std::size_t j = 0; j < d; ++j) {  // Eq. 6
             member[j] = bounds.lower[j] + random.uniform() * (bounds.upper[j] - bounds.lower[j]);
         }

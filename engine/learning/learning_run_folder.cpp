@@ -34,27 +34,26 @@ std::string numbered(int value, int width) {
     return name.str();
 }
 
-// The first 25 real test strokes of the class: the diversity the gallery is compared with.
-std::vector<GrayImage> realStrokes(const StrokeDataset& dataset, StrokeClass stroke) {
-    std::vector<SampleSpec> test = selectClassSamples(dataset, stroke).test;
-    test.resize(std::min<std::size_t>(test.size(), 25));
-    return renderSamples(dataset, test);
-}
-
 std::string qualityJson(StrokeClass stroke, const LearningQuality& quality) {
-    std::ostringstream json;
-    json << std::setprecision(6) << "{\n  \"class\": \"" << strokeClassInfo(stroke).id
-         << "\",\n  \"gallery_mean_score\": " << quality.galleryMeanScore
-         << ",\n  \"recognised_as_class\": " << quality.recognisedAsClass
-         << ",\n  \"gallery_mean_pairwise_difference\": " << quality.galleryPairwiseDifference
-         << ",\n  \"real_mean_pairwise_difference\": " << quality.realPairwiseDifference
-         << ",\n  \"read_as\": {";
-    for (const StrokeClassInfo& info : strokeClassTable()) {
-        json << "\"" << info.id << "\": " << quality.readAs[static_cast<std::size_t>(info.stroke)]
-             << ", ";
-    }
-    json << "\"none\": " << quality.readAsNone << "}\n}\n";
-    return json.str();
+    nlohmann::ordered_json json = {
+        {"class", std::string(strokeClassInfo(stroke).id)},
+        {"gallery_mean_score", quality.galleryMeanScore},
+        {"recognised_as_class", quality.recognisedAsClass},
+        {"knn_recognised_as_class", quality.knnRecognised},
+        {"gallery_mean_pairwise_difference", quality.galleryPairwiseDifference},
+        {"real_mean_pairwise_difference", quality.realPairwiseDifference},
+        {"mean_path_direction_agreement", quality.meanPathDirection},
+        {"mean_path_retrace", quality.meanPathRetrace},
+        {"true_scale_in_range", quality.extentInRange},
+        {"mean_length_mm", quality.meanLengthMm},
+        {"mean_aspect", quality.meanAspect},
+        {"real_length_mm_5_95", {quality.realLengthLowMm, quality.realLengthHighMm}},
+        {"real_aspect_5_95", {quality.realAspectLow, quality.realAspectHigh}},
+        {"mean_stroke_width_mm", quality.meanStrokeWidthMm},
+        {"real_stroke_width_mm_5_95", {quality.realWidthLowMm, quality.realWidthHighMm}},
+        {"read_as", quality.readAs},
+    };
+    return json.dump(2) + "\n";
 }
 
 }  // namespace
@@ -63,14 +62,65 @@ fs::path learningClassFolder(const fs::path& run, StrokeClass stroke) {
     return run / std::string(strokeClassInfo(stroke).id);
 }
 
+LearningQuality judgeGallery(const std::vector<GrayImage>& gallery,
+                             const std::vector<SampleMeasure>& measures,
+                             const StrokeTrajectory& meanPath, const WritingSetup& setup,
+                             StrokeClass stroke, const QualityJudge& judge) {
+    LearningQuality quality;
+    const StrokePriors& priors = *judge.priors;
+    double scoreSum = 0, lengthSum = 0, aspectSum = 0, widthSum = 0;
+    int inRange = 0;
+    for (const SampleMeasure& m : measures) {
+        scoreSum += m.score;
+        lengthSum += std::max(m.inkWidthMm, m.inkHeightMm);
+        aspectSum += m.inkWidthMm / std::max(m.inkHeightMm, 1e-6);
+        widthSum += m.strokeWidthMm;
+        inRange +=
+            extentExcess(m.inkWidthMm, m.inkHeightMm, m.strokeWidthMm, priors) == 0.0 ? 1 : 0;
+    }
+    const double count = std::max<double>(1, static_cast<double>(gallery.size()));
+    quality.galleryMeanScore = scoreSum / count;
+    quality.meanLengthMm = lengthSum / count;
+    quality.meanAspect = aspectSum / count;
+    quality.meanStrokeWidthMm = widthSum / count;
+    quality.realWidthLowMm = priors.widthLowMm;
+    quality.realWidthHighMm = priors.widthHighMm;
+    quality.realLengthLowMm = priors.lengthLowMm;
+    quality.realLengthHighMm = priors.lengthHighMm;
+    quality.realAspectLow = priors.aspectLow;
+    quality.realAspectHigh = priors.aspectHigh;
+    quality.extentInRange = inRange / count;
+    const int own = judge.classifier->labelOf(stroke);
+    quality.readAs[std::string(strokeClassInfo(stroke).id)] = 0;  // always listed, even when 0
+    int recognised = 0;
+    for (const StrokeTypeReading& reading : judge.classifier->read(gallery)) {
+        const std::string name =
+            reading.accepted || reading.label == judge.classifier->rejectLabel()
+                ? judge.classifier->labels()[static_cast<std::size_t>(reading.label)]
+                : "unrecognised";
+        ++quality.readAs[name];
+        recognised += reading.accepted && reading.label == own ? 1 : 0;
+    }
+    quality.recognisedAsClass = recognised / count;
+    if (judge.knn != nullptr) {
+        quality.knnRecognised = judge.knn->recognitionRate(gallery, stroke);
+    }
+    quality.galleryPairwiseDifference = meanPairwiseDifference(gallery);
+    quality.realPairwiseDifference = priors.realDiversity;
+    const StrokeMotion motion = measureStrokeMotion(meanPath, setup);
+    quality.meanPathRetrace = motion.retrace();
+    quality.meanPathDirection = directionAgreement(motion.shape, priors);
+    return quality;
+}
+
 LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& learner,
-                                     const StrokeTypeCheck& typeCheck, const StrokeDataset& dataset,
-                                     int galleryCount, std::vector<GrayImage>* galleryOut) {
+                                     const QualityJudge& judge, int galleryCount,
+                                     std::vector<GrayImage>* galleryOut) {
     const LearnState& state = learner.state();
     writeFileAtomically(folder / "history.csv", historyCsv(state));
     writeFileAtomically(folder / "model.json", trajectoryModelJson(state));
-    std::vector<double> scores;
-    const std::vector<GrayImage> gallery = learner.gallery(galleryCount, &scores);
+    std::vector<SampleMeasure> measures;
+    const std::vector<GrayImage> gallery = learner.gallery(galleryCount, nullptr, &measures);
     for (std::size_t i = 0; i < gallery.size(); ++i) {
         writePngFile(gallery[i], folder / "gallery" / numbered(static_cast<int>(i), 3));
     }
@@ -79,23 +129,13 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     }
     writePngFile(tileImages(gallery, 5, 3), folder / "gallery.png");
     writePngFile(tileImages(state.stages, 15, 3), folder / "stages.png");
-    double sum = 0;
-    for (const double s : scores) {
-        sum += s;
-    }
-    const StrokeClass stroke = state.settings.stroke;
-    LearningQuality quality;
-    quality.galleryMeanScore = scores.empty() ? 0.0 : sum / static_cast<double>(scores.size());
-    for (const std::optional<StrokeClass>& verdict : typeCheck.classify(gallery)) {
-        ++(verdict ? quality.readAs[static_cast<std::size_t>(*verdict)] : quality.readAsNone);
-    }
-    quality.recognisedAsClass = gallery.empty() ? 0.0
-                                                : quality.readAs[static_cast<std::size_t>(stroke)] /
-                                                      static_cast<double>(gallery.size());
-    quality.galleryPairwiseDifference = meanPairwiseDifference(gallery);
-    quality.realPairwiseDifference = meanPairwiseDifference(realStrokes(dataset, stroke));
+    StrokeTrajectory meanPath;
+    meanPath.points = decodeTrajectoryModel(state.population.bestEver).mean;
+    meanPath.order = state.settings.order;
+    const LearningQuality quality = judgeGallery(
+        gallery, measures, meanPath, learner.writingSetup(), state.settings.stroke, judge);
     // Last: its presence marks the folder as a finished run.
-    writeFileAtomically(folder / "quality.json", qualityJson(stroke, quality));
+    writeFileAtomically(folder / "quality.json", qualityJson(state.settings.stroke, quality));
     if (galleryOut != nullptr) {
         *galleryOut = gallery;
     }
@@ -104,14 +144,14 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
 
 std::string describeMisreadings(const LearningQuality& quality, StrokeClass stroke) {
     std::vector<std::pair<int, std::string>> misreadings;
-    for (const StrokeClassInfo& info : strokeClassTable()) {
-        const int count = quality.readAs[static_cast<std::size_t>(info.stroke)];
-        if (info.stroke != stroke && count > 0) {
-            misreadings.emplace_back(count, std::string(info.hanzi) + " " + std::string(info.id));
+    const std::string own(strokeClassInfo(stroke).id);
+    for (const auto& [name, count] : quality.readAs) {
+        if (name == own || count <= 0) {
+            continue;
         }
-    }
-    if (quality.readAsNone > 0) {
-        misreadings.emplace_back(quality.readAsNone, "unrecognised");
+        const auto other = strokeClassFromId(name);
+        misreadings.emplace_back(
+            count, other ? std::string(strokeClassInfo(*other).hanzi) + " " + name : name);
     }
     std::stable_sort(misreadings.begin(), misreadings.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -137,13 +177,22 @@ LearningQuality readLearningQuality(const fs::path& folder) {
         quality.galleryPairwiseDifference =
             json.at("gallery_mean_pairwise_difference").get<double>();
         quality.realPairwiseDifference = json.at("real_mean_pairwise_difference").get<double>();
+        quality.knnRecognised = json.value("knn_recognised_as_class", -1.0);
+        quality.meanPathDirection = json.value("mean_path_direction_agreement", -1.0);
+        quality.meanPathRetrace = json.value("mean_path_retrace", -1.0);
+        quality.extentInRange = json.value("true_scale_in_range", -1.0);
+        quality.meanLengthMm = json.value("mean_length_mm", 0.0);
+        quality.meanAspect = json.value("mean_aspect", 0.0);
+        if (json.contains("real_length_mm_5_95")) {
+            quality.realLengthLowMm = json.at("real_length_mm_5_95").at(0).get<double>();
+            quality.realLengthHighMm = json.at("real_length_mm_5_95").at(1).get<double>();
+            quality.realAspectLow = json.at("real_aspect_5_95").at(0).get<double>();
+            quality.realAspectHigh = json.at("real_aspect_5_95").at(1).get<double>();
+        }
         if (json.contains("read_as")) {
-            const auto& readAs = json.at("read_as");
-            for (const StrokeClassInfo& info : strokeClassTable()) {
-                quality.readAs[static_cast<std::size_t>(info.stroke)] =
-                    readAs.value(std::string(info.id), 0);
+            for (const auto& [name, count] : json.at("read_as").items()) {
+                quality.readAs[name] = count.get<int>();
             }
-            quality.readAsNone = readAs.value("none", 0);
         }
         return quality;
     } catch (const nlohmann::json::exception& error) {

@@ -4,12 +4,15 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/gray_image.h"
+#include "evaluation/stroke_type_classifier.h"
 #include "learning/stroke_learner.h"
+#include "learning/stroke_priors.h"
 #include "learning/stroke_type_check.h"
 #include "strokes/stroke_dataset.h"
 
@@ -34,30 +37,52 @@ namespace calligraphy {
 /// RUN/<class id>.
 std::filesystem::path learningClassFolder(const std::filesystem::path& run, StrokeClass stroke);
 
-/// What quality.json records.
+/// What quality.json records: how the project's stroke-type classifier reads the gallery
+/// (the measure of "is it the stroke"), the k-NN check's second opinion, the mean path's motion
+/// and direction, the samples' true-scale size, and the gallery's variety beside real strokes'.
 struct LearningQuality {
     double galleryMeanScore = 0;           ///< mean Eq. 10 score of the gallery samples
-    double recognisedAsClass = 0;          ///< fraction the independent check recognises, [0, 1]
+    double recognisedAsClass = 0;          ///< fraction the classifier accepts as the class, [0, 1]
+    double knnRecognised = -1;             ///< the k-NN check's fraction (−1: not measured)
     double galleryPairwiseDifference = 0;  ///< diversity of the gallery (meanPairwiseDifference)
     double realPairwiseDifference = 0;     ///< the same for 25 real test strokes of the class
-    /// What the check read each gallery sample as: counts per class (the intended one
-    /// included) and of samples it recognised as no class. All zero in a quality.json written
-    /// before these were recorded.
-    std::array<int, kStrokeClassCount> readAs{};
-    int readAsNone = 0;
+    double meanPathDirection = -1;  ///< directionAgreement of the mean path (−1: not measured)
+    double meanPathRetrace = -1;  ///< path / ink centre line of the mean path (−1: not measured)
+    double extentInRange = -1;    ///< fraction of samples within the class's 5–95 % true-scale
+                                  ///< length, aspect and width (−1: not measured)
+    double meanLengthMm = 0;      ///< mean longer side of the samples' ink, mm
+    double meanAspect = 0;        ///< mean width / height of the samples' ink
+    /// The class's real strokes at true scale (StrokePriors): 5 % and 95 % quantiles.
+    double realLengthLowMm = 0, realLengthHighMm = 0, realAspectLow = 0, realAspectHigh = 0;
+    double meanStrokeWidthMm = 0;  ///< mean brush width along the samples' paths, mm
+    double realWidthLowMm = 0, realWidthHighMm = 0;
+    /// What the classifier read each gallery sample as: label → count (the class's own id
+    /// included; "unrecognised" for the rejected ones).
+    std::map<std::string, int> readAs;
 };
 
-/// The samples the check did not recognise as `stroke`, most frequent first: e.g.
-/// "横折钩 hengzhegou 20, unrecognised 2"; empty when there are none (or none recorded).
+/// The samples not read as `stroke`, most frequent first: e.g.
+/// "横折钩 hengzhegou 20, not-a-stroke 3, unrecognised 2"; empty when there are none.
 std::string describeMisreadings(const LearningQuality& quality, StrokeClass stroke);
 
+/// What judges a finished run's gallery. The classifier is not thread-safe.
+struct QualityJudge {
+    StrokeTypeClassifier* classifier = nullptr;  ///< required
+    const StrokeTypeCheck* knn = nullptr;        ///< optional second opinion
+    const StrokePriors* priors = nullptr;        ///< required: the class's real strokes
+};
+
 /// Writes the finished run's results (everything above but the checkpoint) into `folder`.
-/// The type check and the real strokes it compares the gallery with come from `dataset`.
 /// Returns the quality figures and, through `galleryOut`, the gallery images.
 LearningQuality writeLearningResults(const std::filesystem::path& folder, StrokeLearner& learner,
-                                     const StrokeTypeCheck& typeCheck, const StrokeDataset& dataset,
-                                     int galleryCount = 25,
+                                     const QualityJudge& judge, int galleryCount = 25,
                                      std::vector<GrayImage>* galleryOut = nullptr);
+
+/// Measures a gallery (images and their SampleMeasure) and the run's mean path.
+LearningQuality judgeGallery(const std::vector<GrayImage>& gallery,
+                             const std::vector<SampleMeasure>& measures,
+                             const StrokeTrajectory& meanPath, const WritingSetup& setup,
+                             StrokeClass stroke, const QualityJudge& judge);
 
 /// True when `folder` holds a finished run (its quality.json exists).
 bool isFinishedLearningFolder(const std::filesystem::path& folder);

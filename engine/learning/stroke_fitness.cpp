@@ -1,12 +1,15 @@
 #include "learning/stroke_fitness.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "core/errors.h"
 #include "core/parallel.h"
 #include "core/random.h"
+#include "learning/stroke_type_check.h"
 
 namespace calligraphy {
 
@@ -16,9 +19,47 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
+const char* fitnessKindName(FitnessKind kind) {
+    return kind == FitnessKind::Paper ? "paper" : "class";
+}
+
+FitnessKind fitnessKindFromName(const std::string& name) {
+    if (name == "paper") {
+        return FitnessKind::Paper;
+    }
+    if (name == "class") {
+        return FitnessKind::Class;
+    }
+    throw InputError("unknown fitness '" + name + "' (expected class or paper)");
+}
+
+double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors) {
+    return sample.score * (0.1 + 0.9 * sample.classProbability) *
+           std::exp(-6.0 * extentExcess(sample.inkWidthMm, sample.inkHeightMm, sample.strokeWidthMm,
+                                        priors, 0.08)) *
+           std::exp(-3.0 * std::max(0.0, sample.retrace - 1.1)) * (0.2 + 0.8 * sample.direction);
+}
+
+double classModelFitness(const std::vector<double>& qualities, double diversity,
+                         const StrokePriors& priors) {
+    double sum = 0;
+    for (const double q : qualities) {
+        sum += q;
+    }
+    const double mean = qualities.empty() ? 0.0 : sum / static_cast<double>(qualities.size());
+    const double wanted = 0.6 * priors.realDiversity;
+    const double variety = wanted > 0 ? std::min(1.0, diversity / wanted) : 1.0;
+    return mean * (0.7 + 0.3 * variety);
+}
+
 StrokeFitness::StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evaluator, int points,
-                             int samples, PointOrder order)
-    : writer_(writer), evaluator_(evaluator), points_(points), samples_(samples), order_(order) {
+                             int samples, PointOrder order, FitnessKind kind)
+    : writer_(writer),
+      evaluator_(evaluator),
+      points_(points),
+      samples_(samples),
+      order_(order),
+      kind_(kind) {
     trajectoryModelDimension(points);  // checks T
     if (samples < 1) {
         throw std::invalid_argument("The number of samples per model l must be at least 1 (got " +
@@ -26,9 +67,71 @@ StrokeFitness::StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evalua
     }
 }
 
+std::vector<double> strokeShapedMember(int points, const StrokePriors& priors, double gammaMm,
+                                       Random& random) {
+    const double box = strokeBoxScale(priors, gammaMm);
+    const DeBounds bounds = trajectoryModelBounds(points, box);
+    const double low = std::min(priors.lengthLowMm / gammaMm, box);
+    const double length = random.uniform(low, box);
+    std::vector<double> x{0}, y{0}, shares;
+    double shareSum = 0;
+    for (int t = 1; t < points; ++t) {
+        shares.push_back(random.uniform(0.3, 1.0));
+        shareSum += shares.back();
+    }
+    double heading = random.uniform(0, 6.283185307179586);
+    for (int t = 1; t < points; ++t) {
+        if (t > 1) {
+            heading += random.uniform() < 0.25
+                           ? (random.uniform() < 0.5 ? -1 : 1) * random.uniform(1.2, 2.6)
+                           : 0.5 * random.normal();
+        }
+        const double step = length * shares[static_cast<std::size_t>(t - 1)] / shareSum;
+        x.push_back(x.back() + step * std::cos(heading));
+        y.push_back(y.back() + step * std::sin(heading));
+    }
+    // Fit the walk into the box: shrink it if it is larger, then place it at random inside.
+    const auto [minX, maxX] = std::minmax_element(x.begin(), x.end());
+    const auto [minY, maxY] = std::minmax_element(y.begin(), y.end());
+    const double extent = std::max(*maxX - *minX, *maxY - *minY);
+    const double shrink = extent > box ? box / extent : 1.0;
+    const double offsetX = random.uniform(0, box - (*maxX - *minX) * shrink);
+    const double offsetY = random.uniform(0, box - (*maxY - *minY) * shrink);
+    const double originX = *minX, originY = *minY;
+    std::vector<double> omega(bounds.lower.size());
+    const std::size_t half = omega.size() / 2;
+    for (std::size_t t = 0; t < static_cast<std::size_t>(points); ++t) {
+        omega[3 * t + 0] = offsetX + (x[t] - originX) * shrink;
+        omega[3 * t + 1] = offsetY + (y[t] - originY) * shrink;
+        omega[3 * t + 2] = random.uniform(0.4, 2.5);
+    }
+    for (std::size_t j = half; j < omega.size(); ++j) {
+        omega[j] = bounds.lower[j] + random.uniform() * (bounds.upper[j] - bounds.lower[j]);
+    }
+    return omega;
+}
+
+std::vector<double> StrokeFitness::initialMember(Random& random) const {
+    return strokeShapedMember(points_, *guide_.priors, writer_.setup().mapping.gamma, random);
+}
+
+DeBounds StrokeFitness::bounds() const {
+    if (kind_ == FitnessKind::Class && guide_.priors != nullptr) {
+        return trajectoryModelBounds(points_,
+                                     strokeBoxScale(*guide_.priors, writer_.setup().mapping.gamma));
+    }
+    return trajectoryModelBounds(points_);
+}
+
 std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<double>>& candidates,
                                                  int perCandidate, std::uint64_t seed,
-                                                 std::vector<double>& scores) {
+                                                 std::vector<SampleMeasure>& measures) {
+    const bool guided = kind_ == FitnessKind::Class;
+    if (guided && (guide_.classifier == nullptr || guide_.priors == nullptr)) {
+        throw InputError(
+            "the class fitness needs the stroke-type classifier and the class's "
+            "priors (train them with train-classifier, or choose the paper fitness)");
+    }
     const std::size_t l = static_cast<std::size_t>(perCandidate);
     const std::size_t total = candidates.size() * l;
     std::vector<TrajectoryModel> models;
@@ -38,6 +141,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
     }
     std::vector<GrayImage> images(total);
     std::vector<char> written(total, 0);
+    measures.assign(total, SampleMeasure{});
     const std::uint64_t base = mix64(seed);
     const auto writeStart = std::chrono::steady_clock::now();
     const auto interrupted = [this] {
@@ -53,6 +157,14 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
             WrittenStroke stroke = writer_.write(trajectory, random.next());
             written[s] = stroke.blank ? 0 : 1;
             images[s] = std::move(stroke.scored);
+            measures[s].inkWidthMm = stroke.inkWidthMm;
+            measures[s].inkHeightMm = stroke.inkHeightMm;
+            if (guide_.priors != nullptr && written[s]) {
+                const StrokeMotion motion = measureStrokeMotion(trajectory, writer_.setup());
+                measures[s].strokeWidthMm = motion.strokeWidthMm;
+                measures[s].retrace = motion.retrace();
+                measures[s].direction = directionAgreement(motion.shape, *guide_.priors);
+            }
         } catch (const InputError&) {
             written[s] = 0;  // unwritable sample (e.g. collapsed to one point): scores 0
         }
@@ -66,11 +178,22 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
     }
 
     const auto scoreStart = std::chrono::steady_clock::now();
-    scores = evaluator_.score(images);
+    const std::vector<double> scores = evaluator_.score(images);
+    std::vector<std::vector<double>> probabilities;
+    int label = -1;
+    if (guided) {
+        probabilities = guide_.classifier->probabilities(images);
+        label = guide_.classifier->labelOf(guide_.priors->stroke);
+    }
     scoringSeconds_ += secondsSince(scoreStart);
     for (std::size_t s = 0; s < total; ++s) {
-        if (!written[s]) {
-            scores[s] = 0.0;
+        SampleMeasure& m = measures[s];
+        m.score = written[s] ? scores[s] : 0.0;
+        if (guided && label >= 0) {
+            m.classProbability = written[s] ? probabilities[s][static_cast<std::size_t>(label)] : 0;
+            m.quality = classSampleQuality(m, *guide_.priors);
+        } else {
+            m.quality = m.score;
         }
     }
     return images;
@@ -78,16 +201,27 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
 
 std::vector<double> StrokeFitness::fitness(const std::vector<std::vector<double>>& candidates,
                                            std::uint64_t seed) {
-    std::vector<double> scores;
-    lastImages_ = writeBatch(candidates, samples_, seed, scores);
+    std::vector<SampleMeasure> measures;
+    lastImages_ = writeBatch(candidates, samples_, seed, measures);
     const std::size_t l = static_cast<std::size_t>(samples_);
     std::vector<double> fitness(candidates.size(), 0.0);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-        double sum = 0;
+        std::vector<double> qualities;
         for (std::size_t k = 0; k < l; ++k) {
-            sum += scores[i * l + k];
+            qualities.push_back(measures[i * l + k].quality);
         }
-        fitness[i] = sum / static_cast<double>(l);  // Eq. 14's expectation, l samples
+        if (kind_ == FitnessKind::Class) {
+            const std::vector<GrayImage> own(
+                lastImages_.begin() + static_cast<std::ptrdiff_t>(i * l),
+                lastImages_.begin() + static_cast<std::ptrdiff_t>((i + 1) * l));
+            fitness[i] = classModelFitness(qualities, meanPairwiseDifference(own), *guide_.priors);
+        } else {
+            double sum = 0;
+            for (const double q : qualities) {
+                sum += q;
+            }
+            fitness[i] = sum / static_cast<double>(l);  // Eq. 14's expectation, l samples
+        }
     }
     return fitness;
 }
@@ -99,12 +233,18 @@ void StrokeFitness::onNewBest(std::size_t index) {
 }
 
 std::vector<GrayImage> StrokeFitness::writeSamples(const std::vector<double>& omega, int count,
-                                                   std::uint64_t seed,
-                                                   std::vector<double>* scores) {
-    std::vector<double> local;
+                                                   std::uint64_t seed, std::vector<double>* scores,
+                                                   std::vector<SampleMeasure>* measures) {
+    std::vector<SampleMeasure> local;
     std::vector<GrayImage> images = writeBatch({omega}, count, seed, local);
     if (scores) {
-        *scores = local;
+        scores->clear();
+        for (const SampleMeasure& m : local) {
+            scores->push_back(m.score);
+        }
+    }
+    if (measures) {
+        *measures = std::move(local);
     }
     return images;
 }

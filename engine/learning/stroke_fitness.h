@@ -7,7 +7,9 @@
 
 #include "core/gray_image.h"
 #include "evaluation/stroke_evaluator.h"
+#include "evaluation/stroke_type_classifier.h"
 #include "learning/de_problem.h"
+#include "learning/stroke_priors.h"
 #include "learning/trajectory_model.h"
 #include "robot/stroke_writer.h"
 
@@ -19,6 +21,59 @@ class GenerationInterrupted : public std::runtime_error {
   public:
     GenerationInterrupted() : std::runtime_error("the generation was interrupted") {}
 };
+
+/// What a learned stroke is rewarded for (LearnSettings::fitness).
+enum class FitnessKind {
+    /// The paper's Eq. 14: the mean Eq. 10 score of the class's auto-encoder. It sees only the
+    /// normalised ink, so it pays for loops that reconstruct well, for any size and for any
+    /// pen path, scrubbing back and forth included.
+    Paper,
+    /// The default (issue 13): each sample's Eq. 10 score times what the auto-encoder cannot see
+    /// — the stroke-type classifier's probability that it is this class (not another type, not a
+    /// loop or two strokes), its true-scale size against the class's real strokes, a pen path
+    /// that lays its ink once, written in the class's direction — and the model's samples
+    /// rewarded for differing from each other as real strokes do. See classSampleQuality.
+    Class,
+};
+const char* fitnessKindName(FitnessKind kind);  ///< "paper" / "class"
+/// InputError for an unknown name.
+FitnessKind fitnessKindFromName(const std::string& name);
+
+/// What the class fitness needs besides the evaluator: the stroke-type classifier (not
+/// thread-safe: one fitness at a time) and the class's real-stroke priors.
+struct FitnessGuide {
+    StrokeTypeClassifier* classifier = nullptr;
+    const StrokePriors* priors = nullptr;
+};
+
+/// One written sample, measured.
+struct SampleMeasure {
+    double score = 0;             ///< Eq. 10, 0 when blank or unwritable
+    double classProbability = 0;  ///< the classifier's probability of the class (class fitness)
+    double inkWidthMm = 0, inkHeightMm = 0;
+    double strokeWidthMm = 0;  ///< the brush's mean width along the path (StrokeMotion)
+    double retrace = 1;        ///< path / centre line (StrokeMotion)
+    double direction = 1;      ///< directionAgreement of its path
+    double quality = 0;        ///< the class fitness of this one sample (classSampleQuality)
+};
+
+/// The class fitness of one sample: score · (0.1 + 0.9·P(class)) · e^(−6·extent excess, aimed
+/// 8 % inside the real range)
+/// · e^(−3·max(0, retrace − 1.1)) · (0.2 + 0.8·direction). Each factor is softened (none reaches
+/// 0 on its own) so that early generations, where most samples are poor, still rank.
+double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors);
+/// The model's class fitness from its samples' qualities and their images' diversity D: mean
+/// quality · (0.7 + 0.3·min(1, D / (0.6·real diversity))).
+double classModelFitness(const std::vector<double>& qualities, double diversity,
+                         const StrokePriors& priors);
+
+/// A random model whose mean points run along a stroke: a walk from a random start, of a length
+/// drawn from the class's real 5–95 % range, in T − 1 segments with gentle turns and now and
+/// then a sharp one (a fold or a hook), pressures 0.4–2.5, spreads uniform as in Eq. 6. Only a
+/// prior of "a stroke of this size", never a real stroke's median: it knows nothing of the
+/// class's shape, which the learner must find.
+std::vector<double> strokeShapedMember(int points, const StrokePriors& priors, double gammaMm,
+                                       Random& random);
 
 /// Eq. 14 as a DE problem: the fitness of a trajectory model ω is the mean score of l strokes
 /// sampled from it (Eq. 13), written by the robot W(·) and scored by the class's evaluator.
@@ -35,11 +90,22 @@ class GenerationInterrupted : public std::runtime_error {
 class StrokeFitness : public DeProblem {
   public:
     /// std::invalid_argument for T < 2 or l < 1.
+    /// The class fitness also needs setGuide() before the first fitness().
     StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evaluator, int points, int samples,
-                  PointOrder order);
+                  PointOrder order, FitnessKind kind = FitnessKind::Paper);
+    void setGuide(const FitnessGuide& guide) { guide_ = guide; }
+    FitnessKind kind() const { return kind_; }
 
     std::size_t dimension() const override { return trajectoryModelDimension(points_); }
-    DeBounds bounds() const override { return trajectoryModelBounds(points_); }
+    /// The class fitness sizes the box to the class (strokeBoxScale); the paper's is the whole
+    /// stroke frame.
+    DeBounds bounds() const override;
+    /// The class fitness starts from written-looking strokes instead of Eq. 6's uniform points
+    /// (strokeShapedMember); the paper's from Eq. 6.
+    bool drawsInitialMembers() const override {
+        return kind_ == FitnessKind::Class && guide_.priors != nullptr;
+    }
+    std::vector<double> initialMember(Random& random) const override;
     std::vector<double> fitness(const std::vector<std::vector<double>>& candidates,
                                 std::uint64_t seed) override;
     /// Keeps the l images of the new best model (Algorithm 1, line 18).
@@ -47,11 +113,13 @@ class StrokeFitness : public DeProblem {
 
     /// Writes and scores `count` samples of one model with this seed (the gallery).
     std::vector<GrayImage> writeSamples(const std::vector<double>& omega, int count,
-                                        std::uint64_t seed, std::vector<double>* scores = nullptr);
+                                        std::uint64_t seed, std::vector<double>* scores = nullptr,
+                                        std::vector<SampleMeasure>* measures = nullptr);
 
     const std::vector<GrayImage>& bestSamples() const { return bestSamples_; }
     void setBestSamples(std::vector<GrayImage> samples) { bestSamples_ = std::move(samples); }
     int samples() const { return samples_; }
+    const StrokeWriter& writer() const { return writer_; }
     /// While *flag is true, fitness() stops writing (within about one stroke per thread) and
     /// throws GenerationInterrupted. nullptr: never interrupted.
     void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
@@ -63,13 +131,15 @@ class StrokeFitness : public DeProblem {
   private:
     std::vector<GrayImage> writeBatch(const std::vector<std::vector<double>>& candidates,
                                       int perCandidate, std::uint64_t seed,
-                                      std::vector<double>& scores);
+                                      std::vector<SampleMeasure>& measures);
 
     const StrokeWriter& writer_;
     StrokeEvaluator& evaluator_;
     int points_;
     int samples_;
     PointOrder order_;
+    FitnessKind kind_;
+    FitnessGuide guide_;
     std::vector<GrayImage> lastImages_;
     std::vector<GrayImage> bestSamples_;
     double writingSeconds_ = 0, scoringSeconds_ = 0;

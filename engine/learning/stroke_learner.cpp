@@ -15,7 +15,7 @@ namespace calligraphy {
 namespace {
 
 constexpr char kCheckpointMagic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
-constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 void putDouble(ByteWriter& out, double value) {
     out.raw(&value, sizeof value);  // IEEE 754 little-endian (x86-64, AArch64)
@@ -121,6 +121,7 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
     out.varint(s.seed);
     out.string(pointOrderName(s.order));
     out.string(writerKindName(s.writer));
+    out.string(fitnessKindName(s.fitness));
 
     const DePopulation& p = state.population;
     out.varint(static_cast<std::uint64_t>(p.generation));
@@ -174,6 +175,7 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
     s.seed = in.varint();
     s.order = pointOrderFromName(in.string());
     s.writer = writerKindFromName(in.string());
+    s.fitness = fitnessKindFromName(in.string());
 
     DePopulation& p = state.population;
     p.generation = static_cast<int>(in.bounded(100000000, "generation"));
@@ -223,7 +225,7 @@ const StrokeWriter& checkedWriter(const LearnSettings& settings, const StrokeWri
 StrokeLearner::StrokeLearner(const LearnSettings& settings, const StrokeWriter& writer,
                              StrokeEvaluator& evaluator)
     : fitness_(checkedWriter(settings, writer), evaluator, settings.points, settings.samples,
-               settings.order) {
+               settings.order, settings.fitness) {
     if (evaluator.strokeClass() != settings.stroke) {
         throw InputError(std::string("the evaluator is for class '") +
                          std::string(strokeClassInfo(evaluator.strokeClass()).id) +
@@ -248,11 +250,12 @@ void StrokeLearner::resume(LearnState state) {
     const LearnSettings& b = state_.settings;
     if (a.stroke != b.stroke || a.populationSize != b.populationSize || a.samples != b.samples ||
         a.points != b.points || a.F != b.F || a.Cr != b.Cr || a.seed != b.seed ||
-        a.order != b.order || a.writer != b.writer || a.generations != b.generations) {
+        a.order != b.order || a.writer != b.writer || a.generations != b.generations ||
+        a.fitness != b.fitness) {
         // G too: the 15 stages are placed at fractions of G, so a run cannot be stretched.
         throw InputError(
-            "the checkpoint was made with other settings (class, G, Np, l, T, F, Cr, seed, order "
-            "or writer); give the same ones, or start afresh without --resume");
+            "the checkpoint was made with other settings (class, G, Np, l, T, F, Cr, seed, order, "
+            "writer or fitness); give the same ones, or start afresh without --resume");
     }
     state_ = std::move(state);
     fitness_.setBestSamples(state_.bestSamples);
@@ -288,9 +291,11 @@ void StrokeLearner::recordStages() {
     }
 }
 
-std::vector<GrayImage> StrokeLearner::gallery(int count, std::vector<double>* scores) {
+std::vector<GrayImage> StrokeLearner::gallery(int count, std::vector<double>* scores,
+                                              std::vector<SampleMeasure>* measures) {
     return fitness_.writeSamples(state_.population.bestEver, count,
-                                 mix64(state_.settings.seed ^ 0x67616c6c657279ull), scores);
+                                 mix64(state_.settings.seed ^ 0x67616c6c657279ull), scores,
+                                 measures);
 }
 
 std::string trajectoryModelJson(const LearnState& state) {
@@ -307,6 +312,7 @@ std::string trajectoryModelJson(const LearnState& state) {
         {"class", std::string(strokeClassInfo(s.stroke).id)},
         {"order", pointOrderName(s.order)},
         {"writer", writerKindName(s.writer)},
+        {"fitness_kind", fitnessKindName(s.fitness)},
         {"points", s.points},
         {"mean", mean},
         {"spread", spread},

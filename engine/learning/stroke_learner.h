@@ -34,6 +34,8 @@ struct LearnSettings {
     /// 横折钩 0 %, 长撇 12 % recognised (README.md, "The learner").
     PointOrder order = PointOrder::AsGiven;
     WriterKind writer = WriterKind::Kinematic;
+    /// The class fitness (issue 13) by default; FitnessKind::Paper is the paper's Eq. 14.
+    FitnessKind fitness = FitnessKind::Class;
 };
 
 /// InputError naming the bad setting: G < 1, Np < 4, l < 1, T < 2, F ∉ (0, 2], Cr ∉ [0, 1].
@@ -57,7 +59,8 @@ struct LearnState {
     bool finished() const { return population.generation >= settings.generations; }
 };
 
-/// Checkpoint file (binary, little-endian; `CSLEARN\n` magic, format version 1): the settings,
+/// Checkpoint file (binary, little-endian; `CSLEARN\n` magic, format version 2 — 2 added the
+/// fitness kind): the settings,
 /// the population, the history and the images. Deliberately no timings, so an interrupted and
 /// an uninterrupted run leave identical checkpoints.
 std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state);
@@ -86,12 +89,17 @@ class StrokeLearner {
     /// random numbers come from the seed and the generation number alone). nullptr (default):
     /// never interrupted. start(), resume() and gallery() are not interrupted.
     void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
+    /// The classifier and priors the class fitness needs (before start() or resume()); they must
+    /// outlive the learner.
+    void setGuide(const FitnessGuide& guide) { fitness_.setGuide(guide); }
 
     const LearnState& state() const { return state_; }
     /// `count` fresh samples of ω_Δ, written and scored (the final gallery; seeded by the run's
     /// seed, so identical for a resumed run).
-    std::vector<GrayImage> gallery(int count, std::vector<double>* scores = nullptr);
+    std::vector<GrayImage> gallery(int count, std::vector<double>* scores = nullptr,
+                                   std::vector<SampleMeasure>* measures = nullptr);
 
+    const WritingSetup& writingSetup() const { return fitness_.writer().setup(); }
     double writingSeconds() const { return fitness_.writingSeconds(); }
     double scoringSeconds() const { return fitness_.scoringSeconds(); }
     double deSeconds() const { return totalSeconds_ - writingSeconds() - scoringSeconds(); }

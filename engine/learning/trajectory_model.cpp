@@ -14,16 +14,20 @@ std::size_t trajectoryModelDimension(int points) {
     return 6u * static_cast<std::size_t>(points);
 }
 
-DeBounds trajectoryModelBounds(int points) {
+DeBounds trajectoryModelBounds(int points, double box) {
+    if (!(box > 0 && box <= 1)) {
+        throw std::invalid_argument("the trajectory box must be in (0, 1] (got " +
+                                    std::to_string(box) + ")");
+    }
     const std::size_t d = trajectoryModelDimension(points);
     DeBounds bounds{std::vector<double>(d, 0.0), std::vector<double>(d, 0.0)};
     const std::size_t half = d / 2;
     for (std::size_t t = 0; t < half / 3; ++t) {
-        bounds.upper[3 * t + 0] = 1.0;
-        bounds.upper[3 * t + 1] = 1.0;
+        bounds.upper[3 * t + 0] = box;
+        bounds.upper[3 * t + 1] = box;
         bounds.upper[3 * t + 2] = kMaxPressure;
-        bounds.upper[half + 3 * t + 0] = kMaxCoordinateSpread;
-        bounds.upper[half + 3 * t + 1] = kMaxCoordinateSpread;
+        bounds.upper[half + 3 * t + 0] = kMaxCoordinateSpread * box;
+        bounds.upper[half + 3 * t + 1] = kMaxCoordinateSpread * box;
         bounds.upper[half + 3 * t + 2] = kMaxPressureSpread;
     }
     return bounds;

@@ -18,21 +18,26 @@ namespace calligraphy {
 /// Bounds (Eq. 5, our choice where the paper is silent):
 ///   μ_x, μ_y ∈ [0, 1]   the stroke frame (see TrajectoryPoint; 1 = γ = 60 mm by default)
 ///   μ_p ∈ [0, 5]        the paper's p_z ∈ (0, 5), closed so the box is one DE can sample
-///   σ_x, σ_y ∈ [0, kMaxCoordinateSpread]   at most 3 mm at γ = 60 mm: samples of one model
-///                        stay the same stroke, yet differ visibly (Fig. 10–11)
+///   σ_x, σ_y ∈ [0, kMaxCoordinateSpread × box]   (box: trajectoryModelBounds) 8 % of the box
+///                        the class is learnt in: room for the variety of real strokes (issue 13
+///                        measures the galleries against it); what keeps a sample the stroke is
+///                        the class fitness
 ///   σ_p ∈ [0, kMaxPressureSpread]
 struct TrajectoryModel {
     std::vector<TrajectoryPoint> mean;
     std::vector<TrajectoryPoint> spread;  ///< standard deviations, same units as mean
 };
 
-inline constexpr double kMaxCoordinateSpread = 0.05;
-inline constexpr double kMaxPressureSpread = 0.5;
+inline constexpr double kMaxCoordinateSpread = 0.08;
+inline constexpr double kMaxPressureSpread = 1.0;
 inline constexpr int kDefaultTrajectoryPoints = 6;  ///< the paper's T (§4.3)
 
 /// 6T. Throws std::invalid_argument for T < 2.
 std::size_t trajectoryModelDimension(int points);
-DeBounds trajectoryModelBounds(int points);
+/// `box` ∈ (0, 1] shrinks the box the means may take (μ_x, μ_y ∈ [0, box]) and the coordinate
+/// spreads with it: the class fitness sizes it to the class's real strokes (strokeBoxScale), so
+/// no sample is larger than the class is written.
+DeBounds trajectoryModelBounds(int points, double box = 1.0);
 
 /// ω ↔ model, in the layout above. decode throws std::invalid_argument for a size that is not
 /// 6T with T ≥ 2.

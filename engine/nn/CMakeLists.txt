@@ -10,6 +10,7 @@ target_sources(calligraphy_engine PRIVATE
   initialization.cpp
   large_buffer.cpp
   loss.cpp
+  network_codec.cpp
   sequential.cpp
   tensor.cpp
 )

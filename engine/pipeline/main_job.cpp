@@ -14,11 +14,14 @@
 #include "core/statistics.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/model_file.h"
+#include "evaluation/stroke_type_classifier.h"
 #include "evaluation/verification.h"
 #include "io/color_image_file.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
+#include "learning/stroke_priors.h"
 #include "learning/stroke_type_check.h"
+#include "learning/stroke_type_training.h"
 #include "pipeline/evaluator_cache.h"
 #include "pipeline/progress_reporter.h"
 #include "pipeline/run_report.h"
@@ -80,6 +83,7 @@ LearnSettings learnSettings(const RunConfig& config, StrokeClass stroke) {
     settings.seed = config.seed;
     settings.order = config.learning.order;
     settings.writer = config.learning.writer;
+    settings.fitness = config.learning.fitness;
     return settings;
 }
 
@@ -194,6 +198,8 @@ void takeLearnState(const LearnState& state, ClassRunResult& result) {
     result.stages = state.stages;
     result.bestFitness = state.population.bestEverFitness;
     result.bestGeneration = state.population.bestEverGeneration;
+    result.meanPath.points = decodeTrajectoryModel(state.population.bestEver).mean;
+    result.meanPath.order = state.settings.order;
 }
 
 }  // namespace
@@ -280,6 +286,48 @@ MainJobOutcome runMainJob(const RunConfig& config, const MainJobOptions& options
                       " epochs → " + cache.modelPath(stroke).string());
     }
 
+    // The stroke-type classifier: the class fitness learns with it and every gallery is judged by
+    // it. Cached beside the evaluators (the same data and seed make the same classifier).
+    StrokeTypeTrainingOptions classifierOptions;
+    classifierOptions.seed = config.seed;
+    classifierOptions.epochs = config.classifier.epochs;
+    classifierOptions.perLabel = static_cast<std::size_t>(config.classifier.perType);
+    classifierOptions.fakes = static_cast<std::size_t>(config.classifier.fakes);
+    StrokeTypeClassifier classifier = [&] {
+        const fs::path path = strokeTypeClassifierPath(cache.folder());
+        const fs::path keyPath = cache.folder() / "stroke-types.key";
+        const std::string key = "epochs=" + std::to_string(classifierOptions.epochs) +
+                                "\nper_type=" + std::to_string(classifierOptions.perLabel) +
+                                "\nfakes=" + std::to_string(classifierOptions.fakes) + "\n";
+        const auto readKey = [&] {
+            const std::vector<std::uint8_t> bytes = readFileBytes(keyPath);
+            return std::string(bytes.begin(), bytes.end());
+        };
+        if (fs::exists(path) && fs::exists(keyPath) && readKey() == key) {
+            try {
+                return loadStrokeTypeClassifier(path);
+            } catch (const InputError& error) {
+                progress.note(std::string("stroke-type classifier: ") + error.what() +
+                              "; training it again");
+            }
+        }
+        progress.note("stroke-type classifier: training on every stroke type and generated fakes");
+        StrokeTypeClassifier trained = trainStrokeTypeClassifier(
+            dataset, classifierOptions,
+            [&](int epoch, int epochs, double accuracy) {
+                progress.note("stroke-type classifier: epoch " + std::to_string(epoch) + "/" +
+                              std::to_string(epochs) + ", held-out accuracy " + fixed(accuracy, 3));
+            },
+            options.stop);
+        fs::create_directories(cache.folder());
+        saveStrokeTypeClassifier(trained, path);
+        writeFileAtomically(keyPath, key);
+        return trained;
+    }();
+    if (stopRequested(options)) {
+        return MainJobOutcome::Interrupted;
+    }
+
     // 3. Verification against graded strokes (Fig. 6).
     progress.beginStep(
         3, kSteps, "verification",
@@ -334,6 +382,7 @@ MainJobOutcome runMainJob(const RunConfig& config, const MainJobOptions& options
                        generationsLeft);
     const auto writer = makeStrokeWriter(config.learning.writer);
     std::unique_ptr<StrokeTypeCheck> typeCheck;
+    const double gammaMm = defaultWritingSetup().mapping.gamma;
     double generationsDone = 0;
     int generationsThisSession = 0;
     for (std::size_t i = 0; i < classCount; ++i) {
@@ -359,6 +408,8 @@ MainJobOutcome runMainJob(const RunConfig& config, const MainJobOptions& options
         }
         StrokeEvaluator evaluator = loadEvaluator(cache.modelPath(result.stroke));
         StrokeLearner learner(learnSettings(config, result.stroke), *writer, evaluator);
+        const StrokePriors priors = measureStrokePriors(dataset, result.stroke, gammaMm);
+        learner.setGuide({&classifier, &priors});
         std::optional<LearnState> saved;
         if (options.resume && (saved = readLearningCheckpoint(folder))) {
             learner.resume(std::move(*saved));
@@ -396,8 +447,9 @@ MainJobOutcome runMainJob(const RunConfig& config, const MainJobOptions& options
         if (!typeCheck) {
             typeCheck = std::make_unique<StrokeTypeCheck>(dataset);
         }
-        result.quality = writeLearningResults(folder, learner, *typeCheck, dataset,
-                                              config.gallery.count, &result.gallery);
+        result.quality =
+            writeLearningResults(folder, learner, {&classifier, typeCheck.get(), &priors},
+                                 config.gallery.count, &result.gallery);
         timings.add(id, seconds);
         takeLearnState(learner.state(), result);
         result.learningSeconds = timings.get(id);

@@ -261,6 +261,13 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
     e.cache = resolvePath(evaluator.string("cache", ""), baseFolder);
     evaluator.rejectUnknownKeys();
 
+    Section classifier = top.section("classifier");
+    ClassifierConfig& k = config.classifier;
+    k.epochs = static_cast<int>(classifier.integer("epochs", k.epochs, 1, 1000));
+    k.perType = static_cast<int>(classifier.integer("per_type", k.perType, 10, 5000));
+    k.fakes = static_cast<int>(classifier.integer("fakes", k.fakes, 60, 100000));
+    classifier.rejectUnknownKeys();
+
     Section verification = top.section("verification");
     VerificationConfig& v = config.verification;
     v.strokesPerGrade =
@@ -280,6 +287,7 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
     l.writer =
         writerKindFromName(learning.choice("writer", "kinematic", {"kinematic", "simulated"}));
     l.order = pointOrderFromName(learning.choice("order", "as-given", {"as-given", "sorted-xy"}));
+    l.fitness = fitnessKindFromName(learning.choice("fitness", "class", {"class", "paper"}));
     l.checkpointEvery =
         static_cast<int>(learning.integer("checkpoint_every", l.checkpointEvery, 1, 100000000));
     learning.rejectUnknownKeys();
@@ -355,6 +363,10 @@ Json toJson(const RunConfig& config) {
           {"learning_rate", e.learningRate},
           {"validation_fraction", e.validationFraction},
           {"cache", e.cache}}},
+        {"classifier",
+         {{"epochs", config.classifier.epochs},
+          {"per_type", config.classifier.perType},
+          {"fakes", config.classifier.fakes}}},
         {"verification",
          {{"strokes_per_grade", config.verification.strokesPerGrade},
           {"seed", config.verification.seed}}},
@@ -367,6 +379,7 @@ Json toJson(const RunConfig& config) {
           {"Cr", l.Cr},
           {"writer", writerKindName(l.writer)},
           {"order", pointOrderName(l.order)},
+          {"fitness", fitnessKindName(l.fitness)},
           {"checkpoint_every", l.checkpointEvery}}},
         {"gallery", {{"count", config.gallery.count}, {"styles", config.gallery.styles}}},
         {"render",

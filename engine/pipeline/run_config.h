@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "learning/stroke_fitness.h"
 #include "robot/stroke_writer.h"
 #include "strokes/stroke_class.h"
 #include "trajectory/stroke_trajectory.h"
@@ -42,6 +43,8 @@ namespace calligraphy {
 /// learning.Cr                  number          [0, 1]                  0.6
 /// learning.writer              string          kinematic | simulated   kinematic
 /// learning.order               string          as-given | sorted-xy    as-given
+/// learning.fitness             string          class | paper           class (issue 13; paper =
+///                                                                         the paper's Eq. 14)
 /// learning.checkpoint_every    integer         1 … 100000000           50
 /// gallery.count                integer         4 … 400                 25 (Fig. 10)
 /// gallery.styles               integer         2 … 5                   2  (Fig. 11 variants)
@@ -62,6 +65,15 @@ struct EvaluatorConfig {
     std::string cache;  ///< "" = DIR/evaluators
 };
 
+/// classifier.epochs            integer         1 … 1000                8
+/// classifier.per_type          integer         10 … 5000               240 (real strokes per type)
+/// classifier.fakes             integer         60 … 100000             2800 (generated negatives)
+struct ClassifierConfig {
+    int epochs = 8;
+    int perType = 240;
+    int fakes = 2800;
+};
+
 struct VerificationConfig {
     int strokesPerGrade = 100;
     std::uint64_t seed = 20190610;
@@ -76,6 +88,7 @@ struct LearningConfig {
     double Cr = 0.6;
     WriterKind writer = WriterKind::Kinematic;
     PointOrder order = PointOrder::AsGiven;
+    FitnessKind fitness = FitnessKind::Class;
     int checkpointEvery = 50;
 };
 
@@ -103,6 +116,7 @@ struct RunConfig {
     /// "embedded" or an absolute path (a relative one is resolved when the file is read).
     std::string dataset = "embedded";
     EvaluatorConfig evaluator;
+    ClassifierConfig classifier;
     VerificationConfig verification;
     LearningConfig learning;
     GalleryConfig gallery;

@@ -14,6 +14,7 @@
 #include "pipeline/base64.h"
 #include "plot/box_plot.h"
 #include "plot/fitness_plot.h"
+#include "plot/mean_path_plot.h"
 
 namespace calligraphy {
 
@@ -181,6 +182,10 @@ void makeFigures(const RunResults& results, Figures& figures) {
         if (!result.styles.empty()) {
             figures.add("fig11_" + id(result) + ".png", styleSheet(result, ink));
         }
+        if (result.meanPath.points.size() >= 2) {
+            figures.add("path_" + id(result) + ".png",
+                        renderMeanPathPlot(result.meanPath, id(result) + ": mean path"));
+        }
         if (result.render) {
             figures.add("render_" + id(result) + ".png", readFileBytes(*result.render));
         }
@@ -236,7 +241,9 @@ std::string summaryTable(const RunResults& results) {
     html << "<table><tr><th class=\"name\">stroke</th><th>evaluator AUC</th>"
             "<th>median score poor / acceptable / good</th><th>generations</th>"
             "<th>first mean</th><th>final mean fitness</th><th>best fitness</th>"
-            "<th>learning time</th><th>recognised as the stroke</th>"
+            "<th>learning time</th><th>recognised as the stroke (k-NN)</th>"
+            "<th>mean path: direction, path / centre line</th>"
+            "<th>true size: in range, mean length</th>"
             "<th>diversity (real strokes)</th></tr>\n";
     for (const ClassRunResult& r : results.classes) {
         const bool learnt = !r.history.empty();
@@ -250,11 +257,26 @@ std::string summaryTable(const RunResults& results) {
                  << "</td><td>" << fixed(r.history.back().mean, 3) << "</td><td>"
                  << fixed(r.bestFitness, 3) << "</td><td>" << duration(r.learningSeconds)
                  << "</td><td" << (r.quality.recognisedAsClass < 0.9 ? " class=\"miss\"" : "")
-                 << ">" << fixed(r.quality.recognisedAsClass * 100, 0) << " %</td><td>"
-                 << fixed(r.quality.galleryPairwiseDifference, 3) << " ("
+                 << ">" << fixed(r.quality.recognisedAsClass * 100, 0) << " %"
+                 << (r.quality.knnRecognised >= 0
+                         ? " (" + fixed(r.quality.knnRecognised * 100, 0) + " %)"
+                         : std::string())
+                 << "</td><td"
+                 << (r.quality.meanPathDirection < 0.5 || r.quality.meanPathRetrace > 1.3
+                         ? " class=\"miss\""
+                         : "")
+                 << ">" << fixed(r.quality.meanPathDirection * 100, 0) << " %, "
+                 << fixed(r.quality.meanPathRetrace, 2) << "</td><td"
+                 << (r.quality.extentInRange < 0.9 ? " class=\"miss\"" : "") << ">"
+                 << fixed(r.quality.extentInRange * 100, 0) << " %, "
+                 << fixed(r.quality.meanLengthMm, 0) << " mm</td><td"
+                 << (r.quality.galleryPairwiseDifference < 0.5 * r.quality.realPairwiseDifference
+                         ? " class=\"miss\""
+                         : "")
+                 << ">" << fixed(r.quality.galleryPairwiseDifference, 3) << " ("
                  << fixed(r.quality.realPairwiseDifference, 3) << ")</td>";
         } else {
-            html << "<td colspan=\"7\">not learnt</td>";
+            html << "<td colspan=\"9\">not learnt</td>";
         }
         html << "</tr>\n";
     }
@@ -275,7 +297,7 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << " after " << r.history.size() << " generations (first generation "
              << fixed(r.history.front().mean, 3) << "); best model " << fixed(r.bestFitness, 3)
              << ", found in generation " << r.bestGeneration << "; learnt in "
-             << duration(r.learningSeconds) << ". The independent check recognises "
+             << duration(r.learningSeconds) << ". The stroke-type classifier recognises "
              << fixed(r.quality.recognisedAsClass * 100, 0) << " % of the gallery as "
              << info(r).hanzi;
         const std::string misreadings = describeMisreadings(r.quality, r.stroke);
@@ -300,6 +322,15 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << fixed(r.quality.recognisedAsClass * 100, 0) << " %; diversity "
              << fixed(r.quality.galleryPairwiseDifference, 3) << " (real strokes "
              << fixed(r.quality.realPairwiseDifference, 3) << ").</figcaption></figure>";
+    }
+    if (figures.has("path_" + name + ".png")) {
+        html << "<figure>" << figures.img("path_" + name + ".png", name + " mean path")
+             << "<figcaption><b>How the arm writes it.</b> The best model's mean path: points "
+                "numbered in writing order, from green to vermilion, arrows along the way, pale "
+                "width growing with pressure. In the class's direction for "
+             << fixed(r.quality.meanPathDirection * 100, 0)
+             << " % of real strokes; path / ink centre line " << fixed(r.quality.meanPathRetrace, 2)
+             << " (1 = the ink laid once, no scrubbing).</figcaption></figure>";
     }
     if (figures.has("fig11_" + name + ".png")) {
         html << "<figure>" << figures.img("fig11_" + name + ".png", name + " styles", "strokes")
@@ -464,12 +495,12 @@ std::string runSummaryJson(const RunResults& results) {
                                {"mean_pairwise_difference", r.quality.galleryPairwiseDifference},
                                {"real_mean_pairwise_difference", r.quality.realPairwiseDifference},
                                {"style_sizes", styles}};
-            nlohmann::json readAs = nlohmann::json::object();
-            for (const StrokeClassInfo& classInfo : strokeClassTable()) {
-                readAs[std::string(classInfo.id)] =
-                    r.quality.readAs[static_cast<std::size_t>(classInfo.stroke)];
-            }
-            readAs["none"] = r.quality.readAsNone;
+            item["gallery"]["knn_recognised_as_class"] = r.quality.knnRecognised;
+            item["gallery"]["true_scale_in_range"] = r.quality.extentInRange;
+            item["gallery"]["mean_length_mm"] = r.quality.meanLengthMm;
+            item["mean_path"] = {{"direction_agreement", r.quality.meanPathDirection},
+                                 {"retrace", r.quality.meanPathRetrace}};
+            const nlohmann::json readAs = r.quality.readAs;
             item["gallery"]["read_as"] = readAs;
         }
         item["render"] = r.render ? Json(r.render->filename().string()) : Json(nullptr);

@@ -37,6 +37,7 @@ struct ClassRunResult {
     double bestFitness = 0;
     double learningSeconds = 0;  ///< summed over the sessions of a resumed run
     LearningQuality quality;
+    StrokeTrajectory meanPath;       ///< the best model's means, in its writing order
     std::vector<GrayImage> gallery;  ///< as scored (white ink on black)
     std::vector<GrayImage> stages;   ///< the 15 stages (Fig. 7)
     std::vector<StyleVariant> styles;

@@ -104,6 +104,8 @@ WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::ui
     const int boxWidth = scaledSide(ink.width()), boxHeight = scaledSide(ink.height());
     const double centreX = (spec.frameSize - boxWidth) / 2 + 0.5 * boxWidth;
     const double centreY = (spec.frameSize - boxHeight) / 2 + 0.5 * boxHeight;
+    result.inkWidthMm = ink.width();
+    result.inkHeightMm = ink.height();
     CanvasFrame frame;
     frame.pixelsPerMm = k * spec.longerSide / longer;
     frame.left = 0.5 * (ink.left + ink.right) - k * centreX / frame.pixelsPerMm;

@@ -20,6 +20,7 @@ class KinematicWriter : public StrokeWriter {
     /// InputError for a supersampling outside 1–16.
     explicit KinematicWriter(const WritingSetup& setup, int supersampling = kDefaultSupersampling);
     WriterKind kind() const override { return WriterKind::Kinematic; }
+    const WritingSetup& setup() const override { return setup_; }
     /// `raw` is the supersampled canvas (28k × 28k) the scored image is averaged from.
     WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const override;
 

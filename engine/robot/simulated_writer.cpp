@@ -37,10 +37,15 @@ WrittenStroke SimulatedWriter::write(const StrokeTrajectory& trajectory, std::ui
     }
     const Board& board = setup_.board;
     BoardCanvas canvas = blankBoardCanvas(board, kPaperPixelsPerMm);
-    stampBrushPath(canvas.ink, canvas.frame, samples, setup_.brush);
+    const BrushPath brushPath(std::move(samples), setup_.brush);
+    brushPath.stamp(canvas.ink, canvas.frame);
     const GrayImage& paper = canvas.ink;
 
     WrittenStroke result;
+    if (const InkBounds ink = brushPath.inkBounds(); !ink.empty()) {
+        result.inkWidthMm = ink.width();
+        result.inkHeightMm = ink.height();
+    }
     result.tracking = record.tracking;
     result.raw = capturePhoto(camera_, board, paper, kPaperPixelsPerMm, seed);
     const NormalizationSpec spec;

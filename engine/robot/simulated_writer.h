@@ -18,6 +18,7 @@ class SimulatedWriter : public StrokeWriter {
 
     explicit SimulatedWriter(const WritingSetup& setup, const SimulationParameters& physics = {});
     WriterKind kind() const override { return WriterKind::Simulated; }
+    const WritingSetup& setup() const override { return setup_; }
     WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const override;
 
     const Camera& camera() const { return camera_; }

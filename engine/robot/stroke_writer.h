@@ -30,7 +30,10 @@ struct WrittenStroke {
     /// The full-resolution image it came from: the kinematic writer's ink canvas (white ink on
     /// black), or the simulated writer's camera photo (as seen: dark ink on light paper).
     GrayImage raw;
-    bool blank = false;                     ///< no ink reached the paper
+    bool blank = false;  ///< no ink reached the paper
+    /// The ink's true-scale extent on the board (mm), from the brush geometry along the path the
+    /// tip took: what the stroke measures on paper, before normalisation hides its size.
+    double inkWidthMm = 0, inkHeightMm = 0;
     std::optional<TrackingError> tracking;  ///< simulated only: commanded vs simulated tip
 };
 
@@ -41,6 +44,8 @@ class StrokeWriter {
   public:
     virtual ~StrokeWriter() = default;
     virtual WriterKind kind() const = 0;
+    /// The set-up it writes with (brush, board, Eq. 15 mapping).
+    virtual const WritingSetup& setup() const = 0;
     /// Validates the trajectory (InputError naming the bad point; see validateTrajectory) and
     /// writes it. `seed` drives the camera's sensor noise (the kinematic writer has none).
     virtual WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const = 0;

@@ -16,6 +16,7 @@ static void BM_Generation(benchmark::State& state) {
     evaluator.autoEncoder().initialize(1);  // the cost does not depend on the weights
     const auto writer = makeStrokeWriter(WriterKind::Kinematic);
     LearnSettings settings;
+    settings.fitness = FitnessKind::Paper;  // Eq. 14 alone: the class fitness adds the classifier
     settings.stroke = StrokeClass::Na;
     settings.generations = 1000000;
     StrokeLearner learner(settings, *writer, evaluator);

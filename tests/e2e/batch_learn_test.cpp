@@ -40,6 +40,12 @@ const fs::path& models() {
         const auto result = runStudio(
             "--batch train-evaluator --class hengxiegou --epochs 2 --out " + quoted(path));
         EXPECT_EQ(result.status, 0) << result.err;
+        // The stroke-type classifier learn judges (and the class fitness learns) with: tiny.
+        const auto classifier = runStudio(
+            "--batch train-classifier --per-type 10 --fakes 60 "
+            "--epochs 1 --out " +
+            quoted(path));
+        EXPECT_EQ(classifier.status, 0) << classifier.err;
         return path;
     }();
     return folder;

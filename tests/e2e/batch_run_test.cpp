@@ -41,6 +41,7 @@ const fs::path& tinyConfig() {
         std::ofstream(path) << R"({
           "description": "e2e test",
           "evaluator": {"epochs": 1},
+          "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
           "verification": {"strokes_per_grade": 5},
           "learning": {"population": 6, "generations": 6, "samples": 2, "checkpoint_every": 2},
           "render": {"width": 192, "height": 108}
@@ -59,6 +60,7 @@ const fs::path& twoClassConfig() {
           "description": "e2e test",
           "classes": ["heng", "duanpie"],
           "evaluator": {"epochs": 1},
+          "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
           "verification": {"strokes_per_grade": 5},
           "learning": {"population": 6, "generations": 6, "samples": 2, "checkpoint_every": 2},
           "render": {"width": 192, "height": 108}
@@ -106,7 +108,9 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
         embedded += html.compare(at + 5, 22, "data:image/png;base64,") == 0 ? 1 : 0;
     }
     EXPECT_EQ(sources, embedded);
-    EXPECT_EQ(embedded, 3 + 6 * 9);  // Fig. 6, 7, 8 overviews + six figures per class
+    // Fig. 6, 7, 8 overviews + seven figures per class (Fig. 6, 7, 8, 10, 11, the mean path,
+    // the render).
+    EXPECT_EQ(embedded, 3 + 7 * 9);
     EXPECT_TRUE(contains(html, "横折钩"));
     EXPECT_TRUE(contains(html, "horizontal, fold and hook"));
 
@@ -120,7 +124,7 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
         const nlohmann::json& c = json["classes"][i];
         EXPECT_EQ(c["class"], id);
         for (const std::string figure :
-             {"fig6_", "fig7_", "fig8_", "fig10_", "fig11_", "render_"}) {
+             {"fig6_", "fig7_", "fig8_", "fig10_", "fig11_", "path_", "render_"}) {
             EXPECT_TRUE(fs::exists(out / "figures" / (figure + id + ".png"))) << figure << id;
         }
         const double auc = c["evaluator"]["auc_good_vs_poor"];
@@ -206,6 +210,7 @@ TEST(BatchRun, AnInterruptedRunResumesWithNothingLost) {
     const fs::path other = workFolder() / "other.json";
     std::ofstream(other) << R"({"description": "e2e test", "classes": ["heng", "duanpie"],
         "evaluator": {"epochs": 1},
+        "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
         "verification": {"strokes_per_grade": 5},
         "learning": {"population": 6, "generations": 7, "samples": 2},
         "render": {"width": 192, "height": 108}})";

@@ -23,6 +23,7 @@ TEST(GallerySamples, AreTheTrajectoriesBehindTheLearnersGallery) {
     settings.populationSize = 4;
     settings.samples = 1;
     settings.seed = 11;
+    settings.fitness = FitnessKind::Paper;  // no classifier needed to check the sampling
     StrokeLearner learner(settings, *writer, evaluator);
     learner.start();
     learner.step();

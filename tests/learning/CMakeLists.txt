@@ -14,3 +14,6 @@ calligraphy_add_test(NAME stroke_type_check_test LABELS unit
 
 calligraphy_add_test(NAME learned_model_test LABELS unit
   SOURCES learned_model_test.cpp LIBS calligraphy_engine)
+
+calligraphy_add_test(NAME stroke_quality_test LABELS unit
+  SOURCES stroke_quality_test.cpp LIBS calligraphy_engine)

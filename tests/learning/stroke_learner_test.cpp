@@ -43,6 +43,7 @@ LearnSettings smallRun() {
     s.populationSize = 8;
     s.samples = 2;
     s.seed = 7;
+    s.fitness = FitnessKind::Paper;  // Algorithm 1's machinery; the class fitness: below
     return s;
 }
 

@@ -61,14 +61,14 @@ TEST(StrokeTypeCheck, PairwiseDifference) {
 // What the gallery was taken for, as learn, the report and summary.json say it.
 TEST(LearningQuality, MisreadingsAreListedMostFrequentFirst) {
     LearningQuality quality;
-    quality.readAs[static_cast<std::size_t>(StrokeClass::HengXieGou)] = 3;
-    quality.readAs[static_cast<std::size_t>(StrokeClass::HengZheGou)] = 20;
-    quality.readAsNone = 2;
+    quality.readAs["hengxiegou"] = 3;
+    quality.readAs["hengzhegou"] = 20;
+    quality.readAs["unrecognised"] = 2;
     EXPECT_EQ(describeMisreadings(quality, StrokeClass::HengXieGou),
               "横折钩 hengzhegou 20, unrecognised 2");
     EXPECT_EQ(describeMisreadings(quality, StrokeClass::HengZheGou),
               "横斜钩 hengxiegou 3, unrecognised 2");
     LearningQuality perfect;
-    perfect.readAs[static_cast<std::size_t>(StrokeClass::Na)] = 25;
+    perfect.readAs["na"] = 25;
     EXPECT_EQ(describeMisreadings(perfect, StrokeClass::Na), "");
 }

@@ -160,6 +160,41 @@ TEST(GradientCheck, MseLossMatchesEquationThree) {
     EXPECT_THROW(mseLoss(prediction, Tensor({3, 1, 4, 5})), std::invalid_argument);
 }
 
+TEST(GradientCheck, SoftmaxCrossEntropy) {
+    Random random(11);
+    Tensor logits({4, 5, 1, 1});
+    randomize(logits.values(), random, 3.0);
+    const std::vector<int> labels = {0, 4, 2, 2};
+    Tensor gradient;
+    const double loss = softmaxCrossEntropyLoss(logits, labels, &gradient);
+    double expected = 0;
+    for (int i = 0; i < 4; ++i) {
+        double sum = 0;
+        for (int k = 0; k < 5; ++k) {
+            sum += std::exp(static_cast<double>(logits.item(i)[k]));
+        }
+        expected -= std::log(std::exp(static_cast<double>(logits.item(i)[labels[i]])) / sum);
+    }
+    EXPECT_NEAR(loss, expected / 4, 1e-6);
+    for (std::size_t i = 0; i < logits.size(); ++i) {
+        const float saved = logits[i];
+        logits[i] = saved + kStep;
+        const double plus = softmaxCrossEntropyLoss(logits, labels);
+        logits[i] = saved - kStep;
+        const double minus = softmaxCrossEntropyLoss(logits, labels);
+        logits[i] = saved;
+        EXPECT_TRUE(close(gradient[i], (plus - minus) / (2 * kStep))) << "logit " << i;
+    }
+    // Huge logits neither overflow nor lose the answer.
+    Tensor large({1, 3, 1, 1});
+    large[0] = 1000.0f;
+    large[1] = -1000.0f;
+    large[2] = 0.0f;
+    EXPECT_NEAR(softmaxCrossEntropyLoss(large, {0}), 0.0, 1e-9);
+    EXPECT_THROW(softmaxCrossEntropyLoss(large, {3}), std::invalid_argument);
+    EXPECT_THROW(softmaxCrossEntropyLoss(large, {0, 1}), std::invalid_argument);
+}
+
 TEST(GradientCheck, WholeSequentialChain) {
     // A miniature of Table 1, end to end through the chain rule.
     Sequential network;

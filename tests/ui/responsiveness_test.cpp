@@ -31,7 +31,8 @@ TEST(ResponsivenessTest, TheGuiThreadKeepsTickingWhileLearningRunsAtFullSpeed) {
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     StrokeEvaluator evaluator = test::tinyEvaluator();
     window.session().addEvaluator(evaluator);
-    LearnSettings settings;  // the paper's Np = 60, l = 8, T = 6
+    LearnSettings settings;                 // the paper's Np = 60, l = 8, T = 6
+    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
     settings.generations = 100000;
     window.evolutionPanel()->setSettings(settings);
     window.evolutionPanel()->startAction()->trigger();

@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
 
     EvolutionPanel& evolution = *window.evolutionPanel();
     LearnSettings settings;
+    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
     settings.stroke = StrokeClass::Heng;
     settings.generations = 40;
     settings.populationSize = 20;

@@ -57,6 +57,7 @@ std::unique_ptr<MainWindow> openWindow() {
 
 LearnSettings smallRun(int generations) {
     LearnSettings settings;
+    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
     settings.stroke = StrokeClass::Heng;
     settings.generations = generations;
     settings.populationSize = 8;

@@ -23,6 +23,7 @@ using Clock = std::chrono::steady_clock;
 
 LearnSettings smallRun(int generations) {
     LearnSettings settings;
+    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
     settings.stroke = StrokeClass::Heng;
     settings.generations = generations;
     settings.populationSize = 8;

@@ -221,6 +221,9 @@ QWidget* EvolutionPanel::createSettingsForm() {
 
 LearnSettings EvolutionPanel::settings() const {
     LearnSettings settings;
+    // The studio has no stroke-type classifier yet (issue 13's class fitness needs one, which
+    // `--batch train-classifier` and `--batch run` train): it learns with the paper's Eq. 14.
+    settings.fitness = FitnessKind::Paper;
     settings.stroke = static_cast<StrokeClass>(stroke_->currentData().toInt());
     settings.points = points_->value();
     settings.populationSize = population_->value();

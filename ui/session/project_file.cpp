@@ -54,6 +54,7 @@ StrokeClass classFrom(const QJsonValue& value, const std::string& where) {
 
 LearnSettings learnSettingsFrom(const QJsonObject& json, const std::string& where) {
     LearnSettings settings;
+    settings.fitness = FitnessKind::Paper;  // the studio's (evolution_panel.cpp)
     settings.stroke = classFrom(json.value(QStringLiteral("class")), where);
     settings.generations = json.value(QStringLiteral("generations")).toInt(settings.generations);
     settings.populationSize =

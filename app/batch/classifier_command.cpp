@@ -1,0 +1,90 @@
+// `--batch train-classifier`: the stroke-type classifier that says which stroke an image is
+// (issue 13), trained on every stroke type of the dataset and generated fakes.
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "batch/batch_command.h"
+#include "batch/batch_main.h"
+#include "batch/common_options.h"
+#include "core/atomic_file.h"
+#include "evaluation/stroke_type_classifier.h"
+#include "learning/stroke_type_training.h"
+
+namespace calligraphy::batch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string scorecardText(const StrokeTypeScorecard& card) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(3) << "label,test_strokes,accuracy\n";
+    for (std::size_t i = 0; i < card.labels.size(); ++i) {
+        if (card.tested[i] > 0) {
+            text << card.labels[i] << "," << card.tested[i] << ","
+                 << card.accuracy(static_cast<int>(i)) << "\n";
+        }
+    }
+    text << "fakes," << card.fakes << "," << card.falseAcceptRate() << "\n";
+    return text.str();
+}
+
+int trainClassifier(const std::vector<std::string>& arguments) {
+    const std::vector<OptionSpec> specs{
+        {"--out", "MODELS", "folder for MODELS/stroke-types.cls and MODELS/stroke-types.csv"},
+        {"--epochs", "N", "training epochs (default 8)"},
+        {"--per-type", "N", "real training strokes per stroke type (default 240)"},
+        {"--fakes", "N", "generated not-a-stroke images (default 2800)"},
+        {"--seed", "S", "seed of the data draw, the fakes and the initialisation (default 1)"},
+        kDatasetOption};
+    if (wantsHelp(arguments)) {
+        std::cout << usageText(
+            "train-classifier", "--out MODELS [--epochs N] [--per-type N] [--seed S]",
+            "Trains the stroke-type classifier — every stroke type of the dataset plus a "
+            "'not-a-stroke' label learnt from generated loops, pairs of strokes, scribbles and "
+            "blobs — and writes MODELS/stroke-types.cls. Prints its accuracy on the test split's "
+            "real strokes per type and its false-accept rate on fresh fakes, also saved as "
+            "MODELS/stroke-types.csv.",
+            specs);
+        return kExitSuccess;
+    }
+    const ParsedOptions options(arguments, specs, "train-classifier");
+    const fs::path out = options.required("--out");
+    StrokeTypeTrainingOptions training;
+    training.epochs = static_cast<int>(options.integer("--epochs", training.epochs, 1, 1000));
+    training.perLabel = static_cast<std::size_t>(
+        options.integer("--per-type", static_cast<long>(training.perLabel), 10, 5000));
+    training.fakes = static_cast<std::size_t>(
+        options.integer("--fakes", static_cast<long>(training.fakes), 60, 100000));
+    training.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
+    StrokeDataset storage;
+    const StrokeDataset& dataset = chooseDataset(options, storage);
+    StrokeTypeClassifier classifier =
+        trainStrokeTypeClassifier(dataset, training, [](int epoch, int epochs, double accuracy) {
+            std::cerr << "train-classifier: epoch " << epoch << "/" << epochs
+                      << ": held-out accuracy " << std::fixed << std::setprecision(3) << accuracy
+                      << "\n";
+        });
+    saveStrokeTypeClassifier(classifier, strokeTypeClassifierPath(out));
+    const StrokeTypeScorecard card =
+        scoreStrokeTypeClassifier(classifier, dataset, 200, 1200, training.seed);
+    const std::string text = scorecardText(card);
+    writeFileAtomically(out / "stroke-types.csv", text);
+    std::cout << text << "threshold " << classifier.rejectThreshold() << " → "
+              << strokeTypeClassifierPath(out).string() << "\n";
+    return kExitSuccess;
+}
+
+}  // namespace
+
+std::vector<BatchCommand> classifierCommands() {
+    return {{"train-classifier",
+             "train the stroke-type classifier (every stroke type + not-a-stroke): "
+             "MODELS/stroke-types.cls",
+             trainClassifier}};
+}
+
+}  // namespace calligraphy::batch

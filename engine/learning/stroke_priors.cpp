@@ -1,0 +1,184 @@
+#include "learning/stroke_priors.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/statistics.h"
+#include "learning/stroke_type_check.h"
+#include "robot/brush.h"
+#include "strokes/training_sets.h"
+#include "trajectory/smooth_path.h"
+
+namespace calligraphy {
+
+namespace {
+
+constexpr double kFontBox = 1024.0;
+constexpr std::size_t kMaxMedians = 120;
+constexpr int kMotionSamples = 160;
+
+double shapeDistance(const PathShape& a, const PathShape& b, bool reversed) {
+    double sum = 0;
+    for (int i = 0; i < kShapePoints; ++i) {
+        const int j = reversed ? kShapePoints - 1 - i : i;
+        sum += std::hypot(a.x[static_cast<std::size_t>(i)] - b.x[static_cast<std::size_t>(j)],
+                          a.y[static_cast<std::size_t>(i)] - b.y[static_cast<std::size_t>(j)]);
+    }
+    return sum;
+}
+
+}  // namespace
+
+PathShape pathShape(const std::vector<double>& x, const std::vector<double>& y) {
+    const auto [minX, maxX] = std::minmax_element(x.begin(), x.end());
+    const auto [minY, maxY] = std::minmax_element(y.begin(), y.end());
+    const double cx = 0.5 * (*minX + *maxX), cy = 0.5 * (*minY + *maxY);
+    const double scale = std::max({*maxX - *minX, *maxY - *minY, 1e-9});
+    std::vector<double> arc(x.size(), 0.0);
+    for (std::size_t i = 1; i < x.size(); ++i) {
+        arc[i] = arc[i - 1] + std::hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+    }
+    PathShape shape;
+    std::size_t segment = 0;
+    for (int k = 0; k < kShapePoints; ++k) {
+        const double target = arc.back() * k / (kShapePoints - 1);
+        while (segment + 2 < x.size() && arc[segment + 1] < target) {
+            ++segment;
+        }
+        const std::size_t next = std::min(segment + 1, x.size() - 1);
+        const double span = arc[next] - arc[segment];
+        const double t = span > 0 ? std::clamp((target - arc[segment]) / span, 0.0, 1.0) : 0.0;
+        shape.x.push_back((x[segment] + t * (x[next] - x[segment]) - cx) / scale);
+        shape.y.push_back((y[segment] + t * (y[next] - y[segment]) - cy) / scale);
+    }
+    return shape;
+}
+
+StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass stroke, double gammaMm) {
+    StrokePriors priors;
+    priors.stroke = stroke;
+    const std::vector<StrokeRef>& refs = dataset.strokesOf(stroke, Split::Train);
+    std::vector<double> lengths, aspects, widths;
+    const double mmPerUnit = gammaMm / kFontBox;
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+        const StrokeRecord& record = dataset.stroke(refs[i]);
+        const Bounds bounds = boundsOf(record.outline.points);
+        const double w = bounds.width() * mmPerUnit, h = bounds.height() * mmPerUnit;
+        lengths.push_back(std::max(w, h));
+        aspects.push_back(w / std::max(h, 1e-6));
+        double area = 0;
+        for (const Polyline& polygon : flattenOutline(record.outline)) {
+            for (std::size_t k = 0; k < polygon.size(); ++k) {
+                const Point2& a = polygon[k];
+                const Point2& b = polygon[(k + 1) % polygon.size()];
+                area += 0.5 * (static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y);
+            }
+        }
+        const double medianLength = polylineLength(record.median);
+        if (medianLength > 0) {
+            widths.push_back(std::abs(area) / medianLength * mmPerUnit);
+        }
+        // Spread evenly over the class, so the shapes are not all from the first characters.
+        if (priors.medians.size() < kMaxMedians &&
+            i % std::max<std::size_t>(1, refs.size() / kMaxMedians) == 0 &&
+            record.median.size() >= 2) {
+            std::vector<double> x, y;
+            for (const Point2& p : record.median) {
+                x.push_back(p.x);
+                y.push_back(p.y);
+            }
+            priors.medians.push_back(pathShape(x, y));
+        }
+    }
+    if (!lengths.empty()) {
+        priors.lengthLowMm = quantile(lengths, 0.05);
+        priors.lengthHighMm = quantile(lengths, 0.95);
+        priors.aspectLow = quantile(aspects, 0.05);
+        priors.aspectHigh = quantile(aspects, 0.95);
+    }
+    if (!widths.empty()) {
+        priors.widthLowMm = quantile(widths, 0.05);
+        priors.widthHighMm = quantile(widths, 0.95);
+    }
+    std::vector<SampleSpec> test = selectClassSamples(dataset, stroke).test;
+    test.resize(std::min<std::size_t>(test.size(), 25));
+    priors.realDiversity = meanPairwiseDifference(renderSamples(dataset, test));
+    return priors;
+}
+
+double strokeBoxScale(const StrokePriors& priors, double gammaMm) {
+    // The ink reaches past the points by the brush's radius: a box of 85 % of the longest real
+    // strokes keeps the written length within them.
+    return std::clamp(0.85 * priors.lengthHighMm / gammaMm, 0.1, 1.0);
+}
+
+double directionAgreement(const PathShape& shape, const StrokePriors& priors) {
+    if (priors.medians.empty()) {
+        return 1.0;
+    }
+    int forward = 0;
+    for (const PathShape& median : priors.medians) {
+        forward +=
+            shapeDistance(shape, median, false) <= shapeDistance(shape, median, true) ? 1 : 0;
+    }
+    return static_cast<double>(forward) / static_cast<double>(priors.medians.size());
+}
+
+double extentExcess(double widthMm, double heightMm, double strokeWidthMm,
+                    const StrokePriors& priors, double margin) {
+    const auto outside = [margin](double value, double low, double high) {
+        low *= 1 + margin;
+        high *= 1 - margin;
+        if (!(low > 0 && high > 0 && value > 0)) {
+            return 0.0;
+        }
+        return std::max({0.0, std::log(low / value), std::log(value / high)});
+    };
+    const double length = std::max(widthMm, heightMm);
+    const double aspect = widthMm / std::max(heightMm, 1e-6);
+    return outside(length, priors.lengthLowMm, priors.lengthHighMm) +
+           outside(aspect, priors.aspectLow, priors.aspectHigh) +
+           outside(strokeWidthMm, priors.widthLowMm, priors.widthHighMm);
+}
+
+StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const WritingSetup& setup) {
+    const SmoothPath path(orderedPoints(trajectory));
+    const StrokeToBoard& mapping = setup.mapping;
+    std::vector<double> x(kMotionSamples), y(kMotionSamples), radius(kMotionSamples),
+        arc(kMotionSamples);
+    double radiusSum = 0;
+    int inked = 0;
+    for (int i = 0; i < kMotionSamples; ++i) {
+        const double s = path.length() * i / (kMotionSamples - 1);
+        const TrajectoryPoint p = path.at(s);
+        const auto k = static_cast<std::size_t>(i);
+        x[k] = p.x * mapping.gamma;
+        y[k] = p.y * mapping.gamma;
+        arc[k] = s * mapping.gamma;
+        // At least half a millimetre: a dry or barely pressed tip still marks where it went.
+        const double r = footprintRadius(setup.brush, mapping.depthPerPressure * p.pressure);
+        if (r > 0) {
+            radiusSum += r;
+            ++inked;
+        }
+        radius[k] = std::max(0.5, r);
+    }
+    StrokeMotion motion;
+    motion.pathMm = arc.back();
+    for (std::size_t i = 1; i < x.size(); ++i) {
+        bool covered = false;
+        for (std::size_t j = 0; j < i && !covered; ++j) {
+            const double dx = x[i] - x[j], dy = y[i] - y[j];
+            covered =
+                arc[i] - arc[j] > 2 * radius[i] && dx * dx + dy * dy < 0.25 * radius[i] * radius[i];
+        }
+        if (!covered) {
+            motion.centreLineMm += arc[i] - arc[i - 1];
+        }
+    }
+    motion.shape = pathShape(x, y);
+    motion.strokeWidthMm = inked > 0 ? 2 * radiusSum / inked : 0.0;
+    return motion;
+}
+
+}  // namespace calligraphy

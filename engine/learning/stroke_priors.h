@@ -1,0 +1,72 @@
+#pragma once
+
+#include <vector>
+
+#include "robot/writing_setup.h"
+#include "strokes/stroke_class.h"
+#include "strokes/stroke_dataset.h"
+#include "trajectory/stroke_trajectory.h"
+
+namespace calligraphy {
+
+/// A path reduced to its shape: centred on its bounding box, the longer side scaled to 1, and
+/// resampled to kShapePoints points by arc length, in writing order (x right, y up).
+inline constexpr int kShapePoints = 16;
+struct PathShape {
+    std::vector<double> x, y;
+};
+
+/// What real strokes of a class say about how the class is written, from the TRAINING split
+/// (never a model: the learner is only judged by these, it never starts from one):
+///  - true-scale extents: with the 1024-unit font box as the γ-mm stroke box (60 mm), the 5 %
+///    and 95 % quantiles of the outline's longer side and of its width/height;
+///  - the medians' shapes in writing order, for the direction of writing;
+///  - how much real strokes differ (meanPairwiseDifference of the class's first 25 test
+///    strokes, as quality.json reports it), the variety a gallery is asked for.
+struct StrokePriors {
+    StrokeClass stroke = StrokeClass::Heng;
+    double lengthLowMm = 0, lengthHighMm = 0;
+    double aspectLow = 0, aspectHigh = 0;
+    double widthLowMm = 0, widthHighMm = 0;  ///< outline area / median length
+    std::vector<PathShape> medians;          ///< up to 120
+    double realDiversity = 0;
+};
+
+StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass stroke,
+                                 double gammaMm = 60.0);
+
+/// The side of the box (as a fraction of the γ-mm stroke frame) the class's strokes are learnt in:
+/// the class's 95 % length, so that no mean point lies further apart than real strokes reach
+/// (the auto-encoder's score cannot see size); between 0.1 and 1.
+double strokeBoxScale(const StrokePriors& priors, double gammaMm);
+
+/// The shape of a polyline given as parallel x, y arrays (at least one point).
+PathShape pathShape(const std::vector<double>& x, const std::vector<double>& y);
+
+/// The fraction of the class's real medians that `shape` follows better forwards than
+/// backwards (mean point distance), in [0, 1]: 1 = written in the class's direction.
+double directionAgreement(const PathShape& shape, const StrokePriors& priors);
+
+/// How far outside the class's 5–95 % true-scale range a stroke of this ink extent (mm) and
+/// brush width (mm; 0 = not known) lies, in log units summed over length, aspect and width;
+/// 0 inside. `margin` narrows the range by that fraction
+/// at each end (the fitness aims inside it, so that samples land in it).
+double extentExcess(double widthMm, double heightMm, double strokeWidthMm,
+                    const StrokePriors& priors, double margin = 0.0);
+
+/// The pen path against the ink it leaves (issue 13's "written once, without retracing").
+struct StrokeMotion {
+    double pathMm = 0;        ///< length of the whole path the brush tip travels on the paper
+    double centreLineMm = 0;  ///< the part of it that lays new ink: not within half a brush
+                              ///< radius of where the tip already passed (further back than
+                              ///< two radii along the path)
+    double retrace() const { return centreLineMm > 0 ? pathMm / centreLineMm : 1.0; }
+    double strokeWidthMm = 0;  ///< twice the brush's mean radius where it inks
+    PathShape shape;           ///< the path's shape, for directionAgreement
+};
+
+/// Measures a trajectory as the writer's set-up would write it (the SmoothPath through its
+/// ordered points, Eq. 15 to millimetres, the brush's radius at each pressure).
+StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const WritingSetup& setup);
+
+}  // namespace calligraphy

@@ -1,0 +1,253 @@
+// What the class fitness and the quality report measure of a stroke (issue 13): the pen path
+// against the ink it lays, the direction of writing against real strokes, true-scale size, the
+// stroke-type classifier, and the class fitness as Algorithm 1 learns with it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "evaluation/evaluator_training.h"
+#include "evaluation/stroke_type_classifier.h"
+#include "learning/learning_run_folder.h"
+#include "learning/stroke_learner.h"
+#include "learning/stroke_priors.h"
+#include "learning/stroke_type_training.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
+
+using namespace calligraphy;
+
+namespace {
+
+StrokeTrajectory line(std::vector<std::pair<double, double>> xy, double pressure = 1.5) {
+    StrokeTrajectory t;
+    t.order = PointOrder::AsGiven;
+    for (const auto& [x, y] : xy) {
+        t.points.push_back({x, y, pressure});
+    }
+    return t;
+}
+
+const StrokePriors& hengPriors() {
+    static const StrokePriors priors = measureStrokePriors(defaultDataset(), StrokeClass::Heng);
+    return priors;
+}
+
+// A small classifier: enough labels and weights to exercise training, files and the fitness,
+// small enough for the sanitiser build.
+StrokeTypeClassifier& tinyClassifier() {
+    static StrokeTypeClassifier classifier = [] {
+        StrokeTypeTrainingOptions options;
+        options.perLabel = 12;
+        options.fakes = 60;
+        options.epochs = 1;
+        return trainStrokeTypeClassifier(defaultDataset(), options);
+    }();
+    return classifier;
+}
+
+StrokeEvaluator& hengEvaluator() {
+    static StrokeEvaluator trained = [] {
+        StrokeEvaluator e(StrokeClass::Heng);
+        std::vector<SampleSpec> specs =
+            selectClassSamples(defaultDataset(), StrokeClass::Heng).train;
+        specs.resize(60);
+        TrainingOptions options;
+        options.maxEpochs = 1;
+        trainEvaluator(e, renderSamples(defaultDataset(), specs), options, {});
+        return e;
+    }();
+    return trained;
+}
+
+}  // namespace
+
+TEST(StrokeMotion, AStrokeWrittenOnceHasNoRetraceAndScrubbingIsMeasured) {
+    const WritingSetup setup = defaultWritingSetup();
+    const StrokeMotion once =
+        measureStrokeMotion(line({{0.1, 0.5}, {0.5, 0.5}, {0.9, 0.5}}), setup);
+    EXPECT_NEAR(once.pathMm, 0.8 * setup.mapping.gamma, 0.5);
+    EXPECT_NEAR(once.retrace(), 1.0, 0.02);
+    // Left to right, then back to the middle with the brush down (the issue's 横): the way back
+    // lays no new ink.
+    const StrokeMotion scrub =
+        measureStrokeMotion(line({{0.1, 0.5}, {0.5, 0.5}, {0.9, 0.5}, {0.5, 0.5}}), setup);
+    EXPECT_GT(scrub.retrace(), 1.35);
+    EXPECT_GT(once.strokeWidthMm, 0.0);
+}
+
+TEST(StrokePriors, DirectionOfWritingIsJudgedAgainstRealStrokes) {
+    const StrokePriors& priors = hengPriors();
+    ASSERT_FALSE(priors.medians.empty());
+    const WritingSetup setup = defaultWritingSetup();
+    const StrokeMotion forward = measureStrokeMotion(line({{0.2, 0.5}, {0.8, 0.52}}), setup);
+    const StrokeMotion backward = measureStrokeMotion(line({{0.8, 0.52}, {0.2, 0.5}}), setup);
+    EXPECT_GT(directionAgreement(forward.shape, priors), 0.9);
+    EXPECT_LT(directionAgreement(backward.shape, priors), 0.1);
+}
+
+TEST(StrokePriors, TrueScaleRangesComeFromRealStrokes) {
+    const StrokePriors& heng = hengPriors();
+    const StrokePriors duanpie = measureStrokePriors(defaultDataset(), StrokeClass::DuanPie);
+    EXPECT_GT(heng.lengthHighMm, duanpie.lengthHighMm);  // 短撇 is short: the class rule
+    EXPECT_LT(duanpie.lengthHighMm, 250 * 60.0 / 1024 + 6);
+    EXPECT_GT(heng.aspectLow, 1.0);  // 横 is wider than tall
+    EXPECT_GT(heng.widthLowMm, 1.0);
+    EXPECT_GT(heng.realDiversity, 0.0);
+    const double inside = 0.5 * (heng.lengthLowMm + heng.lengthHighMm);
+    const double width = 0.5 * (heng.widthLowMm + heng.widthHighMm);
+    const double aspect = 0.5 * (heng.aspectLow + heng.aspectHigh);
+    EXPECT_EQ(extentExcess(inside, inside / aspect, width, heng), 0.0);
+    EXPECT_GT(extentExcess(3 * heng.lengthHighMm, 3 * heng.lengthHighMm / aspect, width, heng),
+              1.0);
+    EXPECT_GT(extentExcess(inside, inside, width, heng), 0.0);  // a blob: too square
+    EXPECT_LT(strokeBoxScale(duanpie, 60), strokeBoxScale(heng, 60));
+}
+
+TEST(ClassFitness, EachIngredientLowersAPoorSample) {
+    const StrokePriors& priors = hengPriors();
+    SampleMeasure good;
+    good.score = 0.9;
+    good.classProbability = 1;
+    good.inkHeightMm = 0.5 * (priors.lengthLowMm + priors.lengthHighMm) /
+                       (0.5 * (priors.aspectLow + priors.aspectHigh));
+    good.inkWidthMm = 0.5 * (priors.lengthLowMm + priors.lengthHighMm);
+    good.strokeWidthMm = 0.5 * (priors.widthLowMm + priors.widthHighMm);
+    const double best = classSampleQuality(good, priors);
+    EXPECT_NEAR(best, 0.9, 1e-9);
+    SampleMeasure rejected = good, scrubbed = good, backwards = good, huge = good;
+    rejected.classProbability = 0;
+    scrubbed.retrace = 2;
+    backwards.direction = 0;
+    huge.inkWidthMm *= 4;
+    huge.inkHeightMm *= 4;
+    for (const SampleMeasure& poor : {rejected, scrubbed, backwards, huge}) {
+        EXPECT_LT(classSampleQuality(poor, priors), 0.5 * best);
+    }
+    // Variety: samples that all look alike lose part of their fitness.
+    EXPECT_LT(classModelFitness({0.8, 0.8}, 0.0, priors),
+              classModelFitness({0.8, 0.8}, priors.realDiversity, priors));
+    EXPECT_DOUBLE_EQ(classModelFitness({0.8, 0.8}, priors.realDiversity, priors), 0.8);
+}
+
+TEST(ClassFitness, InitialModelsAreStrokesOfTheClassSizeInsideTheBox) {
+    const StrokePriors& priors = hengPriors();
+    const double box = strokeBoxScale(priors, 60);
+    const DeBounds bounds = trajectoryModelBounds(6, box);
+    Random random(5);
+    for (int k = 0; k < 20; ++k) {
+        const std::vector<double> omega = strokeShapedMember(6, priors, 60, random);
+        ASSERT_EQ(omega.size(), bounds.lower.size());
+        for (std::size_t j = 0; j < omega.size(); ++j) {
+            EXPECT_GE(omega[j], bounds.lower[j]);
+            EXPECT_LE(omega[j], bounds.upper[j] + 1e-12);
+        }
+    }
+    EXPECT_THROW(trajectoryModelBounds(6, 0.0), std::invalid_argument);
+}
+
+TEST(StrokeTypeClassifier, FileRoundTripGivesTheSameReadingsAndDamageIsNamed) {
+    StrokeTypeClassifier& classifier = tinyClassifier();
+    EXPECT_EQ(classifier.labels().front(), "heng");
+    EXPECT_EQ(classifier.labels().back(), kNotAStrokeLabel);
+    EXPECT_GE(classifier.labelOf(StrokeClass::HengXieGou), 0);
+    EXPECT_GE(classifier.labelOf("竖"), 0);
+    EXPECT_GT(classifier.rejectThreshold(), 0.0);
+    EXPECT_LT(classifier.rejectThreshold(), 1.0);
+    const std::vector<GrayImage> images =
+        renderSamples(defaultDataset(), selectClassSamples(defaultDataset(), StrokeClass::Na).test);
+    const std::vector<std::uint8_t> bytes = encodeStrokeTypeClassifier(classifier);
+    StrokeTypeClassifier loaded = decodeStrokeTypeClassifier(bytes, "types.cls");
+    EXPECT_EQ(loaded.labels(), classifier.labels());
+    EXPECT_EQ(loaded.probabilities(images), classifier.probabilities(images));
+    std::vector<std::uint8_t> damaged = bytes;
+    damaged[damaged.size() / 2] ^= 0x40;
+    try {
+        decodeStrokeTypeClassifier(damaged, "types.cls");
+        FAIL() << "a damaged classifier loaded";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("types.cls"), std::string::npos) << error.what();
+    }
+    EXPECT_THROW(decodeStrokeTypeClassifier({bytes.begin(), bytes.begin() + 20}, "types.cls"),
+                 InputError);
+}
+
+TEST(StrokeTypeTraining, LabelsAndFakesAreDeterministic) {
+    const StrokeDataset& dataset = defaultDataset();
+    const std::vector<std::string> labels = strokeTypeLabels(dataset);
+    EXPECT_GT(labels.size(), 20u);  // the nine, the other cnchar names, not-a-stroke
+    const auto writer = makeStrokeWriter(WriterKind::Kinematic);
+    const std::vector<GrayImage> a = generatedFakeStrokes(dataset, 14, 3, *writer);
+    const std::vector<GrayImage> b = generatedFakeStrokes(dataset, 14, 3, *writer);
+    ASSERT_EQ(a.size(), 14u);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].pixels, b[i].pixels) << "fake " << i;
+    }
+    // Along a median, the trajectory keeps the median's writing direction: 横 left to right.
+    const StrokeRecord& heng =
+        dataset.stroke(dataset.strokesOf(StrokeClass::Heng, Split::Train)[0]);
+    const StrokeTrajectory along = trajectoryAlongMedian(heng.median, 5, 1.0);
+    EXPECT_LT(along.points.front().x, along.points.back().x);
+}
+
+TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
+    const auto writer = makeStrokeWriter(WriterKind::Kinematic);
+    LearnSettings s;
+    s.stroke = StrokeClass::Heng;
+    s.generations = 8;
+    s.populationSize = 6;
+    s.samples = 2;
+    s.seed = 3;
+    ASSERT_EQ(s.fitness, FitnessKind::Class);
+    const StrokePriors& priors = hengPriors();
+
+    StrokeLearner unguided(s, *writer, hengEvaluator());
+    EXPECT_THROW(unguided.start(), InputError);  // no classifier: a clear error, not a guess
+
+    StrokeLearner whole(s, *writer, hengEvaluator());
+    whole.setGuide({&tinyClassifier(), &priors});
+    whole.start();
+    const double box = strokeBoxScale(priors, writer->setup().mapping.gamma);
+    for (const auto& member : whole.state().population.members) {
+        EXPECT_LE(member[0], box + 1e-12);  // learnt in the class's box
+    }
+    for (int g = 0; g < s.generations; ++g) {
+        whole.step();
+    }
+    StrokeLearner first(s, *writer, hengEvaluator());
+    first.setGuide({&tinyClassifier(), &priors});
+    first.start();
+    for (int g = 0; g < 3; ++g) {
+        first.step();
+    }
+    StrokeLearner second(s, *writer, hengEvaluator());
+    second.setGuide({&tinyClassifier(), &priors});
+    second.resume(decodeCheckpoint(encodeCheckpoint(first.state()), "checkpoint"));
+    while (!second.state().finished()) {
+        second.step();
+    }
+    EXPECT_EQ(second.state().population.members, whole.state().population.members);
+    EXPECT_EQ(second.state().population.bestEver, whole.state().population.bestEver);
+    EXPECT_EQ(decodeCheckpoint(encodeCheckpoint(whole.state()), "c").settings.fitness,
+              FitnessKind::Class);
+
+    // The gallery's judgement: every figure of quality.json is measured.
+    std::vector<SampleMeasure> measures;
+    const std::vector<GrayImage> gallery = whole.gallery(6, nullptr, &measures);
+    StrokeTrajectory meanPath;
+    meanPath.points = decodeTrajectoryModel(whole.state().population.bestEver).mean;
+    meanPath.order = s.order;
+    const LearningQuality quality =
+        judgeGallery(gallery, measures, meanPath, writer->setup(), StrokeClass::Heng,
+                     {&tinyClassifier(), nullptr, &priors});
+    int read = 0;
+    for (const auto& [name, count] : quality.readAs) {
+        read += count;
+    }
+    EXPECT_EQ(read, 6);
+    EXPECT_GE(quality.meanPathRetrace, 1.0);
+    EXPECT_GE(quality.meanPathDirection, 0.0);
+    EXPECT_GE(quality.extentInRange, 0.0);
+    EXPECT_GT(quality.meanLengthMm, 0.0);
+}
