@@ -12,5 +12,5 @@ endif()
 
 # Applies the project's options to a target of its own.
 function(calligraphy_target target)
-  target_link_libraries(${target} PRIVATE calligraphy_compile_options)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:calligraphy_compile_options>)
 endfunction()

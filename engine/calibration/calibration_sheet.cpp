@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/csv_number.h"
 #include "core/errors.h"
-#include "export/csv_number.h"
 #include "trajectory/smooth_path.h"
 #include "trajectory/timed_path.h"
 

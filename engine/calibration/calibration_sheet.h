@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "core/gray_image.h"
-#include "export/machine_program.h"
+#include "machine/machine_program.h"
 #include "robot/brush.h"
 #include "robot/writing_setup.h"
 

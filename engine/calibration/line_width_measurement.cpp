@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/csv_number.h"
 #include "core/errors.h"
-#include "export/csv_number.h"
 
 namespace calligraphy {
 

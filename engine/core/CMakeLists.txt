@@ -1,9 +1,13 @@
-target_sources(calligraphy_engine PRIVATE
+# Foundations every module may use: errors, images, files written atomically, the thread pool,
+# statistics, CSV numbers. Uses no other module.
+calligraphy_engine_module(SOURCES
   atomic_file.cpp
   byte_stream.cpp
+  csv_number.cpp
   image_grid.cpp
   statistics.cpp
   parallel.cpp
   sealed_file.cpp
+  PRIVATE_HEADERS opencv_image.h
 )
-target_link_libraries(calligraphy_engine PRIVATE ZLIB::ZLIB)
+target_link_libraries(calligraphy_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB)

@@ -1,4 +1,4 @@
-target_sources(calligraphy_engine PRIVATE
+calligraphy_engine_module(SOURCES
   autoencoder.cpp
   evaluator_training.cpp
   graded_strokes.cpp
@@ -6,6 +6,7 @@ target_sources(calligraphy_engine PRIVATE
   model_file.cpp
   stroke_evaluator.cpp
   stroke_score.cpp
+  PUBLIC core nn strokes
 )
-target_link_libraries(calligraphy_engine PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
-target_link_libraries(calligraphy_engine PRIVATE opencv_core opencv_imgproc)
+target_link_libraries(calligraphy_evaluation PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(calligraphy_evaluation PRIVATE opencv_core opencv_imgproc)

@@ -4,9 +4,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/opencv_image.h"
 #include "core/random.h"
 #include "strokes/normalization.h"
-#include "strokes/opencv_image.h"
 #include "strokes/stroke_rendering.h"
 #include "strokes/training_sets.h"
 

@@ -1,16 +1,15 @@
 # Exports users take away (issue 6, "Exports"): gallery contact sheets (PNG/SVG/PDF through
 # cairo), trajectories and joint angles (CSV/JSON), machine programs (GRBL, uArm Swift Pro,
 # Dobot Magician). cairo only behind gallery_sheet.cpp.
-target_sources(calligraphy_engine PRIVATE
-  csv_number.cpp
+calligraphy_engine_module(SOURCES
   gallery_samples.cpp
   gallery_sheet.cpp
-  machine_program.cpp
   program_layout.cpp
   run_exports.cpp
   trajectory_export.cpp
   trajectory_export_csv.cpp
+  PUBLIC learning machine robot strokes trajectory PRIVATE calibration core
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(calligraphy_engine PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+target_link_libraries(calligraphy_export PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)

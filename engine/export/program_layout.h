@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "export/machine_program.h"
+#include "machine/machine_program.h"
 #include "robot/writing_setup.h"
 #include "trajectory/stroke_trajectory.h"
 

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "calibration/brush_matching.h"
+#include "core/csv_number.h"
 #include "core/errors.h"
-#include "export/csv_number.h"
 #include "export/gallery_samples.h"
 #include "export/program_layout.h"
 #include "learning/learned_model.h"

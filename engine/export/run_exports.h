@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "export/machine_program.h"
 #include "export/trajectory_export.h"
+#include "machine/machine_program.h"
 #include "robot/brush.h"
 #include "strokes/stroke_class.h"
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/csv_number.h"
 #include "core/errors.h"
-#include "export/csv_number.h"
 #include "robot/writing_motion.h"
 #include "trajectory/board_mapping.h"
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/csv_number.h"
 #include "core/errors.h"
-#include "export/csv_number.h"
 #include "export/trajectory_export.h"
 
 namespace calligraphy {

@@ -1,5 +1,7 @@
-target_sources(calligraphy_engine PRIVATE
+# Image files (PNG/JPEG in, PNG out), grey and colour.
+calligraphy_engine_module(SOURCES
   color_image_file.cpp
   image_file.cpp
+  PUBLIC core
 )
-target_link_libraries(calligraphy_engine PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(calligraphy_io PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -5,7 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
-#include "strokes/opencv_image.h"
+#include "core/opencv_image.h"
 
 namespace calligraphy {
 

@@ -1,4 +1,4 @@
-target_sources(calligraphy_engine PRIVATE
+calligraphy_engine_module(SOURCES
   differential_evolution.cpp
   learned_model.cpp
   learning_run_folder.cpp
@@ -7,5 +7,6 @@ target_sources(calligraphy_engine PRIVATE
   stroke_type_check.cpp
   test_problems.cpp
   trajectory_model.cpp
+  PUBLIC core evaluation robot strokes trajectory PRIVATE io
 )
-target_link_libraries(calligraphy_engine PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(calligraphy_learning PRIVATE nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-target_sources(calligraphy_engine PRIVATE
+calligraphy_engine_module(SOURCES
   activations.cpp
   adam.cpp
   batch_chunks.cpp
@@ -12,6 +12,7 @@ target_sources(calligraphy_engine PRIVATE
   loss.cpp
   sequential.cpp
   tensor.cpp
+  PUBLIC core
 )
 
 # The GEMM backend (nn/gemm.cpp). OpenBLAS: Debian's libopenblas0-pthread, with run-time CPU
@@ -25,9 +26,9 @@ if(CALLIGRAPHY_GEMM STREQUAL "openblas")
   if(NOT OPENBLAS_INCLUDE_DIR OR NOT OPENBLAS_LIBRARY)
     message(FATAL_ERROR "CALLIGRAPHY_GEMM=openblas needs libopenblas-dev (tools/setup.sh installs it)")
   endif()
-  set_source_files_properties(gemm.cpp TARGET_DIRECTORY calligraphy_engine PROPERTIES
+  set_source_files_properties(gemm.cpp PROPERTIES
     COMPILE_DEFINITIONS CALLIGRAPHY_GEMM_OPENBLAS INCLUDE_DIRECTORIES "${OPENBLAS_INCLUDE_DIR}")
-  target_link_libraries(calligraphy_engine PRIVATE ${OPENBLAS_LIBRARY})
+  target_link_libraries(calligraphy_nn PRIVATE ${OPENBLAS_LIBRARY})
 else()
-  target_link_libraries(calligraphy_engine PRIVATE Eigen3::Eigen)
+  target_link_libraries(calligraphy_nn PRIVATE Eigen3::Eigen)
 endif()

@@ -9,7 +9,7 @@ file(READ ${PROJECT_SOURCE_DIR}/resources/config/quick.json CALLIGRAPHY_PRESET_Q
 file(READ ${PROJECT_SOURCE_DIR}/resources/config/paper.json CALLIGRAPHY_PRESET_PAPER)
 configure_file(run_config_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/run_config_presets.cpp @ONLY)
 
-target_sources(calligraphy_engine PRIVATE
+calligraphy_engine_module(SOURCES
   base64.cpp
   evaluator_cache.cpp
   main_job.cpp
@@ -18,5 +18,6 @@ target_sources(calligraphy_engine PRIVATE
   run_report.cpp
   style_variants.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/run_config_presets.cpp
+  PUBLIC core evaluation learning robot strokes trajectory PRIVATE io plot render
 )
-target_link_libraries(calligraphy_engine PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(calligraphy_pipeline PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -1,5 +1,7 @@
-target_sources(calligraphy_engine PRIVATE
+# The report's figures drawn as images (Fig. 6 box plots, Fig. 7 fitness curves).
+calligraphy_engine_module(SOURCES
   box_plot.cpp
   fitness_plot.cpp
+  PRIVATE core
 )
-target_link_libraries(calligraphy_engine PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(calligraphy_plot PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

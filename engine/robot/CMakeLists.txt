@@ -1,6 +1,6 @@
 # The robot that writes (§3.4): the arm of Table 2 and its kinematics, the Bullet simulation,
 # the brush, the paper and the camera, and the two writers behind one interface.
-target_sources(calligraphy_engine PRIVATE
+calligraphy_engine_module(SOURCES
   arm_model.cpp
   arm_simulation.cpp
   brush.cpp
@@ -10,10 +10,11 @@ target_sources(calligraphy_engine PRIVATE
   stroke_writer.cpp
   writing_motion.cpp
   writing_setup.cpp
+  PUBLIC core trajectory PRIVATE strokes
 )
 # Bullet only behind arm_simulation.cpp; its headers as system headers (they do not build
 # cleanly with our warnings).
 find_package(Bullet REQUIRED)
-target_include_directories(calligraphy_engine SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(calligraphy_engine PUBLIC Eigen3::Eigen
+target_include_directories(calligraphy_robot SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(calligraphy_robot PUBLIC Eigen3::Eigen
   PRIVATE ${BULLET_LIBRARIES} opencv_core opencv_imgproc)

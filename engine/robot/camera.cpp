@@ -6,8 +6,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
+#include "core/opencv_image.h"
 #include "core/random.h"
-#include "strokes/opencv_image.h"
 
 namespace calligraphy {
 

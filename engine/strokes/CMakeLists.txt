@@ -1,4 +1,4 @@
-target_sources(calligraphy_engine PRIVATE
+calligraphy_engine_module(SOURCES
   augmentation.cpp
   dataset_builder.cpp
   dataset_file.cpp
@@ -10,15 +10,16 @@ target_sources(calligraphy_engine PRIVATE
   stroke_dataset.cpp
   stroke_rendering.cpp
   training_sets.cpp
+  PUBLIC core PRIVATE io
 )
-target_link_libraries(calligraphy_engine PRIVATE
+target_link_libraries(calligraphy_strokes PRIVATE
   opencv_core opencv_imgproc nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The shipped dataset is linked in with .incbin (see embedded_dataset.cpp).
 set(CALLIGRAPHY_DATASET_FILE "${PROJECT_SOURCE_DIR}/resources/dataset/strokes.csds")
 if(EXISTS "${CALLIGRAPHY_DATASET_FILE}")
   # Source properties are per directory: attach them where the target is defined.
-  set_source_files_properties(embedded_dataset.cpp TARGET_DIRECTORY calligraphy_engine PROPERTIES
+  set_source_files_properties(embedded_dataset.cpp PROPERTIES
     COMPILE_DEFINITIONS "CALLIGRAPHY_EMBEDDED_DATASET=\"${CALLIGRAPHY_DATASET_FILE}\""
     OBJECT_DEPENDS "${CALLIGRAPHY_DATASET_FILE}")
 else()

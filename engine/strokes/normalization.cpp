@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/errors.h"
-#include "strokes/opencv_image.h"
+#include "core/opencv_image.h"
 
 namespace calligraphy {
 

@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "strokes/opencv_image.h"
+#include "core/opencv_image.h"
 
 namespace calligraphy {
 

@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "export/learned_run_fixture.h"
-#include "export/machine_program.h"
 #include "export/trajectory_export.h"
+#include "machine/machine_program.h"
 #include "support/run_studio.h"
 #include "support/test_files.h"
 

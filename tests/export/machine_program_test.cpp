@@ -8,9 +8,9 @@
 
 #include "core/errors.h"
 #include "export/learned_run_fixture.h"
-#include "export/machine_program.h"
 #include "export/program_layout.h"
 #include "learning/learned_model.h"
+#include "machine/machine_program.h"
 #include "support/test_files.h"
 #include "trajectory/board_mapping.h"
 

@@ -1,11 +1,11 @@
-#include "export/machine_program.h"
+#include "machine/machine_program.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "core/csv_number.h"
 #include "core/errors.h"
-#include "export/csv_number.h"
 
 namespace calligraphy {
 

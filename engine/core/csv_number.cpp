@@ -1,4 +1,4 @@
-#include "export/csv_number.h"
+#include "core/csv_number.h"
 
 #include <algorithm>
 #include <array>
