@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "batch/batch_main.h"
+#include "nn/gemm.h"
 #include "version.h"
 
 #ifdef CALLIGRAPHY_HAVE_UI
@@ -15,6 +16,8 @@
 #endif
 
 int main(int argc, char** argv) {
+    // The engine's one piece of process-wide set-up, before any thread (nn/gemm.h).
+    calligraphy::nn::initialiseBlas();
     const std::vector<std::string> arguments(argv + 1, argv + argc);
     if (!arguments.empty() && arguments[0] == "--version") {
         std::cout << "calligraphy-studio " << calligraphy::kVersion << "\n";

@@ -26,9 +26,10 @@ namespace calligraphy::nn {
 // SkylakeX wherever the CPU has the AVX-512 subsets those kernels use, else OpenBLAS's own
 // choice; CALLIGRAPHY_BLAS_CORETYPE (an OpenBLAS core name, e.g. Haswell) overrides both.
 // OpenBLAS reads OPENBLAS_CORETYPE in its library constructor, before main() (and OpenCV loads
-// it anyway), so the choice is re-made with its own dynamic-arch entry points, during static
-// initialisation — single-threaded, before anything has called a BLAS routine. They are weak:
-// an OpenBLAS built without DYNAMIC_ARCH keeps its one set of kernels.
+// it anyway), so the choice is re-made with its own dynamic-arch entry points by
+// initialiseBlas(), which main() and the tests' main call first thing — single-threaded, before
+// anything has called a BLAS routine. They are weak: an OpenBLAS built without DYNAMIC_ARCH
+// keeps its one set of kernels.
 extern "C" void gotoblas_dynamic_init(void) __attribute__((weak));
 extern "C" void gotoblas_dynamic_quit(void) __attribute__((weak));
 
@@ -65,9 +66,12 @@ bool chooseOpenBlasKernels() {
     return true;
 }
 
-const bool kOpenBlasKernelsChosen = chooseOpenBlasKernels();
-
 }  // namespace
+
+void initialiseBlas() {
+    static const bool chosen = chooseOpenBlasKernels();
+    (void)chosen;
+}
 
 static void blockGemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha,
                       const float* a, int lda, const float* b, int ldb, float beta, float* c,
@@ -87,6 +91,8 @@ static void blockGemv(bool transposeB, int n, int k, float alpha, const float* a
 }
 
 static void configureBackend() {
+    // A program that did not call initialiseBlas() still gets the same kernels (and results).
+    initialiseBlas();
     // Our threads, not OpenBLAS's: its own threading changes results with the thread count.
     openblas_set_num_threads(1);
 }
@@ -130,6 +136,8 @@ static void blockGemv(bool transposeB, int n, int k, float alpha, const float* a
                       int ldb, float beta, float* c) {
     blockGemm(false, transposeB, 1, n, k, alpha, a, k, b, ldb, beta, c, n);
 }
+
+void initialiseBlas() {}
 
 static void configureBackend() {}
 

@@ -10,6 +10,15 @@ namespace calligraphy::nn {
 void gemm(bool transposeA, bool transposeB, int m, int n, int k, float alpha, const float* a,
           int lda, const float* b, int ldb, float beta, float* c, int ldc);
 
+/// Chooses the BLAS kernels for this CPU (OpenBLAS: its AVX-512 "SkylakeX" kernels where the CPU
+/// has them, or CALLIGRAPHY_BLAS_CORETYPE; see gemm.cpp for why) — the engine's one piece of
+/// process-wide set-up. Call it once at start-up, from main() before any other thread exists
+/// and before anything calls a BLAS routine (app/main.cpp and tests/support/test_main.cpp do).
+/// It briefly sets OPENBLAS_CORETYPE and restores it. Idempotent; with the Eigen backend it does
+/// nothing. The first gemm() calls it too, so a program that forgets gets the same kernels, but
+/// then at a moment it does not choose.
+void initialiseBlas();
+
 /// The backend's name, for benchmarks and reports: "openblas <its kernels>" (e.g. "openblas
 /// SkylakeX") or "eigen".
 const char* gemmBackend();

@@ -3,6 +3,7 @@
 # their benchmark files here.
 find_package(benchmark REQUIRED)
 add_executable(calligraphy-benchmarks
+  benchmark_main.cpp
   dataset_benchmarks.cpp
   evaluator_benchmarks.cpp
   learning_benchmarks.cpp
@@ -10,7 +11,7 @@ add_executable(calligraphy-benchmarks
   robot_benchmarks.cpp
 )
 calligraphy_target(calligraphy-benchmarks)
-target_link_libraries(calligraphy-benchmarks PRIVATE calligraphy_engine benchmark::benchmark_main)
+target_link_libraries(calligraphy-benchmarks PRIVATE calligraphy_engine benchmark::benchmark)
 # The robot benchmarks write the shipped trajectory fixtures.
 target_compile_definitions(calligraphy-benchmarks PRIVATE CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(calligraphy-benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -21,6 +21,7 @@
 #include "io/image_file.h"
 #include "language.h"
 #include "main_window.h"
+#include "nn/gemm.h"
 #include "session/studio_session.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
@@ -49,6 +50,7 @@ void shoot(MainWindow& window, const QString& dock, const QString& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    calligraphy::nn::initialiseBlas();
     QApplication application(argc, argv);
     if (QApplication::arguments().size() < 2) {
         std::fprintf(stderr, "usage: calligraphy-screenshot-tour OUTDIR [--lang zh_CN]\n");
