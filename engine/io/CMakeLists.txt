@@ -2,6 +2,8 @@
 calligraphy_engine_module(SOURCES
   color_image_file.cpp
   image_file.cpp
+  opencv_codec.cpp
   PUBLIC core
+  PRIVATE_HEADERS opencv_codec.h
 )
 target_link_libraries(calligraphy_io PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/atomic_file.h"
-#include "core/errors.h"
+#include "io/opencv_codec.h"
 
 namespace calligraphy {
 
@@ -19,11 +19,7 @@ std::vector<std::uint8_t> encodeColorPng(const ColorImage& image) {
                       const_cast<std::uint8_t*>(image.pixels.data()));
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    std::vector<std::uint8_t> png;
-    if (!cv::imencode(".png", bgr, png)) {
-        throw std::runtime_error("PNG encoding failed");
-    }
-    return png;
+    return encodePngBytes(bgr);
 }
 
 void writeColorPngFile(const ColorImage& image, const std::filesystem::path& path) {
@@ -31,19 +27,7 @@ void writeColorPngFile(const ColorImage& image, const std::filesystem::path& pat
 }
 
 ColorImage readColorImageFile(const std::filesystem::path& path) {
-    const std::vector<std::uint8_t> bytes = readFileBytes(path);
-    if (bytes.empty()) {
-        throw InputError(path.string() + ": is empty (0 bytes), not an image");
-    }
-    cv::Mat decoded;
-    try {
-        decoded = cv::imdecode(bytes, cv::IMREAD_COLOR);
-    } catch (const cv::Exception&) {
-        decoded.release();
-    }
-    if (decoded.empty()) {
-        throw InputError(path.string() + ": is not an image OpenCV can decode (PNG, JPEG, …)");
-    }
+    const cv::Mat decoded = decodeImageFile(path, cv::IMREAD_COLOR);
     ColorImage image(decoded.cols, decoded.rows);
     cv::Mat target(image.height, image.width, CV_8UC3, image.pixels.data());
     cv::cvtColor(decoded, target, cv::COLOR_BGR2RGB);

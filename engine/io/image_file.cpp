@@ -6,23 +6,12 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/opencv_image.h"
+#include "io/opencv_codec.h"
 
 namespace calligraphy {
 
 GrayImage readGrayImageFile(const std::filesystem::path& path) {
-    const std::vector<std::uint8_t> bytes = readFileBytes(path);
-    if (bytes.empty()) {
-        throw InputError(path.string() + ": is empty (0 bytes), not an image");
-    }
-    cv::Mat decoded;
-    try {
-        decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception&) {
-        decoded.release();
-    }
-    if (decoded.empty()) {
-        throw InputError(path.string() + ": is not an image OpenCV can decode (PNG, JPEG, …)");
-    }
+    const cv::Mat decoded = decodeImageFile(path, cv::IMREAD_UNCHANGED);
     cv::Mat scaled;
     const double depthScale = decoded.depth() == CV_16U  ? 1.0 / 65535.0
                               : decoded.depth() == CV_8U ? 1.0 / 255.0
@@ -61,11 +50,7 @@ GrayImage readGrayImageFile(const std::filesystem::path& path) {
 std::vector<std::uint8_t> encodePng(const GrayImage& image) {
     cv::Mat bytes;
     asMat(image).convertTo(bytes, CV_8U, 255.0);
-    std::vector<std::uint8_t> png;
-    if (!cv::imencode(".png", bytes, png)) {
-        throw std::runtime_error("PNG encoding failed");
-    }
-    return png;
+    return encodePngBytes(bytes);
 }
 
 void writePngFile(const GrayImage& image, const std::filesystem::path& path) {

@@ -29,11 +29,30 @@ void mapElements(const float* in, float* out, std::size_t n, Function f) {
 const auto relu = [](float x) { return x > 0.0f ? x : 0.0f; };
 const auto sigmoid = [](float x) { return 1.0f / (1.0f + std::exp(-x)); };
 
+// y = f(x) into a tensor of the input's shape.
+template <typename Function>
+void forwardElementwise(const Tensor& input, Tensor& output, Function f) {
+    output.resize(input.shape());
+    mapElements(input.data(), output.data(), input.size(), f);
+}
+
+// dx = g(y, dy) elementwise, for activations whose derivative is a function of their output.
+template <typename Gradient>
+void backwardFromOutput(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
+                        Tensor& gradInput, Gradient g) {
+    gradInput.resize(input.shape());
+    const float* y = output.data();
+    const float* dy = gradOutput.data();
+    float* dx = gradInput.data();
+    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
+        dx[i] = g(y[i], dy[i]);
+    }
+}
+
 }  // namespace
 
 void ReLU::forward(const Tensor& input, Tensor& output) {
-    output.resize(input.shape());
-    mapElements(input.data(), output.data(), input.size(), relu);
+    forwardElementwise(input, output, relu);
 }
 
 void ReLU::forwardInPlace(Tensor& data) {
@@ -42,18 +61,12 @@ void ReLU::forwardInPlace(Tensor& data) {
 
 void ReLU::backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                     Tensor& gradInput) {
-    gradInput.resize(input.shape());
-    const float* y = output.data();
-    const float* dy = gradOutput.data();
-    float* dx = gradInput.data();
-    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-        dx[i] = y[i] > 0.0f ? dy[i] : 0.0f;
-    }
+    backwardFromOutput(input, output, gradOutput, gradInput,
+                       [](float y, float dy) { return y > 0.0f ? dy : 0.0f; });
 }
 
 void Sigmoid::forward(const Tensor& input, Tensor& output) {
-    output.resize(input.shape());
-    mapElements(input.data(), output.data(), input.size(), sigmoid);
+    forwardElementwise(input, output, sigmoid);
 }
 
 void Sigmoid::forwardInPlace(Tensor& data) {
@@ -62,13 +75,8 @@ void Sigmoid::forwardInPlace(Tensor& data) {
 
 void Sigmoid::backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                        Tensor& gradInput) {
-    gradInput.resize(input.shape());
-    const float* y = output.data();
-    const float* dy = gradOutput.data();
-    float* dx = gradInput.data();
-    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-        dx[i] = dy[i] * y[i] * (1.0f - y[i]);
-    }
+    backwardFromOutput(input, output, gradOutput, gradInput,
+                       [](float y, float dy) { return dy * y * (1.0f - y); });
 }
 
 std::string Reshape::describe() const {

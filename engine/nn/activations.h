@@ -4,25 +4,29 @@
 
 namespace calligraphy::nn {
 
+/// An elementwise activation y = f(x): the output has the input's shape, computed in place
+/// where the network allows; backward reads only the output (f' is a function of y).
+class ElementwiseActivation : public Layer {
+  public:
+    Shape outputShape(const Shape& input) const override { return input; }
+    bool worksInPlace() const override { return true; }
+};
+
 /// max(0, x), elementwise. Backward passes the gradient where the output is positive.
-class ReLU : public Layer {
+class ReLU : public ElementwiseActivation {
   public:
     std::string describe() const override { return "relu"; }
-    Shape outputShape(const Shape& input) const override { return input; }
     void forward(const Tensor& input, Tensor& output) override;
-    bool worksInPlace() const override { return true; }
     void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
 };
 
 /// 1 / (1 + e^−x), elementwise. Backward: dy · y · (1 − y).
-class Sigmoid : public Layer {
+class Sigmoid : public ElementwiseActivation {
   public:
     std::string describe() const override { return "sigmoid"; }
-    Shape outputShape(const Shape& input) const override { return input; }
     void forward(const Tensor& input, Tensor& output) override;
-    bool worksInPlace() const override { return true; }
     void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;

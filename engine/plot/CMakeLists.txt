@@ -2,6 +2,8 @@
 calligraphy_engine_module(SOURCES
   box_plot.cpp
   fitness_plot.cpp
+  plot_text.cpp
   PRIVATE core
+  PRIVATE_HEADERS plot_text.h
 )
 target_link_libraries(calligraphy_plot PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/statistics.h"
+#include "plot/plot_text.h"
 
 namespace calligraphy {
 
@@ -22,18 +23,6 @@ const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225), kAxis(120, 120, 120);
 const cv::Scalar kFills[] = {cv::Scalar(80, 90, 215), cv::Scalar(70, 170, 225),
                              cv::Scalar(110, 160, 60)};
 
-void text(cv::Mat& image, const std::string& line, cv::Point origin, double scale,
-          const cv::Scalar& colour, int thickness = 1, bool centred = false) {
-    int baseline = 0;
-    const cv::Size size =
-        cv::getTextSize(line, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline);
-    if (centred) {
-        origin.x -= size.width / 2;
-    }
-    cv::putText(image, line, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness,
-                cv::LINE_AA);
-}
-
 void drawPanel(cv::Mat& image, const BoxPlotPanel& panel, cv::Point offset, double yMin,
                double yMax, double yStep) {
     const int plotLeft = offset.x + kLeft, plotRight = offset.x + kPanelWidth - kRight;
@@ -42,12 +31,12 @@ void drawPanel(cv::Mat& image, const BoxPlotPanel& panel, cv::Point offset, doub
         const double t = (std::clamp(value, yMin, yMax) - yMin) / (yMax - yMin);
         return static_cast<int>(std::lround(plotBottom - t * (plotBottom - plotTop)));
     };
-    text(image, panel.title, {offset.x + kPanelWidth / 2, offset.y + 22}, 0.55, kInk, 1, true);
+    plotText(image, panel.title, {offset.x + kPanelWidth / 2, offset.y + 22}, 0.55, kInk, 1, true);
     for (double y = yMin; y <= yMax + 1e-9; y += yStep) {
         cv::line(image, {plotLeft, toY(y)}, {plotRight, toY(y)}, kGrid, 1);
         char label[16];
         std::snprintf(label, sizeof label, "%.1f", y);
-        text(image, label, {offset.x + 12, toY(y) + 5}, 0.42, kAxis);
+        plotText(image, label, {offset.x + 12, toY(y) + 5}, 0.42, kAxis);
     }
     cv::rectangle(image, {plotLeft, plotTop}, {plotRight, plotBottom}, kAxis, 1);
     const int groups = static_cast<int>(panel.groups.size());
@@ -57,8 +46,8 @@ void drawPanel(cv::Mat& image, const BoxPlotPanel& panel, cv::Point offset, doub
         const int centre = static_cast<int>(plotLeft + slot * (g + 0.5));
         const int half = static_cast<int>(slot * 0.22);
         if (g < static_cast<int>(panel.groupLabels.size())) {
-            text(image, panel.groupLabels[static_cast<std::size_t>(g)], {centre, plotBottom + 22},
-                 0.45, kInk, 1, true);
+            plotText(image, panel.groupLabels[static_cast<std::size_t>(g)],
+                     {centre, plotBottom + 22}, 0.45, kInk, 1, true);
         }
         if (values.empty()) {
             continue;
@@ -99,7 +88,7 @@ std::vector<std::uint8_t> renderBoxPlots(const std::vector<BoxPlotPanel>& panels
     const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
     cv::Mat image(kTitleHeight + rows * kPanelHeight, columns * kPanelWidth, CV_8UC3,
                   cv::Scalar(255, 255, 255));
-    text(image, title, {image.cols / 2, 30}, 0.75, kInk, 2, true);
+    plotText(image, title, {image.cols / 2, 30}, 0.75, kInk, 2, true);
     for (std::size_t i = 0; i < panels.size(); ++i) {
         const cv::Point offset(
             static_cast<int>(i % static_cast<std::size_t>(columns)) * kPanelWidth,

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "plot/plot_text.h"
 
 namespace calligraphy {
 
@@ -21,18 +22,6 @@ constexpr int kTitleHeight = 44;
 // BGR: ink, grid, axis; the band is a pale blue, the mean a deep blue, the best vermilion.
 const cv::Scalar kInk(40, 40, 40), kGrid(228, 228, 228), kAxis(120, 120, 120);
 const cv::Scalar kBand(240, 214, 190), kMean(150, 80, 30), kBest(40, 60, 200);
-
-void text(cv::Mat& image, const std::string& line, cv::Point origin, double scale,
-          const cv::Scalar& colour, int thickness = 1, bool centred = false) {
-    int baseline = 0;
-    const cv::Size size =
-        cv::getTextSize(line, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline);
-    if (centred) {
-        origin.x -= size.width / 2;
-    }
-    cv::putText(image, line, origin, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness,
-                cv::LINE_AA);
-}
 
 // A "nice" tick step (1, 2 or 5 × 10^k) giving about `target` intervals over `range`.
 double niceStep(double range, int target) {
@@ -66,24 +55,25 @@ void drawPanel(cv::Mat& image, const FitnessCurvePanel& panel, cv::Point offset)
         const double t = (std::clamp(value, yMin, yMax) - yMin) / (yMax - yMin);
         return static_cast<int>(std::lround(plotBottom - t * (plotBottom - plotTop)));
     };
-    text(image, panel.title, {offset.x + kPanelWidth / 2, offset.y + 22}, 0.55, kInk, 1, true);
+    plotText(image, panel.title, {offset.x + kPanelWidth / 2, offset.y + 22}, 0.55, kInk, 1, true);
     const double yStep = niceStep(yMax - yMin, 5);
     // Ticks on multiples of the step (0.4, 0.6, …), whatever the lowest value shown.
     for (double y = std::ceil(yMin / yStep - 1e-9) * yStep; y <= yMax + 1e-9; y += yStep) {
         cv::line(image, {plotLeft, toY(y)}, {plotRight, toY(y)}, kGrid, 1);
         char label[16];
         std::snprintf(label, sizeof label, "%.2f", y);
-        text(image, label, {offset.x + 12, toY(y) + 5}, 0.4, kAxis);
+        plotText(image, label, {offset.x + 12, toY(y) + 5}, 0.4, kAxis);
     }
     const double xStep = std::max(1.0, niceStep(xMax, 5));
     for (double x = xStep; x <= xMax + 1e-9; x += xStep) {
         cv::line(image, {toX(x), plotBottom}, {toX(x), plotBottom + 4}, kAxis, 1);
         char label[16];
         std::snprintf(label, sizeof label, "%.0f", x);
-        text(image, label, {toX(x), plotBottom + 18}, 0.4, kAxis, 1, true);
+        plotText(image, label, {toX(x), plotBottom + 18}, 0.4, kAxis, 1, true);
     }
-    text(image, "generation", {(plotLeft + plotRight) / 2, plotBottom + 38}, 0.45, kInk, 1, true);
-    text(image, "fitness", {offset.x + 8, plotTop - 9}, 0.42, kInk);
+    plotText(image, "generation", {(plotLeft + plotRight) / 2, plotBottom + 38}, 0.45, kInk, 1,
+             true);
+    plotText(image, "fitness", {offset.x + 8, plotTop - 9}, 0.42, kInk);
 
     // The min-max band as one filled polygon: the max edge forwards, the min edge back.
     std::vector<cv::Point> band;
@@ -109,13 +99,13 @@ void drawPanel(cv::Mat& image, const FitnessCurvePanel& panel, cv::Point offset)
     const int legendY = plotTop - 14;
     int x = plotRight - 330;
     cv::line(image, {x, legendY}, {x + 22, legendY}, kBest, 2, cv::LINE_AA);
-    text(image, "best so far", {x + 28, legendY + 5}, 0.4, kInk);
+    plotText(image, "best so far", {x + 28, legendY + 5}, 0.4, kInk);
     x += 130;
     cv::line(image, {x, legendY}, {x + 22, legendY}, kMean, 2, cv::LINE_AA);
-    text(image, "mean", {x + 28, legendY + 5}, 0.4, kInk);
+    plotText(image, "mean", {x + 28, legendY + 5}, 0.4, kInk);
     x += 85;
     cv::rectangle(image, {x, legendY - 5}, {x + 22, legendY + 5}, kBand, cv::FILLED);
-    text(image, "min - max", {x + 28, legendY + 5}, 0.4, kInk);
+    plotText(image, "min - max", {x + 28, legendY + 5}, 0.4, kInk);
 }
 
 }  // namespace
@@ -133,7 +123,7 @@ std::vector<std::uint8_t> renderFitnessPlots(const std::vector<FitnessCurvePanel
     const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
     cv::Mat image(kTitleHeight + std::max(1, rows) * kPanelHeight, columns * kPanelWidth, CV_8UC3,
                   cv::Scalar(255, 255, 255));
-    text(image, title, {image.cols / 2, 30}, 0.75, kInk, 2, true);
+    plotText(image, title, {image.cols / 2, 30}, 0.75, kInk, 2, true);
     for (std::size_t i = 0; i < panels.size(); ++i) {
         const cv::Point offset(
             static_cast<int>(i % static_cast<std::size_t>(columns)) * kPanelWidth,

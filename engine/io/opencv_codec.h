@@ -1,0 +1,21 @@
+#pragma once
+
+// Private to io/ (not installed: it speaks OpenCV): the one decoder and the one PNG encoder
+// behind the grey and the colour image files.
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace calligraphy {
+
+/// The file's image as OpenCV decodes it with `flags` (cv::IMREAD_*). InputError naming the
+/// file when it is missing, empty or not an image OpenCV can decode.
+cv::Mat decodeImageFile(const std::filesystem::path& path, int flags);
+
+/// `image` (8-bit grey or BGR) as PNG bytes; std::runtime_error if OpenCV cannot encode it.
+std::vector<std::uint8_t> encodePngBytes(const cv::Mat& image);
+
+}  // namespace calligraphy
