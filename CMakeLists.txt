@@ -12,6 +12,7 @@ option(CALLIGRAPHY_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" 
 option(CALLIGRAPHY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(CalligraphyCompileOptions)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -32,3 +33,6 @@ if(CALLIGRAPHY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cmake --install, the engine's CMake package and the Debian package (README, "Installing").
+include(CalligraphyInstall)

@@ -28,6 +28,11 @@ qt5_add_resources(CALLIGRAPHY_TRANSLATION_SOURCES "${CALLIGRAPHY_TRANSLATIONS_QR
 add_library(calligraphy_translations STATIC ${CALLIGRAPHY_TRANSLATION_SOURCES})
 target_link_libraries(calligraphy_translations PRIVATE Qt5::Core)
 
+# Also installed (share/calligraphy-studio/translations) for translators and packagers; the
+# studio itself loads its embedded copy.
+install(FILES ${CALLIGRAPHY_QM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/calligraphy-studio/translations
+        COMPONENT Runtime)
+
 add_custom_target(calligraphy_update_translations
   COMMAND Qt5::lupdate -recursive -locations relative -no-obsolete ui -ts ${CALLIGRAPHY_TS_FILES}
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"

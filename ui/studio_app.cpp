@@ -19,6 +19,7 @@ int runStudio(int argc, char** argv) {
     QApplication application(argc, argv);
     QApplication::setOrganizationName(organizationName());
     QApplication::setApplicationName(applicationName());
+    QGuiApplication::setDesktopFileName(desktopFileName());
     installTranslations(application, chooseUiLocale(QApplication::arguments()));
 
     const StrokeDataset* dataset = nullptr;

@@ -11,5 +11,10 @@ inline QString organizationName() {
 inline QString applicationName() {
     return QStringLiteral("Calligraphy Studio");
 }
+/// The freedesktop application id: the installed .desktop file's and the icon's name
+/// (resources/desktop/), so that a desktop matches the running window with its menu entry.
+inline QString desktopFileName() {
+    return QStringLiteral("io.github.calligraphystudio.CalligraphyStudio");
+}
 
 }  // namespace calligraphy::ui
