@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is needed, builds, and runs the whole test suite —
 # the release build (unit, e2e and ui tests; the GUI tests use Qt's offscreen platform), then
-# the engine and batch tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# the .deb installed and run (tools/test-deb.sh), then the engine and batch tests again under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
 # .ci/run calls exactly this. Exits non-zero when any test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,8 @@ bash tools/setup.sh
 cmake --preset release
 cmake --build --preset release
 ctest --preset release
+# The Debian package: built, installed with apt-get, run from /usr/bin, removed (needs root).
+RUN=tiny bash tools/test-deb.sh
 
 cmake --preset asan
 cmake --build --preset asan

@@ -12,6 +12,7 @@ DEBIAN_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   xvfb xauth fonts-noto-cjk nodejs npm
   libcairo2-dev poppler-utils libexpat1-dev
+  desktop-file-utils appstream dpkg-dev file
 )
 
 missing=()
