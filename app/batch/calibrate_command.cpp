@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "batch/batch_command.h"
 #include "batch/batch_main.h"
@@ -63,19 +64,19 @@ int calibrationSheetCommand(const std::vector<std::string>& arguments) {
          "photo `calibrate measure` can read"},
         {"--seed", "N", "seed of the photo's sensor noise (default 1)"},
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "calibrate sheet",
-            "--out SHEET.png|SHEET.gcode|SHEET.csv [--depths D1,D2,...] [--dialect "
-            "grbl|uarm|dobot] [--offset X,Y,Z] [--brush BRUSH.json] [--photo-out PHOTO.png] "
-            "[--seed N]",
-            "Writes the brush calibration sheet: one straight line per depth across the board. "
-            "Have the robot write it (the program), photograph it with the board camera, then "
-            "run `calibrate measure`.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"calibrate sheet",
+         "--out SHEET.png|SHEET.gcode|SHEET.csv [--depths D1,D2,...] [--dialect "
+         "grbl|uarm|dobot] [--offset X,Y,Z] [--brush BRUSH.json] [--photo-out PHOTO.png] "
+         "[--seed N]",
+         "Writes the brush calibration sheet: one straight line per depth across the board. "
+         "Have the robot write it (the program), photograph it with the board camera, then "
+         "run `calibrate measure`."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "calibrate sheet");
+    const ParsedOptions& options = *parsed;
     WritingSetup setup = defaultWritingSetup();
     if (options.has("--brush")) {
         setup.brush = readBrushProfileFile(options.required("--brush"));
@@ -127,16 +128,16 @@ int calibrationMeasureCommand(const std::vector<std::string>& arguments) {
         {"--out", "BRUSH.json", "the brush profile (format in README.md, \"Brush calibration\")"},
         kDepthsOption,
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "calibrate measure", "--photo PHOTO --out BRUSH.json [--depths D1,D2,...]",
-            "Reads a photo of the calibration sheet through the camera pipeline (rectified by the "
-            "board's known corners), measures each test line's width, fits width = 2*k*depth^e "
-            "and saves the brush profile.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"calibrate measure", "--photo PHOTO --out BRUSH.json [--depths D1,D2,...]",
+         "Reads a photo of the calibration sheet through the camera pipeline (rectified by the "
+         "board's known corners), measures each test line's width, fits width = 2*k*depth^e "
+         "and saves the brush profile."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "calibrate measure");
+    const ParsedOptions& options = *parsed;
     const fs::path photoPath = options.required("--photo");
     const fs::path out = options.required("--out");
     const WritingSetup setup = defaultWritingSetup();

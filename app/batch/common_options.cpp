@@ -1,6 +1,7 @@
 #include "batch/common_options.h"
 
 #include <algorithm>
+#include <iostream>
 
 #include "core/errors.h"
 #include "strokes/dataset_file.h"
@@ -44,6 +45,16 @@ std::vector<StrokeClass> chooseClasses(const ParsedOptions& options) {
 
 bool wantsHelp(const std::vector<std::string>& arguments) {
     return std::find(arguments.begin(), arguments.end(), "--help") != arguments.end();
+}
+
+std::optional<ParsedOptions> parseCommandLine(const std::vector<std::string>& arguments,
+                                              const std::vector<OptionSpec>& specs,
+                                              const CommandHelp& help) {
+    if (wantsHelp(arguments)) {
+        std::cout << usageText(help.command, help.synopsis, help.description, specs);
+        return std::nullopt;
+    }
+    return ParsedOptions(arguments, specs, help.command);
 }
 
 }  // namespace calligraphy::batch

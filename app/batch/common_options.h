@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "batch/command_line.h"
@@ -23,5 +25,19 @@ StrokeClass parseStrokeClass(const std::string& id);
 
 /// True when the arguments ask for --help (then the command prints its usage and exits 0).
 bool wantsHelp(const std::vector<std::string>& arguments);
+
+/// What a command's --help says (usageText): its words, synopsis and description.
+struct CommandHelp {
+    std::string command;  ///< "export gallery"; also names the command in input errors
+    std::string synopsis;
+    std::string description;
+};
+
+/// Every batch command's preamble: with --help, prints the usage on stdout and returns nothing
+/// (the command then returns kExitSuccess); otherwise the arguments checked against `specs`
+/// (InputError — exit status 2 — for an unknown option, a missing value, a repeated one).
+std::optional<ParsedOptions> parseCommandLine(const std::vector<std::string>& arguments,
+                                              const std::vector<OptionSpec>& specs,
+                                              const CommandHelp& help);
 
 }  // namespace calligraphy::batch

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -35,16 +36,17 @@ std::size_t distinctCharacters(const std::vector<SampleSpec>& samples) {
 int datasetInfo(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{kDatasetOption,
                                         {"--json", "", "print JSON instead of a table"}};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText("dataset info", "[--dataset FILE] [--json]",
-                               "Per stroke class: the real strokes available on each side of the "
-                               "by-character split, how many the 500-image training set and the "
-                               "test set use, how many training images are augmented, and from "
-                               "how many source characters.",
-                               specs);
+    const std::optional<ParsedOptions> parsed =
+        parseCommandLine(arguments, specs,
+                         {"dataset info", "[--dataset FILE] [--json]",
+                          "Per stroke class: the real strokes available on each side of the "
+                          "by-character split, how many the 500-image training set and the "
+                          "test set use, how many training images are augmented, and from "
+                          "how many source characters."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "dataset info");
+    const ParsedOptions& options = *parsed;
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);
 
@@ -122,16 +124,17 @@ int datasetExport(const std::vector<std::string>& arguments) {
         {"--out", "DIR", "folder to write DIR/<class>/<split>/NNNN.png and DIR/index.csv into"},
         {"--class", "ID", "only this class (default: all nine)", true},
         kDatasetOption};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText("dataset export", "--out DIR [--class ID]… [--dataset FILE]",
-                               "Writes every image of the training and test sets as the evaluator "
-                               "sees it (28×28, white ink on black), a contact sheet of each set "
-                               "(DIR/<class>/<split>-sheet.png), and DIR/index.csv naming each "
-                               "image's source character, stroke and augmentation.",
-                               specs);
+    const std::optional<ParsedOptions> parsed =
+        parseCommandLine(arguments, specs,
+                         {"dataset export", "--out DIR [--class ID]… [--dataset FILE]",
+                          "Writes every image of the training and test sets as the evaluator "
+                          "sees it (28×28, white ink on black), a contact sheet of each set "
+                          "(DIR/<class>/<split>-sheet.png), and DIR/index.csv naming each "
+                          "image's source character, stroke and augmentation."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "dataset export");
+    const ParsedOptions& options = *parsed;
     const std::filesystem::path out = options.required("--out");
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;
@@ -179,16 +182,16 @@ int datasetBuild(const std::vector<std::string>& arguments) {
         {"--hanzi-writer-data", "DIR", "the hanzi-writer-data npm package folder"},
         {"--stroke-names", "FILE", "cnchar-order's stroke names, from tools/stroke-names.js"},
         {"--out", "FILE", "the dataset file to write (.csds)"}};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText("dataset build",
-                               "--hanzi-writer-data DIR --stroke-names FILE --out FILE",
-                               "Builds the nine-class stroke dataset from the pinned npm "
-                               "packages (tools/rebuild-dataset.sh runs the whole chain). The "
-                               "output is byte-for-byte reproducible.",
-                               specs);
+    const std::optional<ParsedOptions> parsed =
+        parseCommandLine(arguments, specs,
+                         {"dataset build", "--hanzi-writer-data DIR --stroke-names FILE --out FILE",
+                          "Builds the nine-class stroke dataset from the pinned npm "
+                          "packages (tools/rebuild-dataset.sh runs the whole chain). The "
+                          "output is byte-for-byte reproducible."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "dataset build");
+    const ParsedOptions& options = *parsed;
     const StrokeDataset dataset =
         buildDataset(options.required("--hanzi-writer-data"), options.required("--stroke-names"));
     saveDatasetFile(dataset, options.required("--out"));

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -48,16 +49,16 @@ int trainEvaluators(const std::vector<std::string>& arguments) {
         {"--patience", "N", "stop after N epochs without a better validation loss (default 6)"},
         {"--seed", "S", "seed of initialisation, validation split and batch order (default 1)"},
         kDatasetOption};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "train-evaluator", "--out MODELS [--class ID]… [--epochs N] [--seed S]",
-            "Trains the convolutional auto-encoder of each class on that class's 500 "
-            "training images (10 % held out for early stopping), and writes "
-            "MODELS/<class>.cae with its loss history.",
-            specs);
+    const std::optional<ParsedOptions> parsed =
+        parseCommandLine(arguments, specs,
+                         {"train-evaluator", "--out MODELS [--class ID]… [--epochs N] [--seed S]",
+                          "Trains the convolutional auto-encoder of each class on that class's 500 "
+                          "training images (10 % held out for early stopping), and writes "
+                          "MODELS/<class>.cae with its loss history."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "train-evaluator");
+    const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
     TrainingOptions training;
     training.maxEpochs =
@@ -143,17 +144,17 @@ int scoreImages(const std::vector<std::string>& arguments) {
         {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
         {"--class", "ID", "score against this class's evaluator", true},
         {"--csv", "OUT", "where to write path,class,score"}};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "score", "--models MODELS --class ID… --csv OUT FILE_OR_DIR…",
-            "Scores images (PNG/JPEG of any size, black-on-white or white-on-black; "
-            "folders are searched recursively) with the Eq. 10 score of a class's "
-            "evaluator, after the same normalisation as the dataset. Images that "
-            "cannot be read are reported and skipped (exit status 2).",
-            specs);
+    const std::optional<ParsedOptions> parsed =
+        parseCommandLine(arguments, specs,
+                         {"score", "--models MODELS --class ID… --csv OUT FILE_OR_DIR…",
+                          "Scores images (PNG/JPEG of any size, black-on-white or white-on-black; "
+                          "folders are searched recursively) with the Eq. 10 score of a class's "
+                          "evaluator, after the same normalisation as the dataset. Images that "
+                          "cannot be read are reported and skipped (exit status 2)."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "score");
+    const ParsedOptions& options = *parsed;
     const fs::path models = options.required("--models");
     const fs::path csvPath = options.required("--csv");
     if (!options.has("--class")) {
@@ -241,20 +242,20 @@ int evaluateEvaluators(const std::vector<std::string>& arguments) {
         {"--class", "ID", "only this class (default: all nine)", true},
         {"--seed", "S", "seed of the graded-stroke distortions (default 20190610)"},
         kDatasetOption};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "evaluate", "--models MODELS --out DIR [--class ID]…",
-            "The paper's §4.2 verification (Fig. 6): scores graded test strokes of "
-            "each class (good = real test strokes; acceptable = moderately warped, "
-            "thickened or bent ones; poor = strongly distorted, truncated, broken, "
-            "blobs, scribbles and other classes' strokes) and writes per class "
-            "DIR/<class>/scores.csv and contact sheets of each grade, and "
-            "DIR/summary.csv, DIR/summary.json and DIR/box_plots.png (medians, AUC of "
-            "good vs poor, Spearman's rho).",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"evaluate", "--models MODELS --out DIR [--class ID]…",
+         "The paper's §4.2 verification (Fig. 6): scores graded test strokes of "
+         "each class (good = real test strokes; acceptable = moderately warped, "
+         "thickened or bent ones; poor = strongly distorted, truncated, broken, "
+         "blobs, scribbles and other classes' strokes) and writes per class "
+         "DIR/<class>/scores.csv and contact sheets of each grade, and "
+         "DIR/summary.csv, DIR/summary.json and DIR/box_plots.png (medians, AUC of "
+         "good vs poor, Spearman's rho)."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "evaluate");
+    const ParsedOptions& options = *parsed;
     const fs::path models = options.required("--models");
     const fs::path out = options.required("--out");
     const auto seed = static_cast<std::uint64_t>(options.integer("--seed", 20190610, 0, 1L << 62));

@@ -60,16 +60,16 @@ int exportGallery(const std::vector<std::string>& arguments) {
          true},
         {"--out", "FILE", "the sheet: FILE.png, FILE.svg or FILE.pdf (one page per class)"},
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "export gallery", "--run RUN [--class ID]... --out FILE.png|FILE.svg|FILE.pdf",
-            "A contact sheet of the run's galleries (Fig. 10): per class its Chinese and English "
-            "names, seed and settings, and the 25 gallery samples re-sampled from the learned "
-            "model with the run's seed and stamped at full resolution.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"export gallery", "--run RUN [--class ID]... --out FILE.png|FILE.svg|FILE.pdf",
+         "A contact sheet of the run's galleries (Fig. 10): per class its Chinese and English "
+         "names, seed and settings, and the 25 gallery samples re-sampled from the learned "
+         "model with the run's seed and stamped at full resolution."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "export gallery");
+    const ParsedOptions& options = *parsed;
     const fs::path run = options.required("--run");
     const fs::path out = options.required("--out");
     std::vector<StrokeClass> classes;
@@ -121,18 +121,18 @@ TrajectoryExport buildExport(const ParsedOptions& options) {
 }
 
 int exportTrajectory(const std::vector<std::string>& arguments) {
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "export trajectory",
-            "--run RUN --class ID --out FILE.csv|FILE.json [--samples N [--seed S]] "
-            "[--brush BRUSH.json]",
-            "The learned trajectory (its mean, or N samples) in the stroke, board and robot "
-            "frames with the joints reaching each point, in writing order, plus the planned "
-            "motion per time step (tip in the board and robot frames, joint angles).",
-            trajectorySpecs());
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, trajectorySpecs(),
+        {"export trajectory",
+         "--run RUN --class ID --out FILE.csv|FILE.json [--samples N [--seed S]] "
+         "[--brush BRUSH.json]",
+         "The learned trajectory (its mean, or N samples) in the stroke, board and robot "
+         "frames with the joints reaching each point, in writing order, plus the planned "
+         "motion per time step (tip in the board and robot frames, joint angles)."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, trajectorySpecs(), "export trajectory");
+    const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
     const std::string ext = lowerExtension(out);
     if (ext != ".csv" && ext != ".json") {
@@ -147,17 +147,17 @@ int exportTrajectory(const std::vector<std::string>& arguments) {
 }
 
 int exportJoints(const std::vector<std::string>& arguments) {
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "export joints",
-            "--run RUN --class ID --out FILE.csv [--samples N [--seed S]] [--brush BRUSH.json]",
-            "The 4-axis arm's joint angles per time step while it writes the learned trajectory: "
-            "sample,step,t_s,phase,theta1_deg..theta4_deg (degrees) and the tip in the robot "
-            "frame (mm).",
-            trajectorySpecs());
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, trajectorySpecs(),
+        {"export joints",
+         "--run RUN --class ID --out FILE.csv [--samples N [--seed S]] [--brush BRUSH.json]",
+         "The 4-axis arm's joint angles per time step while it writes the learned trajectory: "
+         "sample,step,t_s,phase,theta1_deg..theta4_deg (degrees) and the tip in the robot "
+         "frame (mm)."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, trajectorySpecs(), "export joints");
+    const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
     const TrajectoryExport exported = buildExport(options);
     writeFileAtomically(out, jointAnglesCsv(exported));
@@ -184,19 +184,19 @@ int exportProgram(const std::vector<std::string>& arguments) {
          "(default 0,0,0)"},
         kBrushOption,
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "export program",
-            "--run RUN --class ID... --dialect grbl|uarm|dobot --out FILE [--work-area "
-            "X0,Y0,Z0,X1,Y1,Z1] [--dip-every N --dip-at X,Y,Z [--dip-wait S]] [--feed F] "
-            "[--gap MM] [--offset X,Y,Z] [--brush BRUSH.json]",
-            "A program for real hardware that writes each class's mean trajectory, with feeds "
-            "from the simulated timing. Every point is checked against the work area (exit 2 "
-            "naming the first one outside). Frames in README.md, \"Exports\".",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"export program",
+         "--run RUN --class ID... --dialect grbl|uarm|dobot --out FILE [--work-area "
+         "X0,Y0,Z0,X1,Y1,Z1] [--dip-every N --dip-at X,Y,Z [--dip-wait S]] [--feed F] "
+         "[--gap MM] [--offset X,Y,Z] [--brush BRUSH.json]",
+         "A program for real hardware that writes each class's mean trajectory, with feeds "
+         "from the simulated timing. Every point is checked against the work area (exit 2 "
+         "naming the first one outside). Frames in README.md, \"Exports\"."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "export program");
+    const ParsedOptions& options = *parsed;
     RunProgramOptions program;
     program.dialect = programDialectFromName(options.required("--dialect"));
     const fs::path run = options.required("--run");

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -107,19 +108,19 @@ int renderStroke(const std::vector<std::string>& arguments) {
          "moment as a fraction of the motion, 0…1 (default 1: the stroke finished, the brush "
          "lifted above its end)"},
     });
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "render",
-            "--run RUN --class ID --out FILE.png [--size WxH] [--frame K | --t 0..1] "
-            "[--azimuth DEG] [--elevation DEG] [--distance MM] [--target X,Y,Z] [--no-grid]",
-            "Draws the 3D scene of the paper's Fig. 9 — the 4-axis arm, the board with the ink "
-            "written so far, the table — at one moment of writing the class's learned stroke "
-            "(the mean trajectory of RUN/<class>/model.json, default writing set-up), headless "
-            "through OSMesa. Prints the moment shown and the brush tip's position.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"render",
+         "--run RUN --class ID --out FILE.png [--size WxH] [--frame K | --t 0..1] "
+         "[--azimuth DEG] [--elevation DEG] [--distance MM] [--target X,Y,Z] [--no-grid]",
+         "Draws the 3D scene of the paper's Fig. 9 — the 4-axis arm, the board with the ink "
+         "written so far, the table — at one moment of writing the class's learned stroke "
+         "(the mean trajectory of RUN/<class>/model.json, default writing set-up), headless "
+         "through OSMesa. Prints the moment shown and the brush tip's position."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "render");
+    const ParsedOptions& options = *parsed;
     const std::filesystem::path run = options.required("--run");
     const StrokeClass stroke = parseStrokeClass(options.required("--class"));
     const std::string out = options.required("--out");
@@ -176,19 +177,19 @@ int exportVideo(const std::vector<std::string>& arguments) {
         {"--hold", "S", "seconds the finished stroke stays on screen at the end (default 1)"},
         {"--orbit", "DEG", "the camera turns this many degrees round the scene (default 0)"},
     });
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "export video",
-            "--run RUN --class ID --out FILE.mp4|FILE.avi [--size WxH] [--fps N] [--speed X] "
-            "[--hold S] [--orbit DEG] [camera options as for render]",
-            "Renders the arm writing the class's learned stroke (the mean trajectory of "
-            "RUN/<class>/model.json), the ink appearing as the brush moves, through OSMesa, and "
-            "encodes it with OpenCV's VideoWriter, for teaching. Prints the file, container, "
-            "codec and frame count actually written.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"export video",
+         "--run RUN --class ID --out FILE.mp4|FILE.avi [--size WxH] [--fps N] [--speed X] "
+         "[--hold S] [--orbit DEG] [camera options as for render]",
+         "Renders the arm writing the class's learned stroke (the mean trajectory of "
+         "RUN/<class>/model.json), the ink appearing as the brush moves, through OSMesa, and "
+         "encodes it with OpenCV's VideoWriter, for teaching. Prints the file, container, "
+         "codec and frame count actually written."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "export video");
+    const ParsedOptions& options = *parsed;
     const std::filesystem::path run = options.required("--run");
     const StrokeClass stroke = parseStrokeClass(options.required("--class"));
     const std::filesystem::path out = options.required("--out");

@@ -2,6 +2,7 @@
 // 28×28 image the evaluator scores.
 
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "batch/batch_command.h"
@@ -36,17 +37,17 @@ int writeStroke(const std::vector<std::string>& arguments) {
          "write with a calibrated brush profile (`calibrate measure`) instead of the default "
          "brush"},
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "write",
-            "--trajectory FILE --out FILE.png [--writer kinematic|simulated] [--raw-out FILE.png] "
-            "[--order sorted-xy|as-given] [--seed N] [--brush BRUSH.json]",
-            "Writes one stroke trajectory with the robot and saves what the evaluator scores. The "
-            "simulated writer also prints the brush tip's tracking error (RMS and maximum, mm).",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"write",
+         "--trajectory FILE --out FILE.png [--writer kinematic|simulated] [--raw-out FILE.png] "
+         "[--order sorted-xy|as-given] [--seed N] [--brush BRUSH.json]",
+         "Writes one stroke trajectory with the robot and saves what the evaluator scores. The "
+         "simulated writer also prints the brush tip's tracking error (RMS and maximum, mm)."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "write");
+    const ParsedOptions& options = *parsed;
     StrokeTrajectory trajectory = readTrajectoryFile(options.required("--trajectory"));
     if (options.has("--order")) {
         trajectory.order = pointOrderFromName(options.required("--order"));
