@@ -87,11 +87,13 @@ set(CPACK_PACKAGE_NAME "calligraphy-studio")
 set(CPACK_PACKAGE_VENDOR "Calligraphy Studio")
 set(CPACK_PACKAGE_CONTACT "Calligraphy Studio developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulated robot arm that learns Chinese brush strokes")
+# Debian wants the long description in lines under 80 characters.
 set(CPACK_PACKAGE_DESCRIPTION
-    "A desktop studio in which a simulated calligraphy robot learns the nine basic strokes of\n"
-    "Chinese characters (Gao et al. 2019): convolutional auto-encoders score the strokes the arm\n"
-    "writes and differential evolution searches for trajectories that score well. Everything\n"
-    "also runs headless: calligraphy-studio --batch.")
+    "A desktop studio in which a simulated calligraphy robot learns the nine\n"
+    "basic strokes of Chinese characters (Gao et al. 2019): convolutional\n"
+    "auto-encoders score the strokes the arm writes, and differential evolution\n"
+    "searches for trajectories that score well. Everything also runs headless:\n"
+    "calligraphy-studio --batch.")
 string(REPLACE ";" "" CPACK_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_GENERATOR "DEB")
 set(CPACK_DEB_COMPONENT_INSTALL ON)
