@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "batch/batch_command.h"
@@ -40,18 +41,18 @@ int trainClassifier(const std::vector<std::string>& arguments) {
         {"--fakes", "N", "generated not-a-stroke images (default 2800)"},
         {"--seed", "S", "seed of the data draw, the fakes and the initialisation (default 1)"},
         kDatasetOption};
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "train-classifier", "--out MODELS [--epochs N] [--per-type N] [--seed S]",
-            "Trains the stroke-type classifier — every stroke type of the dataset plus a "
-            "'not-a-stroke' label learnt from generated loops, pairs of strokes, scribbles and "
-            "blobs — and writes MODELS/stroke-types.cls. Prints its accuracy on the test split's "
-            "real strokes per type and its false-accept rate on fresh fakes, also saved as "
-            "MODELS/stroke-types.csv.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"train-classifier", "--out MODELS [--epochs N] [--per-type N] [--fakes N] [--seed S]",
+         "Trains the stroke-type classifier — every stroke type of the dataset plus a "
+         "'not-a-stroke' label learnt from generated loops, pairs of strokes, scribbles, "
+         "over-long hooks and blobs — and writes MODELS/stroke-types.cls. Prints its accuracy on "
+         "the test split's real strokes per type and its false-accept rate on fresh fakes, also "
+         "saved as MODELS/stroke-types.csv."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "train-classifier");
+    const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
     StrokeTypeTrainingOptions training;
     training.epochs = static_cast<int>(options.integer("--epochs", training.epochs, 1, 1000));
