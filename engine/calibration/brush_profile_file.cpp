@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/json_reading.h"
 
 namespace calligraphy {
 
@@ -33,12 +34,7 @@ std::string brushProfileJson(const BrushProfileRecord& record) {
 }
 
 BrushProfile parseBrushProfileJson(const std::string& text, const std::string& where) {
-    nlohmann::json document;
-    try {
-        document = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& error) {
-        throw InputError(where + ": not JSON (" + error.what() + ")");
-    }
+    const nlohmann::json document = parseOutsideJson(text, where);
     if (!document.is_object() || document.value("format", "") != "calligraphy-brush-profile") {
         throw InputError(
             where + ": not a brush profile (\"format\" must be \"calligraphy-brush-profile\")");
@@ -64,9 +60,8 @@ BrushProfile parseBrushProfileJson(const std::string& text, const std::string& w
 }
 
 BrushModel readBrushProfileFile(const std::filesystem::path& path) {
-    const std::vector<std::uint8_t> bytes = readFileBytes(path);
-    return brushFromProfile(parseBrushProfileJson(std::string(bytes.begin(), bytes.end()),
-                                                  "brush profile " + path.string()));
+    const std::string where = "brush profile " + path.string();
+    return brushFromProfile(parseBrushProfileJson(readOutsideText(path, where), where));
 }
 
 }  // namespace calligraphy

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
+#include "core/json_reading.h"
 #include "core/sealed_file.h"
 
 namespace calligraphy {
@@ -37,9 +38,9 @@ nlohmann::json trainingToJson(const TrainingRecord& record) {
 }
 
 TrainingRecord trainingFromJson(const std::string& text, const std::string& source) {
-    const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-    if (json.is_discarded() || !json.is_object()) {
-        throw InputError(source + ": the training record is not valid JSON");
+    const nlohmann::json json = parseOutsideJson(text, source + ": the training record");
+    if (!json.is_object()) {
+        throw InputError(source + ": the training record is not a JSON object");
     }
     TrainingRecord record;
     try {

@@ -1,11 +1,9 @@
 #include "learning/learned_model.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/json_reading.h"
 
 namespace calligraphy {
 
@@ -65,12 +63,7 @@ auto named(const std::string& where, const char* key, Parse parse) {
 }  // namespace
 
 LearnedModel parseLearnedModelJson(const std::string& text, const std::string& where) {
-    json document;
-    try {
-        document = json::parse(text);
-    } catch (const json::parse_error& error) {
-        throw InputError(where + ": not JSON (" + error.what() + ")");
-    }
+    const json document = parseOutsideJson(text, where);
     if (!document.is_object() || document.value("format", "") != "calligraphy-trajectory-model") {
         throw InputError(
             where + ": not a learned model (\"format\" must be \"calligraphy-trajectory-model\")");
@@ -121,15 +114,14 @@ LearnedModel readLearnedModel(const fs::path& run, StrokeClass stroke) {
         throw InputError("run folder " + run.string() + " does not exist");
     }
     const fs::path path = learnedModelPath(run, stroke);
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
+    std::error_code error;
+    if (!fs::exists(path, error)) {
         throw InputError("run " + run.string() + " has no learned model for class '" +
                          std::string(strokeClassInfo(stroke).id) + "' (" + path.string() +
                          " is missing: run `learn` for it first)");
     }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return parseLearnedModelJson(text.str(), "model file " + path.string());
+    const std::string where = "model file " + path.string();
+    return parseLearnedModelJson(readOutsideText(path, where), where);
 }
 
 StrokeTrajectory meanTrajectory(const LearnedModel& learned) {

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/image_grid.h"
+#include "core/json_reading.h"
 #include "io/image_file.h"
 #include "strokes/training_sets.h"
 
@@ -128,9 +129,8 @@ bool isFinishedLearningFolder(const fs::path& folder) {
 
 LearningQuality readLearningQuality(const fs::path& folder) {
     const fs::path file = folder / "quality.json";
-    const std::vector<std::uint8_t> bytes = readFileBytes(file);
+    const auto json = readOutsideJson(file, file.string());
     try {
-        const auto json = nlohmann::json::parse(bytes.begin(), bytes.end());
         LearningQuality quality;
         quality.galleryMeanScore = json.at("gallery_mean_score").get<double>();
         quality.recognisedAsClass = json.at("recognised_as_class").get<double>();

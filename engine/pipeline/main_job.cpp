@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/json_reading.h"
 #include "core/statistics.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/model_file.h"
@@ -92,9 +93,8 @@ class Timings {
         if (!fs::exists(file_)) {
             return;
         }
-        const std::vector<std::uint8_t> bytes = readFileBytes(file_);
+        const auto json = readOutsideJson(file_, file_.string());
         try {
-            const auto json = nlohmann::json::parse(bytes.begin(), bytes.end());
             for (auto it = json.begin(); it != json.end(); ++it) {
                 seconds_[it.key()] = it->at("learning_seconds").get<double>();
             }

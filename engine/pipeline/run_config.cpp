@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/json_reading.h"
 #include "pipeline/run_config_presets.h"
 
 namespace calligraphy {
@@ -226,12 +227,7 @@ RunConfig::RunConfig() {
 
 RunConfig parseRunConfig(const std::string& text, const std::string& source,
                          const fs::path& baseFolder) {
-    Json document;
-    try {
-        document = Json::parse(text);
-    } catch (const Json::parse_error& error) {
-        throw InputError(source + ": not valid JSON (" + error.what() + ")");
-    }
+    const Json document = parseOutsideJson(text, source);
     if (!document.is_object()) {
         throw InputError(source + ": must be a JSON object, got " + describe(document));
     }
@@ -308,9 +304,8 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
 }
 
 RunConfig loadRunConfig(const fs::path& file) {
-    const std::vector<std::uint8_t> bytes = readFileBytes(file);
-    return parseRunConfig(std::string(bytes.begin(), bytes.end()), "config " + file.string(),
-                          file.parent_path());
+    const std::string where = "config " + file.string();
+    return parseRunConfig(readOutsideText(file, where), where, file.parent_path());
 }
 
 std::vector<std::string> presetNames() {

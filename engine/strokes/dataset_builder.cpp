@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/json_reading.h"
 #include "core/random.h"
 #include "strokes/dataset_file.h"
 
@@ -21,12 +22,7 @@ Split splitOfCharacter(char32_t codepoint) {
 namespace {
 
 json parseJsonFile(const fs::path& path) {
-    const std::vector<std::uint8_t> bytes = readFileBytes(path);
-    json parsed = json::parse(bytes.begin(), bytes.end(), nullptr, /*allow_exceptions=*/false);
-    if (parsed.is_discarded()) {
-        throw InputError(path.string() + ": is not valid JSON");
-    }
-    return parsed;
+    return readOutsideJson(path, path.string());
 }
 
 Polyline parseMedian(const json& points, const fs::path& file) {

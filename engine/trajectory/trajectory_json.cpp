@@ -1,11 +1,9 @@
 #include "trajectory/trajectory_json.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/json_reading.h"
 
 namespace calligraphy {
 
@@ -17,12 +15,7 @@ constexpr int kFormatVersion = 1;
 }  // namespace
 
 StrokeTrajectory parseTrajectoryJson(const std::string& text, const std::string& where) {
-    nlohmann::json document;
-    try {
-        document = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& error) {
-        throw InputError(where + ": not JSON (" + error.what() + ")");
-    }
+    const nlohmann::json document = parseOutsideJson(text, where);
     if (!document.is_object() || document.value("format", "") != kFormatName) {
         throw InputError(where + ": not a trajectory file (\"format\" must be \"" + kFormatName +
                          "\")");
@@ -68,13 +61,8 @@ StrokeTrajectory parseTrajectoryJson(const std::string& text, const std::string&
 }
 
 StrokeTrajectory readTrajectoryFile(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-        throw InputError("trajectory file " + path.string() + " cannot be read (missing?)");
-    }
-    std::ostringstream text;
-    text << file.rdbuf();
-    return parseTrajectoryJson(text.str(), "trajectory file " + path.string());
+    const std::string where = "trajectory file " + path.string();
+    return parseTrajectoryJson(readOutsideText(path, where), where);
 }
 
 std::string trajectoryToJson(const StrokeTrajectory& trajectory, const std::string& className) {

@@ -117,7 +117,7 @@ TEST(BrushProfile, FileRoundTripsAndRefusesNonsense) {
     EXPECT_EQ(brush.tailLength, BrushModel{}.tailLength);
 
     EXPECT_TRUE(contains(errorMessage<InputError>([] { parseBrushProfileJson("{", "b.json"); }),
-                         "b.json: not JSON"));
+                         "b.json: not valid JSON"));
     EXPECT_TRUE(contains(
         errorMessage<InputError>([] { parseBrushProfileJson(R"({"format":"x"})", "b.json"); }),
         "not a brush profile"));

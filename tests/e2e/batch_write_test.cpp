@@ -52,7 +52,7 @@ TEST(BatchWrite, BadInputExitsTwoWithAReason) {
     const std::string out = " --out '" + (folder / "x.png").string() + "'";
     const auto missing = runStudio("--batch write --trajectory /nonexistent.json" + out);
     EXPECT_EQ(missing.status, 2);
-    EXPECT_NE(missing.err.find("cannot be read"), std::string::npos) << missing.err;
+    EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
 
     const fs::path nan = folder / "nan.json";
     std::ofstream(nan) << R"({"format":"calligraphy-trajectory","version":1,)"

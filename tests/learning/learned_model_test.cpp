@@ -57,8 +57,8 @@ TEST(LearnedModel, ReadsBackWhatLearnWrites) {
 
 TEST(LearnedModel, BadFilesNameTheProblem) {
     const std::string good = trajectoryModelJson(finishedState());
-    EXPECT_TRUE(
-        contains(errorMessage<InputError>([] { parseLearnedModelJson("{", "m"); }), "not JSON"));
+    EXPECT_TRUE(contains(errorMessage<InputError>([] { parseLearnedModelJson("{", "m"); }),
+                         "not valid JSON"));
     std::string wrongClass = good;
     wrongClass.replace(wrongClass.find("\"na\""), 4, "\"xx\"");
     EXPECT_TRUE(contains(errorMessage<InputError>([&] { parseLearnedModelJson(wrongClass, "m"); }),

@@ -88,7 +88,7 @@ TEST(Trajectory, JsonRoundTripAndClearErrors) {
         }
         return std::string();
     };
-    EXPECT_NE(message("{").find("not JSON"), std::string::npos);
+    EXPECT_NE(message("{").find("not valid JSON"), std::string::npos);
     EXPECT_NE(message(R"({"format":"x"})").find("not a trajectory file"), std::string::npos);
     const std::string head = R"({"format":"calligraphy-trajectory","version":1,)";
     EXPECT_NE(message(head + R"("points":[[0,0,1],[0.5,null,1]]})").find("point 2"),

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace calligraphy {
+
+/// Limits on JSON that comes from outside (a user's file, a run folder, a model file): checked
+/// while parsing, before anything is built, so a hostile file costs neither memory nor stack.
+inline constexpr std::size_t kMaxJsonBytes = 16u << 20;  ///< 16 MiB; ours are a few KiB
+inline constexpr int kMaxJsonDepth = 64;                 ///< ours nest at most 4 deep
+
+/// The one way the engine parses outside JSON. Every nlohmann error — a syntax error, a number
+/// too large for a double (`1e999`), invalid UTF-8 — and a text over kMaxJsonBytes or nesting
+/// deeper than kMaxJsonDepth becomes an InputError "WHERE: not valid JSON (REASON)". `where`
+/// names the thing ("config run.json").
+nlohmann::json parseOutsideJson(std::string_view text, const std::string& where);
+
+/// Reads a file's text for parseOutsideJson: InputError naming `where` when the path is missing,
+/// a folder, not a regular file, unreadable or larger than `maxBytes`.
+std::string readOutsideText(const std::filesystem::path& path, const std::string& where,
+                            std::size_t maxBytes = kMaxJsonBytes);
+
+/// readOutsideText then parseOutsideJson.
+nlohmann::json readOutsideJson(const std::filesystem::path& path, const std::string& where);
+
+}  // namespace calligraphy
