@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "io/image_header.h"
 
 namespace calligraphy {
 
@@ -35,6 +36,7 @@ ColorImage readColorImageFile(const std::filesystem::path& path) {
     if (bytes.empty()) {
         throw InputError(path.string() + ": is empty (0 bytes), not an image");
     }
+    checkImageBeforeDecoding(bytes, path.string());  // size and truncation, before decoding
     cv::Mat decoded;
     try {
         decoded = cv::imdecode(bytes, cv::IMREAD_COLOR);

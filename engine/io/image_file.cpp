@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "io/image_header.h"
 #include "strokes/opencv_image.h"
 
 namespace calligraphy {
@@ -14,6 +15,7 @@ GrayImage readGrayImageFile(const std::filesystem::path& path) {
     if (bytes.empty()) {
         throw InputError(path.string() + ": is empty (0 bytes), not an image");
     }
+    checkImageBeforeDecoding(bytes, path.string());  // size and truncation, before decoding
     cv::Mat decoded;
     try {
         decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
