@@ -1,5 +1,7 @@
 target_sources(calligraphy_engine PRIVATE
   differential_evolution.cpp
+  learn_checkpoint.cpp
+  learn_memory.cpp
   learned_model.cpp
   learning_run_folder.cpp
   stroke_fitness.cpp

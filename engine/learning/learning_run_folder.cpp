@@ -11,6 +11,7 @@
 #include "core/image_grid.h"
 #include "core/json_reading.h"
 #include "io/image_file.h"
+#include "learning/learn_checkpoint.h"
 #include "strokes/training_sets.h"
 
 namespace calligraphy {

@@ -2,61 +2,15 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "core/byte_stream.h"
 #include "core/errors.h"
 
 namespace calligraphy {
 
 namespace {
-
-constexpr char kCheckpointMagic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
-constexpr std::uint32_t kCheckpointVersion = 1;
-
-void putDouble(ByteWriter& out, double value) {
-    out.raw(&value, sizeof value);  // IEEE 754 little-endian (x86-64, AArch64)
-}
-double getDouble(ByteReader& in) {
-    double value = 0;
-    std::memcpy(&value, in.take(sizeof value), sizeof value);
-    return value;
-}
-void putVector(ByteWriter& out, const std::vector<double>& values) {
-    out.varint(values.size());
-    for (const double v : values) {
-        putDouble(out, v);
-    }
-}
-std::vector<double> getVector(ByteReader& in, std::size_t limit) {
-    std::vector<double> values(in.bounded(limit, "vector size"));
-    for (double& v : values) {
-        v = getDouble(in);
-    }
-    return values;
-}
-void putImages(ByteWriter& out, const std::vector<GrayImage>& images) {
-    out.varint(images.size());
-    for (const GrayImage& image : images) {
-        out.varint(static_cast<std::uint64_t>(image.width));
-        out.varint(static_cast<std::uint64_t>(image.height));
-        out.raw(image.pixels.data(), image.pixels.size() * sizeof(float));
-    }
-}
-std::vector<GrayImage> getImages(ByteReader& in) {
-    std::vector<GrayImage> images(in.bounded(100000, "image count"));
-    for (GrayImage& image : images) {
-        const int w = static_cast<int>(in.bounded(4096, "image width"));
-        const int h = static_cast<int>(in.bounded(4096, "image height"));
-        image = GrayImage(w, h);
-        std::memcpy(image.pixels.data(), in.take(image.pixels.size() * sizeof(float)),
-                    image.pixels.size() * sizeof(float));
-    }
-    return images;
-}
 
 // The settings are checked before the fitness member is built from them.
 const StrokeWriter& checkedWriter(const LearnSettings& settings, const StrokeWriter& writer);
@@ -104,113 +58,6 @@ DeSettings learnerDeSettings(const LearnSettings& settings) {
 int stageGeneration(int stage, int generations) {
     const long value = std::lround(static_cast<double>(stage) * generations / kLearningStages);
     return static_cast<int>(std::max(1L, value));
-}
-
-std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
-    ByteWriter out;
-    out.raw(kCheckpointMagic, sizeof kCheckpointMagic);
-    out.u32(kCheckpointVersion);
-    const LearnSettings& s = state.settings;
-    out.string(strokeClassInfo(s.stroke).id);
-    out.varint(static_cast<std::uint64_t>(s.generations));
-    out.varint(static_cast<std::uint64_t>(s.populationSize));
-    out.varint(static_cast<std::uint64_t>(s.samples));
-    out.varint(static_cast<std::uint64_t>(s.points));
-    putDouble(out, s.F);
-    putDouble(out, s.Cr);
-    out.varint(s.seed);
-    out.string(pointOrderName(s.order));
-    out.string(writerKindName(s.writer));
-
-    const DePopulation& p = state.population;
-    out.varint(static_cast<std::uint64_t>(p.generation));
-    out.varint(p.evaluations);
-    out.varint(p.members.size());
-    for (const auto& member : p.members) {
-        putVector(out, member);
-    }
-    putVector(out, p.fitness);
-    putVector(out, p.bestEver);
-    putDouble(out, p.bestEverFitness);
-    out.varint(static_cast<std::uint64_t>(p.bestEverGeneration));
-
-    out.varint(state.history.size());
-    for (const DeLogLine& line : state.history) {
-        out.varint(static_cast<std::uint64_t>(line.generation));
-        out.varint(line.evaluations);
-        for (const double v : {line.best, line.mean, line.min, line.max, line.spread}) {
-            putDouble(out, v);
-        }
-    }
-    putImages(out, state.bestSamples);
-    putImages(out, state.stages);
-    return out.take();
-}
-
-LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::string& source) {
-    ByteReader in(bytes.data(), bytes.size(), source);
-    if (std::memcmp(in.take(sizeof kCheckpointMagic), kCheckpointMagic, sizeof kCheckpointMagic) !=
-        0) {
-        in.fail("is not a learning checkpoint (bad magic)");
-    }
-    if (const std::uint32_t version = in.u32(); version != kCheckpointVersion) {
-        in.fail("has checkpoint format version " + std::to_string(version) + ", this build reads " +
-                std::to_string(kCheckpointVersion));
-    }
-    LearnState state;
-    LearnSettings& s = state.settings;
-    const std::string id = in.string();
-    const auto stroke = strokeClassFromId(id);
-    if (!stroke) {
-        in.fail("names an unknown stroke class '" + id + "'");
-    }
-    s.stroke = *stroke;
-    s.generations = static_cast<int>(in.bounded(100000000, "generations"));
-    s.populationSize = static_cast<int>(in.bounded(1000000, "population size"));
-    s.samples = static_cast<int>(in.bounded(1000000, "samples"));
-    s.points = static_cast<int>(in.bounded(100000, "points"));
-    s.F = getDouble(in);
-    s.Cr = getDouble(in);
-    s.seed = in.varint();
-    s.order = pointOrderFromName(in.string());
-    s.writer = writerKindFromName(in.string());
-
-    DePopulation& p = state.population;
-    p.generation = static_cast<int>(in.bounded(100000000, "generation"));
-    p.evaluations = in.varint();
-    const std::size_t d = 6u * static_cast<std::size_t>(s.points);
-    p.members.resize(in.bounded(1000000, "population size"));
-    for (auto& member : p.members) {
-        member = getVector(in, d);
-    }
-    p.fitness = getVector(in, p.members.size());
-    p.bestEver = getVector(in, d);
-    p.bestEverFitness = getDouble(in);
-    p.bestEverGeneration = static_cast<int>(in.bounded(100000000, "best generation"));
-
-    state.history.resize(in.bounded(100000000, "history length"));
-    for (DeLogLine& line : state.history) {
-        line.generation = static_cast<int>(in.bounded(100000000, "generation"));
-        line.evaluations = in.varint();
-        for (double* v : {&line.best, &line.mean, &line.min, &line.max, &line.spread}) {
-            *v = getDouble(in);
-        }
-    }
-    state.bestSamples = getImages(in);
-    state.stages = getImages(in);
-    if (in.remaining() != 0) {
-        in.fail("has " + std::to_string(in.remaining()) + " unexpected bytes at its end");
-    }
-    bool consistent = p.members.size() == static_cast<std::size_t>(s.populationSize) &&
-                      p.fitness.size() == p.members.size() && p.bestEver.size() == d &&
-                      state.history.size() == static_cast<std::size_t>(p.generation);
-    for (const auto& member : p.members) {
-        consistent = consistent && member.size() == d;
-    }
-    if (!consistent) {
-        in.fail("holds a population inconsistent with its settings");
-    }
-    return state;
 }
 
 namespace {

@@ -57,13 +57,7 @@ struct LearnState {
     bool finished() const { return population.generation >= settings.generations; }
 };
 
-/// Checkpoint file (binary, little-endian; `CSLEARN\n` magic, format version 1): the settings,
-/// the population, the history and the images. Deliberately no timings, so an interrupted and
-/// an uninterrupted run leave identical checkpoints.
-std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state);
-/// InputError naming `source` for a bad magic or version, a truncated file or an inconsistent
-/// population.
-LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::string& source);
+/// The checkpoint codec (encodeCheckpoint, decodeCheckpoint) is in learning/learn_checkpoint.h.
 
 /// Runs Algorithm 1 one generation at a time (so a caller can checkpoint, report, stop).
 class StrokeLearner {

@@ -14,3 +14,9 @@ calligraphy_add_test(NAME stroke_type_check_test LABELS unit
 
 calligraphy_add_test(NAME learned_model_test LABELS unit
   SOURCES learned_model_test.cpp LIBS calligraphy_engine)
+
+calligraphy_add_test(NAME learn_checkpoint_test LABELS unit
+  SOURCES learn_checkpoint_test.cpp LIBS calligraphy_engine ZLIB::ZLIB)
+
+calligraphy_add_test(NAME learn_memory_test LABELS unit
+  SOURCES learn_memory_test.cpp LIBS calligraphy_engine)

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "evaluation/model_file.h"
+#include "learning/learn_checkpoint.h"
 
 namespace calligraphy::ui {
 

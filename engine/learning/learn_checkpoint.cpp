@@ -1,0 +1,261 @@
+#include "learning/learn_checkpoint.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "core/byte_stream.h"
+#include "core/errors.h"
+#include "core/sealed_file.h"
+#include "evaluation/autoencoder.h"
+#include "learning/trajectory_model.h"
+
+namespace calligraphy {
+
+namespace {
+
+const SealedFormat kCheckpointFormat{{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'},
+                                     kCheckpointFormatVersion,
+                                     "learning checkpoint",
+                                     "checkpoint"};
+// Version 1's bare magic, recognised to say what it is.
+constexpr char kVersion1Magic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
+
+// The limits `learn` accepts on its command line (app/batch/learn_command.cpp).
+constexpr std::uint64_t kMaxGenerations = 100000000;
+constexpr std::uint64_t kMaxPopulation = 100000;
+constexpr std::uint64_t kMaxSamples = 100000;
+constexpr std::uint64_t kMaxPoints = 1000;
+constexpr int kImageSide = AutoEncoder::kImageSize;
+
+void putDouble(ByteWriter& out, double value) {
+    out.raw(&value, sizeof value);  // IEEE 754 little-endian (x86-64, AArch64)
+}
+double getDouble(ByteReader& in) {
+    double value = 0;
+    std::memcpy(&value, in.take(sizeof value), sizeof value);
+    return value;
+}
+double getFinite(ByteReader& in, const std::string& what) {
+    const double value = getDouble(in);
+    if (!std::isfinite(value)) {
+        in.fail("has a non-finite " + what);
+    }
+    return value;
+}
+void putVector(ByteWriter& out, const std::vector<double>& values) {
+    out.varint(values.size());
+    for (const double v : values) {
+        putDouble(out, v);
+    }
+}
+// A vector of exactly `size` finite values (its count is checked before it is allocated).
+std::vector<double> getVector(ByteReader& in, std::size_t size, const std::string& what) {
+    if (in.bounded(size, (what + " size").c_str()) != size) {
+        in.fail("has a " + what + " of the wrong size (want " + std::to_string(size) + ")");
+    }
+    std::vector<double> values(size);
+    for (double& v : values) {
+        v = getFinite(in, what + " value");
+    }
+    return values;
+}
+void checkInBounds(ByteReader& in, const std::vector<double>& x, const DeBounds& bounds,
+                   const std::string& what) {
+    for (std::size_t j = 0; j < x.size(); ++j) {
+        if (x[j] < bounds.lower[j] || x[j] > bounds.upper[j]) {
+            in.fail("has " + what + " outside the trajectory model's bounds (dimension " +
+                    std::to_string(j + 1) + ")");
+        }
+    }
+}
+void putImages(ByteWriter& out, const std::vector<GrayImage>& images) {
+    out.varint(images.size());
+    for (const GrayImage& image : images) {
+        out.varint(static_cast<std::uint64_t>(image.width));
+        out.varint(static_cast<std::uint64_t>(image.height));
+        out.raw(image.pixels.data(), image.pixels.size() * sizeof(float));
+    }
+}
+std::vector<GrayImage> getImages(ByteReader& in, std::size_t limit, const char* what) {
+    const std::size_t count = in.bounded(limit, what);
+    constexpr std::size_t kImageBytes = sizeof(float) * kImageSide * kImageSide;
+    if (count > in.remaining() / kImageBytes) {
+        in.fail("is truncated (" + std::to_string(count) + " " + what + ")");
+    }
+    std::vector<GrayImage> images;
+    images.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto w = in.varint();
+        const auto h = in.varint();
+        if (w != kImageSide || h != kImageSide) {
+            in.fail("holds an image of " + std::to_string(w) + "×" + std::to_string(h) +
+                    ", not the evaluator's " + std::to_string(kImageSide) + "×" +
+                    std::to_string(kImageSide));
+        }
+        const std::uint8_t* pixels = in.take(kImageBytes);
+        GrayImage image(kImageSide, kImageSide);
+        std::memcpy(image.pixels.data(), pixels, kImageBytes);
+        for (const float v : image.pixels) {
+            if (!std::isfinite(v)) {
+                in.fail("holds an image with a non-finite pixel");
+            }
+        }
+        images.push_back(std::move(image));
+    }
+    return images;
+}
+
+int stagesPassed(int generation, int generations) {
+    int count = 0;
+    while (count < kLearningStages && stageGeneration(count + 1, generations) <= generation) {
+        ++count;
+    }
+    return count;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
+    ByteWriter out;
+    const LearnSettings& s = state.settings;
+    out.string(strokeClassInfo(s.stroke).id);
+    out.varint(static_cast<std::uint64_t>(s.generations));
+    out.varint(static_cast<std::uint64_t>(s.populationSize));
+    out.varint(static_cast<std::uint64_t>(s.samples));
+    out.varint(static_cast<std::uint64_t>(s.points));
+    putDouble(out, s.F);
+    putDouble(out, s.Cr);
+    out.varint(s.seed);
+    out.string(pointOrderName(s.order));
+    out.string(writerKindName(s.writer));
+
+    const DePopulation& p = state.population;
+    out.varint(static_cast<std::uint64_t>(p.generation));
+    out.varint(p.evaluations);
+    out.varint(p.members.size());
+    for (const auto& member : p.members) {
+        putVector(out, member);
+    }
+    putVector(out, p.fitness);
+    putVector(out, p.bestEver);
+    putDouble(out, p.bestEverFitness);
+    out.varint(static_cast<std::uint64_t>(p.bestEverGeneration));
+
+    out.varint(state.history.size());
+    for (const DeLogLine& line : state.history) {
+        out.varint(static_cast<std::uint64_t>(line.generation));
+        out.varint(line.evaluations);
+        for (const double v : {line.best, line.mean, line.min, line.max, line.spread}) {
+            putDouble(out, v);
+        }
+    }
+    putImages(out, state.bestSamples);
+    putImages(out, state.stages);
+    if (out.bytes().size() > std::numeric_limits<std::uint32_t>::max()) {
+        throw InputError("the learning state (" + std::to_string(out.bytes().size()) +
+                         " bytes) is too large for a checkpoint");
+    }
+    return sealPayload(kCheckpointFormat, out.take());
+}
+
+LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+    if (bytes.size() >= sizeof kVersion1Magic &&
+        std::memcmp(bytes.data(), kVersion1Magic, sizeof kVersion1Magic) == 0) {
+        throw InputError(source +
+                         ": is a checkpoint of format version 1 (before checksums), which this "
+                         "build no longer reads; start the run afresh without --resume");
+    }
+    const PayloadView payload = openSealedPayload(bytes, kCheckpointFormat, source);
+    ByteReader in(payload.data, payload.size, source);
+
+    LearnState state;
+    LearnSettings& s = state.settings;
+    const std::string id = in.string();
+    const auto stroke = strokeClassFromId(id);
+    if (!stroke) {
+        in.fail("names an unknown stroke class '" + id + "'");
+    }
+    s.stroke = *stroke;
+    s.generations = static_cast<int>(in.bounded(kMaxGenerations, "generations"));
+    s.populationSize = static_cast<int>(in.bounded(kMaxPopulation, "population size"));
+    s.samples = static_cast<int>(in.bounded(kMaxSamples, "samples"));
+    s.points = static_cast<int>(in.bounded(kMaxPoints, "points"));
+    s.F = getDouble(in);
+    s.Cr = getDouble(in);
+    s.seed = in.varint();
+    try {
+        s.order = pointOrderFromName(in.string());
+        s.writer = writerKindFromName(in.string());
+        checkLearnSettings(s);  // G ≥ 1, Np ≥ 4, l ≥ 1, T ≥ 2, F, Cr (NaN included)
+    } catch (const InputError& error) {
+        in.fail(std::string("has bad settings: ") + error.what());
+    }
+    const DeBounds bounds = trajectoryModelBounds(s.points);
+    const std::size_t d = bounds.lower.size();
+    const auto np = static_cast<std::size_t>(s.populationSize);
+
+    DePopulation& p = state.population;
+    p.generation = static_cast<int>(in.bounded(kMaxGenerations, "generation"));
+    if (p.generation > s.generations) {
+        in.fail("is at generation " + std::to_string(p.generation) +
+                ", beyond its G = " + std::to_string(s.generations));
+    }
+    p.evaluations = in.varint();
+    if (in.bounded(np, "population size") != np) {
+        in.fail("holds a population of another size than its Np = " + std::to_string(np));
+    }
+    if (np > in.remaining() / (d * sizeof(double))) {
+        in.fail("is truncated (population of " + std::to_string(np) + ")");
+    }
+    p.members.reserve(np);
+    for (std::size_t i = 0; i < np; ++i) {
+        p.members.push_back(getVector(in, d, "member"));
+        checkInBounds(in, p.members.back(), bounds, "member " + std::to_string(i + 1));
+    }
+    p.fitness = getVector(in, np, "fitness");
+    p.bestEver = getVector(in, d, "best model");
+    checkInBounds(in, p.bestEver, bounds, "the best model");
+    p.bestEverFitness = getFinite(in, "best fitness");
+    p.bestEverGeneration = static_cast<int>(in.bounded(kMaxGenerations, "best generation"));
+    if (p.bestEverGeneration > p.generation) {
+        in.fail("found its best model at generation " + std::to_string(p.bestEverGeneration) +
+                ", after its generation " + std::to_string(p.generation));
+    }
+
+    const std::size_t lines = in.bounded(static_cast<std::uint64_t>(p.generation), "history");
+    constexpr std::size_t kMinLineBytes = 2 + 5 * sizeof(double);
+    if (lines != static_cast<std::size_t>(p.generation) || lines > in.remaining() / kMinLineBytes) {
+        in.fail("has a history of " + std::to_string(lines) + " lines for generation " +
+                std::to_string(p.generation));
+    }
+    state.history.resize(lines);
+    for (std::size_t i = 0; i < lines; ++i) {
+        DeLogLine& line = state.history[i];
+        line.generation = static_cast<int>(in.bounded(kMaxGenerations, "generation"));
+        if (line.generation != static_cast<int>(i + 1)) {
+            in.fail("has history line " + std::to_string(i + 1) + " for generation " +
+                    std::to_string(line.generation));
+        }
+        line.evaluations = in.varint();
+        for (double* v : {&line.best, &line.mean, &line.min, &line.max, &line.spread}) {
+            *v = getFinite(in, "history value");
+        }
+    }
+    state.bestSamples = getImages(in, static_cast<std::size_t>(s.samples), "best samples");
+    state.stages = getImages(in, kLearningStages, "stages");
+    if (in.remaining() != 0) {
+        in.fail("has " + std::to_string(in.remaining()) + " unexpected bytes at its end");
+    }
+    if (state.bestSamples.size() != static_cast<std::size_t>(s.samples)) {
+        in.fail("holds " + std::to_string(state.bestSamples.size()) +
+                " samples of its best model, not l = " + std::to_string(s.samples));
+    }
+    if (static_cast<int>(state.stages.size()) != stagesPassed(p.generation, s.generations)) {
+        in.fail("holds " + std::to_string(state.stages.size()) + " stage images at generation " +
+                std::to_string(p.generation) + " of " + std::to_string(s.generations));
+    }
+    return state;
+}
+
+}  // namespace calligraphy
