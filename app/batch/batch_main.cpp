@@ -68,9 +68,14 @@ std::string batchOverview() {
 
 int runBatch(const std::vector<std::string>& arguments) {
     try {
-        if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h") {
+        if (arguments.empty()) {  // a mistake: the usage goes where errors go
+            std::cerr << batchOverview()
+                      << "calligraphy-studio: error: --batch needs a COMMAND (see above)\n";
+            return kExitBadInput;
+        }
+        if (arguments[0] == "--help" || arguments[0] == "-h") {
             std::cout << batchOverview();
-            return arguments.empty() ? kExitBadInput : kExitSuccess;
+            return kExitSuccess;
         }
         for (const BatchCommand& command : allCommands()) {
             if (matches(command, arguments)) {

@@ -8,11 +8,17 @@
 namespace calligraphy::batch {
 
 ParsedOptions::ParsedOptions(const std::vector<std::string>& arguments,
-                             const std::vector<OptionSpec>& specs, const std::string& command)
+                             const std::vector<OptionSpec>& specs, const std::string& command,
+                             Positional positional)
     : command_(command) {
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
         if (argument.rfind("--", 0) != 0 || argument == "--") {
+            if (positional == Positional::Refused) {
+                throw InputError(command_ + ": unexpected argument '" + argument +
+                                 "' (every argument of " + command_ +
+                                 " is an --option; see --help)");
+            }
             positional_.push_back(argument);
             continue;
         }

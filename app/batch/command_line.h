@@ -14,12 +14,16 @@ struct OptionSpec {
     bool repeatable = false;
 };
 
+/// Whether a command takes arguments that are not options (`score`'s FILE_OR_DIR…).
+enum class Positional { Refused, Accepted };
+
 /// What a command line said, after checking it against the command's options. Unknown
-/// options, missing values and repeated single options throw InputError (exit status 2).
+/// options, missing values, repeated single options and — unless the command accepts them —
+/// arguments that are not options throw InputError (exit status 2).
 class ParsedOptions {
   public:
     ParsedOptions(const std::vector<std::string>& arguments, const std::vector<OptionSpec>& specs,
-                  const std::string& command);
+                  const std::string& command, Positional positional = Positional::Refused);
 
     bool has(const std::string& name) const { return values_.count(name) > 0; }
     /// The value of a required option; InputError naming it when absent.

@@ -17,6 +17,7 @@
 #include "core/image_grid.h"
 #include "io/image_file.h"
 #include "strokes/dataset_builder.h"
+#include "strokes/dataset_checks.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
 
@@ -136,6 +137,7 @@ int datasetExport(const std::vector<std::string>& arguments) {
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);
+    requireClassStrokes(dataset, classes, options.value("--dataset", "embedded"));
 
     std::ostringstream index;
     index << "class,split,file,character,stroke,augmented,rotation_deg,scale_x,scale_y,shear,"

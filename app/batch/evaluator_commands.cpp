@@ -20,6 +20,7 @@
 #include "evaluation/verification.h"
 #include "io/image_file.h"
 #include "plot/box_plot.h"
+#include "strokes/dataset_checks.h"
 #include "strokes/image_import.h"
 #include "strokes/training_sets.h"
 
@@ -70,6 +71,7 @@ int trainEvaluators(const std::vector<std::string>& arguments) {
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);
+    requireClassStrokes(dataset, classes, options.value("--dataset", "embedded"));
 
     for (const StrokeClass stroke : classes) {
         const std::string id(strokeClassInfo(stroke).id);
@@ -86,8 +88,8 @@ int trainEvaluators(const std::vector<std::string>& arguments) {
                             return true;
                         }});
         TrainingRecord& record = evaluator.training();
-        record.datasetSource = options.value("--dataset", "embedded") + " (" +
-                               dataset.provenance().at("npm:hanzi-writer-data") + ")";
+        record.datasetSource =
+            options.value("--dataset", "embedded") + " (" + outlineProvenance(dataset) + ")";
         saveEvaluator(evaluator, evaluatorPath(out, stroke));
         writeFileAtomically(out / (id + ".history.csv"), historyCsv(record));
         std::cout << id << ": " << record.epochsRun << " epochs, best " << record.bestEpoch
@@ -153,7 +155,7 @@ int scoreImages(const std::vector<std::string>& arguments) {
             specs);
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "score");
+    const ParsedOptions options(arguments, specs, "score", Positional::Accepted);
     const fs::path models = options.required("--models");
     const fs::path csvPath = options.required("--csv");
     if (!options.has("--class")) {
@@ -165,7 +167,7 @@ int scoreImages(const std::vector<std::string>& arguments) {
     }
     std::vector<StrokeEvaluator> evaluators;
     for (const StrokeClass stroke : classes) {
-        evaluators.push_back(loadEvaluator(evaluatorPath(models, stroke)));
+        evaluators.push_back(loadEvaluatorFor(evaluatorPath(models, stroke), stroke));
     }
 
     std::vector<fs::path> files = collectImages(options.positional());
@@ -261,6 +263,7 @@ int evaluateEvaluators(const std::vector<std::string>& arguments) {
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);
+    requireClassStrokes(dataset, classes, options.value("--dataset", "embedded"));
 
     std::vector<BoxPlotPanel> panels;
     nlohmann::ordered_json summary = nlohmann::ordered_json::array();
@@ -271,7 +274,7 @@ int evaluateEvaluators(const std::vector<std::string>& arguments) {
         << std::fixed << std::setprecision(4);
     std::cout << "class          n   median poor  acceptable    good     AUC   rho\n";
     for (const StrokeClass stroke : classes) {
-        StrokeEvaluator evaluator = loadEvaluator(evaluatorPath(models, stroke));
+        StrokeEvaluator evaluator = loadEvaluatorFor(evaluatorPath(models, stroke), stroke);
         const ClassVerification verification = verifyEvaluator(evaluator, dataset, seed);
         const std::string id(strokeClassInfo(stroke).id);
         writeVerificationFiles(verification, dataset, out / id);

@@ -170,4 +170,14 @@ StrokeEvaluator loadEvaluator(const std::filesystem::path& path) {
     return decodeEvaluator(readFileBytes(path), path.string());
 }
 
+StrokeEvaluator loadEvaluatorFor(const std::filesystem::path& path, StrokeClass expected) {
+    StrokeEvaluator evaluator = loadEvaluator(path);
+    if (evaluator.strokeClass() != expected) {
+        throw InputError(path.string() + ": holds the evaluator of class '" +
+                         std::string(strokeClassInfo(evaluator.strokeClass()).id) + "', not '" +
+                         std::string(strokeClassInfo(expected).id) + "' (a renamed file?)");
+    }
+    return evaluator;
+}
+
 }  // namespace calligraphy

@@ -34,6 +34,9 @@ void saveEvaluator(StrokeEvaluator& evaluator, const std::filesystem::path& path
 /// or a non-finite weight.
 StrokeEvaluator decodeEvaluator(const std::vector<std::uint8_t>& bytes, const std::string& source);
 StrokeEvaluator loadEvaluator(const std::filesystem::path& path);
+/// loadEvaluator, and InputError naming the file when it holds another class's evaluator
+/// (a `na.cae` renamed `heng.cae`).
+StrokeEvaluator loadEvaluatorFor(const std::filesystem::path& path, StrokeClass expected);
 
 /// MODELS/<class>.cae, the layout `--batch train-evaluator --out MODELS` writes.
 std::filesystem::path evaluatorPath(const std::filesystem::path& folder, StrokeClass stroke);

@@ -1,6 +1,7 @@
 target_sources(calligraphy_engine PRIVATE
   augmentation.cpp
   dataset_builder.cpp
+  dataset_checks.cpp
   dataset_file.cpp
   embedded_dataset.cpp
   image_import.cpp
