@@ -17,7 +17,9 @@
 #include "batch/command_line.h"
 #include "batch/common_options.h"
 #include "core/errors.h"
+#include "core/folder_lock.h"
 #include "evaluation/model_file.h"
+#include "learning/learn_memory.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_type_check.h"
@@ -114,6 +116,10 @@ int learn(const std::vector<std::string>& arguments) {
     const int stopAfter =
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));
     checkLearnSettings(base);
+    checkLearnMemory(base);
+    // One writer per run folder; what killed runs left half-written goes.
+    const FolderLock lock(run, "run folder");
+    removeStaleTemporaries(run);
 
     const std::vector<StrokeClass> classes = chooseClasses(options);
     const auto writer = makeStrokeWriter(base.writer);
@@ -121,7 +127,7 @@ int learn(const std::vector<std::string>& arguments) {
         const std::string id(strokeClassInfo(stroke).id);
         LearnSettings settings = base;
         settings.stroke = stroke;
-        StrokeEvaluator evaluator = loadEvaluator(evaluatorPath(models, stroke));
+        StrokeEvaluator evaluator = loadEvaluatorFor(evaluatorPath(models, stroke), stroke);
         StrokeLearner learner(settings, *writer, evaluator);
         const fs::path folder = learningClassFolder(run, stroke);
         const auto begin = std::chrono::steady_clock::now();

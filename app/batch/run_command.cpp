@@ -16,8 +16,11 @@
 #include "batch/command_line.h"
 #include "batch/common_options.h"
 #include "core/errors.h"
+#include "core/folder_lock.h"
+#include "learning/learn_memory.h"
 #include "pipeline/main_job.h"
 #include "pipeline/run_config.h"
+#include "pipeline/run_folder_guard.h"
 
 namespace calligraphy::batch {
 
@@ -103,6 +106,20 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
     MainJobOptions job;
     job.out = options.required("--out");
     job.resume = options.has("--resume");
+    {
+        LearnSettings learning;  // the largest setting the job will learn with
+        learning.generations = config.learning.generations;
+        learning.populationSize = config.learning.population;
+        learning.samples = config.learning.samples;
+        learning.points = config.learning.points;
+        checkLearnMemory(learning);
+    }
+    // Before anything is deleted: a file or a folder of the user's is refused, a second run
+    // into the same folder is refused while the first holds it, and what killed runs left
+    // half-written goes.
+    checkMainJobFolder(job.out);
+    const FolderLock lock(job.out, "run folder");
+    removeStaleTemporaries(job.out);
     job.cache = options.value("--cache", "");
     job.progress = &std::cerr;
     job.stop = &stopRequested;

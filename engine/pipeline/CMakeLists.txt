@@ -15,6 +15,7 @@ target_sources(calligraphy_engine PRIVATE
   main_job.cpp
   progress_reporter.cpp
   run_config.cpp
+  run_folder_guard.cpp
   run_report.cpp
   style_variants.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/run_config_presets.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <filesystem>
 #include <numeric>
 #include <string>
 
@@ -545,8 +546,25 @@ void StudioSession::exportGallery(GalleryExportKind kind, const GallerySample& s
 
 // ----- Project -----
 
+bool StudioSession::claimProjectFolder(const QString& folder, const QString& what) {
+    const std::filesystem::path path = folder.toStdString();
+    if (projectLock_ && projectLock_->file().parent_path() == path) {
+        return true;
+    }
+    try {
+        projectLock_ = std::make_unique<FolderLock>(path, "project folder");
+        return true;
+    } catch (const std::exception& error) {
+        fail(what, reasonOf(error));
+        return false;
+    }
+}
+
 void StudioSession::saveProject(const QString& folder, bool wait) {
     const QString what = tr("Saving the project");
+    if (!claimProjectFolder(folder, what)) {
+        return;
+    }
     auto contents = std::make_shared<ProjectContents>();
     for (const auto& [stroke, entry] : evaluators_) {
         contents->evaluators[stroke] = entry.file;
@@ -580,6 +598,10 @@ void StudioSession::openProject(const QString& folder) {
     const QString what = tr("Opening the project");
     if (isLearning() || isTraining()) {
         fail(what, tr("Stop the training or learning first."));
+        return;
+    }
+    // A folder that is not there is for readProject to name; an existing one is claimed.
+    if (std::filesystem::is_directory(folder.toStdString()) && !claimProjectFolder(folder, what)) {
         return;
     }
     workers_->start([this, what, folder] {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/folder_lock.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/verification.h"
 #include "learning/stroke_learner.h"
@@ -179,6 +180,10 @@ class StudioSession : public QObject {
     LearnSettings learnSettings_;
     TrainingOptions trainingOptions_;
     QString projectFolder_;
+    /// The lock on the project folder this studio has open or saved (core/folder_lock.h): a
+    /// second studio (or a second window) writing the same project is refused.
+    std::unique_ptr<FolderLock> projectLock_;
+    bool claimProjectFolder(const QString& folder, const QString& what);
 
     std::shared_ptr<std::atomic<bool>> training_;  ///< the stop flag of the training job
     std::shared_ptr<LearningControl> learning_;

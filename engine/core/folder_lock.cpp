@@ -1,0 +1,138 @@
+#include "core/folder_lock.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace calligraphy {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// True unless the process certainly does not exist (EPERM: it exists, owned by someone else).
+bool processRunning(long pid) {
+    if (pid <= 0) {
+        return false;
+    }
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
+}
+
+bool tryCreate(const fs::path& file, const std::string& content) {
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        if (errno == EEXIST) {
+            return false;
+        }
+        throw InputError(file.string() + ": cannot create the lock file: " + std::strerror(errno));
+    }
+    const bool written =
+        ::write(fd, content.data(), content.size()) == static_cast<ssize_t>(content.size());
+    ::close(fd);
+    if (!written) {
+        ::unlink(file.c_str());
+        throw InputError(file.string() + ": cannot write the lock file");
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string lockHostName() {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') {
+        return "unknown-host";
+    }
+    return name;
+}
+
+FolderLock::FolderLock(const fs::path& folder, const std::string& what) {
+    std::error_code error;
+    if (fs::exists(folder, error) && !fs::is_directory(folder, error)) {
+        throw InputError(what + " " + folder.string() + ": exists and is not a folder");
+    }
+    fs::create_directories(folder, error);
+    if (error) {
+        throw InputError(what + " " + folder.string() + ": cannot create it: " + error.message());
+    }
+    file_ = folder / kFolderLockName;
+    const std::string host = lockHostName();
+    const std::string mine = std::to_string(::getpid()) + " " + host + "\n";
+    // Twice at most: the second try follows the removal of a stale lock.
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        if (tryCreate(file_, mine)) {
+            return;
+        }
+        std::ifstream stream(file_);
+        long pid = 0;
+        std::string owner;
+        stream >> pid >> owner;
+        if (pid <= 0 || owner.empty()) {
+            // Unreadable: another writer between creating and filling it (a moment), or one
+            // that died right there. Only an old one is taken as stale.
+            const auto age = fs::file_time_type::clock::now() - fs::last_write_time(file_, error);
+            if (!error && age > std::chrono::seconds(10)) {
+                fs::remove(file_, error);
+                continue;
+            }
+            throw InputError(what + " " + folder.string() + " is being claimed by another " +
+                             "process (lock file " + file_.string() + ")");
+        }
+        if (owner == host && !processRunning(pid)) {
+            fs::remove(file_, error);  // stale: its owner is gone
+            continue;
+        }
+        throw InputError(what + " " + folder.string() + " is in use by process " +
+                         std::to_string(pid) + " on " + owner + " (lock file " + file_.string() +
+                         "); wait for it to finish, or remove the lock file " +
+                         "if that process is gone");
+    }
+    throw InputError(what + " " + folder.string() + ": cannot take its lock " + file_.string());
+}
+
+FolderLock::~FolderLock() {
+    std::error_code error;
+    fs::remove(file_, error);
+}
+
+int removeStaleTemporaries(const fs::path& folder) {
+    static const std::regex atomicTemporary(R"(.*\.tmp-([0-9]+)-[0-9]+)");
+    static const std::regex videoTemporary(R"(\..*\.partial-([0-9]+)\.[A-Za-z0-9]+)");
+    std::error_code error;
+    if (!fs::is_directory(folder, error)) {
+        return 0;
+    }
+    int removed = 0;
+    std::vector<fs::path> stale;
+    for (auto it = fs::recursive_directory_iterator(
+             folder, fs::directory_options::skip_permission_denied, error);
+         !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+        if (it->is_symlink(error) || !it->is_regular_file(error)) {
+            continue;
+        }
+        const std::string name = it->path().filename().string();
+        std::smatch match;
+        if ((std::regex_match(name, match, atomicTemporary) ||
+             std::regex_match(name, match, videoTemporary)) &&
+            match[1].length() < 10 && !processRunning(std::stol(match[1].str()))) {
+            stale.push_back(it->path());
+        }
+    }
+    for (const fs::path& path : stale) {
+        if (fs::remove(path, error)) {
+            ++removed;
+        }
+    }
+    return removed;
+}
+
+}  // namespace calligraphy
