@@ -88,9 +88,22 @@ int videoFrameCount(const WritingMotion& motion, const VideoOptions& options) {
 }
 
 VideoResult writeWritingVideo(const WritingSetup& setup, const StrokeTrajectory& trajectory,
-                              const fs::path& out, const VideoOptions& options,
+                              const fs::path& requested, const VideoOptions& options,
                               const std::function<void(int, int)>& progress) {
     checkOptions(options);
+    // The finished video is renamed over the target: never over what is not a regular file.
+    // A link to an existing file is followed (that file is replaced, the link stays).
+    std::error_code statusError;
+    const fs::path out = fs::is_symlink(fs::symlink_status(requested, statusError)) &&
+                                 fs::exists(requested, statusError)
+                             ? fs::canonical(requested)
+                             : requested;
+    const fs::file_status status = fs::symlink_status(out, statusError);
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+        throw InputError("video: " + requested.string() +
+                         " exists and is not a regular file (a folder, device or dangling link); "
+                         "refusing to replace it");
+    }
     const std::string extension = lowerExtension(out);
     if (extension != ".mp4" && extension != ".avi") {
         throw InputError("video: " + out.string() + " must end in .mp4 (MP4) or .avi (AVI/MJPG)");

@@ -37,3 +37,6 @@ calligraphy_add_test(NAME batch_export_test LABELS e2e SOURCES batch_export_test
   LIBS calligraphy_engine nlohmann_json::nlohmann_json EXPAT::EXPAT)
 calligraphy_add_test(NAME batch_calibrate_test LABELS e2e SOURCES batch_calibrate_test.cpp
   LIBS nlohmann_json::nlohmann_json)
+
+calligraphy_add_test(NAME batch_bad_input_test LABELS e2e SOURCES batch_bad_input_test.cpp
+  LIBS calligraphy_engine opencv_imgcodecs ZLIB::ZLIB)
