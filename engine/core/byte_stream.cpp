@@ -74,7 +74,13 @@ std::int64_t ByteReader::svarint() {
 }
 
 std::string ByteReader::string() {
-    const std::uint64_t length = bounded(remaining(), "string length");
+    // The length is checked against what is left after it is read (fuzzing found that a bound
+    // taken before counted the length's own bytes: a read past the end).
+    const std::uint64_t length = varint();
+    if (length > remaining()) {
+        fail("has a string of " + std::to_string(length) + " bytes where " +
+             std::to_string(remaining()) + " are left (truncated)");
+    }
     std::string value(reinterpret_cast<const char*>(data_ + position_), length);
     position_ += length;
     return value;
