@@ -553,6 +553,7 @@ bool StudioSession::claimProjectFolder(const QString& folder, const QString& wha
     }
     try {
         projectLock_ = std::make_unique<FolderLock>(path, "project folder");
+        removeStaleTemporaries(path);  // what a killed studio left half-written
         return true;
     } catch (const std::exception& error) {
         fail(what, reasonOf(error));
