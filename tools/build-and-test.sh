@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is needed, builds, and runs the whole test suite —
 # the release build (unit, e2e and ui tests; the GUI tests use Qt's offscreen platform), then
-# the engine and batch tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# the engine and batch tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then a
+# short run of each fuzzer.
 # .ci/run calls exactly this. Exits non-zero when any test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,4 +16,8 @@ ctest --preset release
 cmake --preset asan
 cmake --build --preset asan
 ctest --preset asan --label-regex 'unit|e2e'
+
+# Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 20 s each, after
+# replaying the saved regression inputs (README.md, "Reliability").
+bash tools/fuzz.sh 20
 echo "build-and-test: all tests passed" >&2

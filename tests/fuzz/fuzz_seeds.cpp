@@ -1,0 +1,85 @@
+// Writes the fuzzers' seed corpora that the repository holds no real file of, made by the
+// engine's own writers from real data: a small dataset file (the first characters of the
+// shipped one), an evaluator model, learning checkpoints and a model.json of a short real run,
+// and a brush profile. The repository's own files (configs, trajectories, golden photos, the
+// full dataset) are copied beside them by tools/fuzz.sh.
+//   fuzz_seeds OUT_DIR
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "calibration/brush_profile_file.h"
+#include "core/atomic_file.h"
+#include "evaluation/model_file.h"
+#include "learning/learn_checkpoint.h"
+#include "robot/stroke_writer.h"
+#include "strokes/dataset_file.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+using namespace calligraphy;
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: fuzz_seeds OUT_DIR\n");
+        return 2;
+    }
+    const fs::path out = argv[1];
+
+    const StrokeDataset& full = defaultDataset();
+    std::vector<CharacterRecord> some(full.characters().begin(), full.characters().begin() + 12);
+    const StrokeDataset small(full.provenance(), full.strokeNames(), some);
+    writeFileAtomically(out / "dataset_file" / "small.csds", encodeDataset(small));
+    const StrokeDataset bare({}, full.strokeNames(), {some.begin(), some.begin() + 2});
+    writeFileAtomically(out / "dataset_file" / "bare.csds", encodeDataset(bare));
+
+    StrokeEvaluator evaluator(StrokeClass::Heng);  // initialised weights, as training starts
+    writeFileAtomically(out / "model_file" / "heng.cae", encodeEvaluator(evaluator));
+
+    LearnSettings settings;
+    settings.generations = 3;
+    settings.populationSize = 4;
+    settings.samples = 2;
+    const auto writer = makeStrokeWriter(WriterKind::Kinematic);
+    StrokeLearner learner(settings, *writer, evaluator);
+    learner.start();
+    writeFileAtomically(out / "checkpoint" / "generation-0", encodeCheckpoint(learner.state()));
+    learner.step();
+    writeFileAtomically(out / "checkpoint" / "generation-1", encodeCheckpoint(learner.state()));
+    learner.step();
+    learner.step();
+    writeFileAtomically(out / "checkpoint" / "finished", encodeCheckpoint(learner.state()));
+    writeFileAtomically(out / "learned_model" / "model.json", trajectoryModelJson(learner.state()));
+
+    BrushProfileRecord brush;
+    brush.profile = {0.6, 0.8};
+    brush.measurements = {{1.0, 1.2}, {2.0, 2.1}};
+    brush.rmsError = 0.01;
+    brush.source = "seed";
+    writeFileAtomically(out / "brush_profile" / "brush.json", brushProfileJson(brush));
+
+    // JPEG seeds for the image readers (the repository's pictures are PNG): a stroke photo
+    // re-encoded, whole and cut short.
+    const std::string source =
+        std::string(CALLIGRAPHY_SOURCE_DIR) + "/tests/robot/golden/na-simulated.png";
+    const cv::Mat photo = cv::imread(source, cv::IMREAD_COLOR);
+    std::vector<std::uint8_t> jpeg;
+    if (photo.empty() || !cv::imencode(".jpg", photo, jpeg)) {
+        std::fprintf(stderr, "fuzz_seeds: cannot make a JPEG of %s\n", source.c_str());
+        return 1;
+    }
+    for (const char* harness : {"image_import", "calibration_photo"}) {
+        writeFileAtomically(out / harness / "na-simulated.jpg", jpeg);
+    }
+    cv::Mat thumbnail;
+    cv::resize(photo, thumbnail, cv::Size(64, 64));
+    cv::imencode(".jpg", thumbnail, jpeg);
+    writeFileAtomically(out / "image_import" / "small.jpg", jpeg);
+    jpeg.resize(jpeg.size() / 2);
+    writeFileAtomically(out / "image_import" / "truncated.jpg", jpeg);
+    return 0;
+}

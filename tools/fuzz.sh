@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (CMake preset `fuzz`: clang-14, ASan + UBSan), makes their seed
+# corpora from the repository's real files, replays the saved regressions, then runs each
+# harness for SECONDS (default 20). Exits non-zero on the first crash, leak, timeout or
+# out-of-memory; the input that did it is saved as build/fuzz/crashes/<harness>-….
+#
+#   bash tools/fuzz.sh [SECONDS] [HARNESS…]      e.g. bash tools/fuzz.sh 3600 checkpoint
+#
+# The corpora (build/fuzz/corpus/<harness>/) grow across runs: each run starts from what the
+# earlier ones found. See README.md, "Reliability".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds=${1:-20}
+shift || true
+all=(dataset_file model_file checkpoint run_config trajectory_json learned_model brush_profile
+     image_import calibration_photo)
+harnesses=("${all[@]}")
+[[ $# -eq 0 ]] || harnesses=("$@")
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+
+build=build/fuzz
+bin=$build/tests/fuzz
+seeds=$build/seeds
+rm -rf "$seeds"
+"$bin/fuzz_seeds" "$seeds"
+mkdir -p "$seeds"/{run_config,trajectory_json,image_import,calibration_photo}
+cp resources/config/*.json "$seeds/run_config/"
+cp resources/trajectories/*.json "$seeds/trajectory_json/"
+cp tests/render/golden/*.png tests/robot/golden/*.png "$seeds/image_import/"
+cp tests/robot/golden/*.png "$seeds/calibration_photo/"
+mkdir -p "$build/crashes"
+
+for harness in "${harnesses[@]}"; do
+  corpus=$build/corpus/$harness
+  mkdir -p "$corpus" "$seeds/$harness"
+  options=(-timeout=60 -rss_limit_mb=4096 -print_final_stats=1
+           -artifact_prefix="$build/crashes/$harness-")
+  regressions=(tests/fuzz/regressions/"$harness"/*)
+  if [[ -e "${regressions[0]}" ]]; then
+    echo "fuzz: $harness: replaying ${#regressions[@]} saved regression input(s)" >&2
+    "$bin/fuzz_$harness" "${options[@]}" "${regressions[@]}"
+  fi
+  echo "fuzz: $harness: $seconds s" >&2
+  "$bin/fuzz_$harness" "${options[@]}" -max_total_time="$seconds" "$corpus" "$seeds/$harness"
+done
+echo "fuzz: no crash in ${harnesses[*]}" >&2
