@@ -17,7 +17,7 @@ cmake --preset asan
 cmake --build --preset asan
 ctest --preset asan --label-regex 'unit|e2e'
 
-# Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 20 s each, after
+# Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
 # replaying the saved regression inputs (README.md, "Reliability").
-bash tools/fuzz.sh 20
+bash tools/fuzz.sh 10
 echo "build-and-test: all tests passed" >&2

@@ -45,10 +45,16 @@ void writePoints(ByteWriter& out, const std::vector<Point2>& points) {
 std::vector<Point2> readPoints(ByteReader& in, std::size_t count) {
     std::vector<Point2> points(count);
     std::int64_t x = 0, y = 0;
+    // Each step is bounded before it is added (fuzzing found a step of 2^63 overflowing x).
+    constexpr std::int64_t kFar = 400000;
     for (Point2& point : points) {
-        x += in.svarint();
-        y += in.svarint();
-        if (std::abs(x) > 400000 || std::abs(y) > 400000) {
+        const std::int64_t dx = in.svarint(), dy = in.svarint();
+        if (dx < -2 * kFar || dx > 2 * kFar || dy < -2 * kFar || dy > 2 * kFar) {
+            in.fail("has a coordinate far outside the character box");
+        }
+        x += dx;
+        y += dy;
+        if (x < -kFar || x > kFar || y < -kFar || y > kFar) {
             in.fail("has a coordinate far outside the character box");
         }
         point = {static_cast<float>(x) / kUnitsPerFontUnit,
