@@ -38,6 +38,9 @@ for harness in "${harnesses[@]}"; do
   mkdir -p "$corpus" "$seeds/$harness"
   options=(-timeout=60 -rss_limit_mb=4096 -print_final_stats=1
            -artifact_prefix="$build/crashes/$harness-")
+  # An evaluator model is 21 MB, one run a second: fuzz its first 64 KiB (the header and the
+  # tensor table, where the structure is; the resealing keeps the checksum right).
+  [[ $harness != model_file ]] || options+=(-max_len=65536)
   regressions=(tests/fuzz/regressions/"$harness"/*)
   if [[ -e "${regressions[0]}" ]]; then
     echo "fuzz: $harness: replaying ${#regressions[@]} saved regression input(s)" >&2
