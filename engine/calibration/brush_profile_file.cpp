@@ -35,7 +35,7 @@ std::string brushProfileJson(const BrushProfileRecord& record) {
 
 BrushProfile parseBrushProfileJson(const std::string& text, const std::string& where) {
     const nlohmann::json document = parseOutsideJson(text, where);
-    if (!document.is_object() || document.value("format", "") != "calligraphy-brush-profile") {
+    if (!hasStringKey(document, "format", "calligraphy-brush-profile")) {
         throw InputError(
             where + ": not a brush profile (\"format\" must be \"calligraphy-brush-profile\")");
     }

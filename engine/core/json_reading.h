@@ -25,6 +25,19 @@ nlohmann::json parseOutsideJson(std::string_view text, const std::string& where)
 std::string readOutsideText(const std::filesystem::path& path, const std::string& where,
                             std::size_t maxBytes = kMaxJsonBytes);
 
+/// True when `document` is an object whose `key` is the string `expected` (a "format" tag). Never
+/// throws: `json::value(key, "")` throws a type_error when the key holds a number, which is how
+/// `{"format": 1}` once escaped as an internal error (found by fuzzing).
+inline bool hasStringKey(const nlohmann::json& document, const char* key,
+                         std::string_view expected) {
+    if (!document.is_object()) {
+        return false;
+    }
+    const auto found = document.find(key);
+    return found != document.end() && found->is_string() &&
+           found->get_ref<const std::string&>() == expected;
+}
+
 /// readOutsideText then parseOutsideJson.
 nlohmann::json readOutsideJson(const std::filesystem::path& path, const std::string& where);
 

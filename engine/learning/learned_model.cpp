@@ -64,7 +64,7 @@ auto named(const std::string& where, const char* key, Parse parse) {
 
 LearnedModel parseLearnedModelJson(const std::string& text, const std::string& where) {
     const json document = parseOutsideJson(text, where);
-    if (!document.is_object() || document.value("format", "") != "calligraphy-trajectory-model") {
+    if (!hasStringKey(document, "format", "calligraphy-trajectory-model")) {
         throw InputError(
             where + ": not a learned model (\"format\" must be \"calligraphy-trajectory-model\")");
     }

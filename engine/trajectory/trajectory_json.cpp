@@ -16,7 +16,7 @@ constexpr int kFormatVersion = 1;
 
 StrokeTrajectory parseTrajectoryJson(const std::string& text, const std::string& where) {
     const nlohmann::json document = parseOutsideJson(text, where);
-    if (!document.is_object() || document.value("format", "") != kFormatName) {
+    if (!hasStringKey(document, "format", kFormatName)) {
         throw InputError(where + ": not a trajectory file (\"format\" must be \"" + kFormatName +
                          "\")");
     }

@@ -81,3 +81,15 @@ TEST(JsonReading, FilesAreNamedWithTheirFault) {
     EXPECT_EQ(readOutsideJson(folder / "ok.json", "ok")["x"].get<int>(), 1);
     EXPECT_TRUE(contains(errorOfFile("/dev/null"), "is not a regular file"));
 }
+
+// Found by fuzz_trajectory_json, fuzz_learned_model and fuzz_brush_profile
+// (tests/fuzz/regressions/*/format-is-a-number): json::value("format", "") throws on a number.
+TEST(JsonReading, AFormatTagOfAnotherTypeIsNotAMatchNotAThrow) {
+    EXPECT_FALSE(
+        calligraphy::hasStringKey(parseOutsideJson(R"({"format": 1})", "t"), "format", "x"));
+    EXPECT_FALSE(calligraphy::hasStringKey(parseOutsideJson(R"([1])", "t"), "format", "x"));
+    EXPECT_FALSE(
+        calligraphy::hasStringKey(parseOutsideJson(R"({"format": "y"})", "t"), "format", "x"));
+    EXPECT_TRUE(
+        calligraphy::hasStringKey(parseOutsideJson(R"({"format": "x"})", "t"), "format", "x"));
+}

@@ -255,6 +255,12 @@ TEST(BadInputTable, EveryRowExitsTwoNamingTheThing) {
              q(put("t-v2.json",
                    R"({"format": "calligraphy-trajectory", "version": 2, "points": []})")),
          {"t-v2.json", "version"}},
+        // Found by fuzzing: a "format" that is not a string escaped as an internal error.
+        {"--batch write" + out + " --trajectory " + q(put("t-format.json", R"({"format": 1})")),
+         {"t-format.json", "not a trajectory file"}},
+        {"--batch write" + out + " --trajectory " + heng + " --brush " +
+             q(put("b-format.json", R"({"format": [1], "version": 1})")),
+         {"b-format.json", "not a brush profile"}},
         {"--batch write" + out + " --trajectory " + heng + " --brush " +
              q(put("b-overflow.json", kBrushHead + R"("k": 1e999, "e": 1})")),
          {"b-overflow.json", "1e999"}},
