@@ -2,7 +2,7 @@
 # The README's test command: installs what is needed, builds, and runs the whole test suite —
 # the release build (unit, e2e and ui tests; the GUI tests use Qt's offscreen platform), then
 # the .deb installed and run (tools/test-deb.sh), then the engine and batch tests again under
-# AddressSanitizer + UndefinedBehaviorSanitizer.
+# AddressSanitizer + UndefinedBehaviorSanitizer, then a short run of each fuzzer.
 # .ci/run calls exactly this. Exits non-zero when any test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,4 +18,8 @@ RUN=tiny bash tools/test-deb.sh
 cmake --preset asan
 cmake --build --preset asan
 ctest --preset asan --label-regex 'unit|e2e'
+
+# Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
+# replaying the saved regression inputs (README.md, "Reliability").
+bash tools/fuzz.sh 10
 echo "build-and-test: all tests passed" >&2

@@ -49,12 +49,12 @@ bool wantsHelp(const std::vector<std::string>& arguments) {
 
 std::optional<ParsedOptions> parseCommandLine(const std::vector<std::string>& arguments,
                                               const std::vector<OptionSpec>& specs,
-                                              const CommandHelp& help) {
+                                              const CommandHelp& help, Positional positional) {
     if (wantsHelp(arguments)) {
         std::cout << usageText(help.command, help.synopsis, help.description, specs);
         return std::nullopt;
     }
-    return ParsedOptions(arguments, specs, help.command);
+    return ParsedOptions(arguments, specs, help.command, positional);
 }
 
 }  // namespace calligraphy::batch

@@ -38,6 +38,7 @@ struct CommandHelp {
 /// (InputError — exit status 2 — for an unknown option, a missing value, a repeated one).
 std::optional<ParsedOptions> parseCommandLine(const std::vector<std::string>& arguments,
                                               const std::vector<OptionSpec>& specs,
-                                              const CommandHelp& help);
+                                              const CommandHelp& help,
+                                              Positional positional = Positional::Refused);
 
 }  // namespace calligraphy::batch

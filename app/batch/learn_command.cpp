@@ -17,8 +17,10 @@
 #include "batch/command_line.h"
 #include "batch/common_options.h"
 #include "core/errors.h"
+#include "core/folder_lock.h"
 #include "evaluation/model_file.h"
 #include "evaluation/stroke_type_classifier.h"
+#include "learning/learn_memory.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
@@ -121,6 +123,10 @@ int learn(const std::vector<std::string>& arguments) {
     const int stopAfter =
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));
     checkLearnSettings(base);
+    checkLearnMemory(base);
+    // One writer per run folder; what killed runs left half-written goes.
+    const FolderLock lock(run, "run folder");
+    removeStaleTemporaries(run);
 
     const std::vector<StrokeClass> classes = chooseClasses(options);
     const auto writer = makeStrokeWriter(base.writer);
@@ -132,7 +138,7 @@ int learn(const std::vector<std::string>& arguments) {
         const std::string id(strokeClassInfo(stroke).id);
         LearnSettings settings = base;
         settings.stroke = stroke;
-        StrokeEvaluator evaluator = loadEvaluator(evaluatorPath(models, stroke));
+        StrokeEvaluator evaluator = loadEvaluatorFor(evaluatorPath(models, stroke), stroke);
         if (!classifier) {
             if (!fs::exists(classifierFile)) {
                 throw InputError(classifierFile.string() +

@@ -4,7 +4,9 @@ calligraphy_engine_module(SOURCES
   atomic_file.cpp
   byte_stream.cpp
   csv_number.cpp
+  folder_lock.cpp
   image_grid.cpp
+  json_reading.cpp
   statistics.cpp
   parallel.cpp
   sealed_file.cpp

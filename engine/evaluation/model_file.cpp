@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
+#include "core/json_reading.h"
 #include "core/sealed_file.h"
 #include "nn/network_codec.h"
 
@@ -35,9 +36,9 @@ nlohmann::json trainingToJson(const TrainingRecord& record) {
 }
 
 TrainingRecord trainingFromJson(const std::string& text, const std::string& source) {
-    const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-    if (json.is_discarded() || !json.is_object()) {
-        throw InputError(source + ": the training record is not valid JSON");
+    const nlohmann::json json = parseOutsideJson(text, source + ": the training record");
+    if (!json.is_object()) {
+        throw InputError(source + ": the training record is not a JSON object");
     }
     TrainingRecord record;
     try {
@@ -101,6 +102,16 @@ StrokeEvaluator decodeEvaluator(const std::vector<std::uint8_t>& bytes, const st
 
 StrokeEvaluator loadEvaluator(const std::filesystem::path& path) {
     return decodeEvaluator(readFileBytes(path), path.string());
+}
+
+StrokeEvaluator loadEvaluatorFor(const std::filesystem::path& path, StrokeClass expected) {
+    StrokeEvaluator evaluator = loadEvaluator(path);
+    if (evaluator.strokeClass() != expected) {
+        throw InputError(path.string() + ": holds the evaluator of class '" +
+                         std::string(strokeClassInfo(evaluator.strokeClass()).id) + "', not '" +
+                         std::string(strokeClassInfo(expected).id) + "' (a renamed file?)");
+    }
+    return evaluator;
 }
 
 }  // namespace calligraphy

@@ -2,6 +2,7 @@
 calligraphy_engine_module(SOURCES
   color_image_file.cpp
   image_file.cpp
+  image_header.cpp
   opencv_codec.cpp
   PUBLIC core
   PRIVATE_HEADERS opencv_codec.h

@@ -1,5 +1,7 @@
 calligraphy_engine_module(SOURCES
   differential_evolution.cpp
+  learn_checkpoint.cpp
+  learn_memory.cpp
   learned_model.cpp
   learning_run_folder.cpp
   stroke_fitness.cpp

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_type_classifier.h"
+#include "learning/learn_checkpoint.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
