@@ -10,6 +10,6 @@ calligraphy_engine_module(SOURCES
   statistics.cpp
   parallel.cpp
   sealed_file.cpp
-  PRIVATE_HEADERS opencv_image.h
+  PRIVATE_HEADERS json_reading.h opencv_image.h
 )
 target_link_libraries(calligraphy_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB)

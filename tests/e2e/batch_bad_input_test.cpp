@@ -64,6 +64,9 @@ const fs::path& models() {
         const auto result =
             runStudio("--batch train-evaluator --class hengxiegou --epochs 1 --out " + q(models));
         EXPECT_EQ(result.status, 0) << result.err;
+        const auto classifier = runStudio(
+            "--batch train-classifier --per-type 10 --fakes 60 --epochs 1 --out " + q(models));
+        EXPECT_EQ(classifier.status, 0) << classifier.err;
         return models;
     }();
     return path;

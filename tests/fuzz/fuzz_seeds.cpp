@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     settings.generations = 3;
     settings.populationSize = 4;
     settings.samples = 2;
+    settings.fitness = FitnessKind::Paper;  // a seed checkpoint needs no classifier
     const auto writer = makeStrokeWriter(WriterKind::Kinematic);
     StrokeLearner learner(settings, *writer, evaluator);
     learner.start();

@@ -28,6 +28,7 @@ const LearnState& realState() {
         s.generations = 6;
         s.populationSize = 5;
         s.samples = 2;
+        s.fitness = FitnessKind::Paper;  // the codec needs no classifier
         StrokeLearner learner(s, *writer, evaluator);
         learner.start();
         for (int g = 0; g < 4; ++g) {
