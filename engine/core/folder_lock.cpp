@@ -1,5 +1,7 @@
 #include "core/folder_lock.h"
 
+#include <cctype>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -8,7 +10,6 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <vector>
 
 #include "core/errors.h"
@@ -104,9 +105,48 @@ FolderLock::~FolderLock() {
     fs::remove(file_, error);
 }
 
+namespace {
+
+bool allOf(const std::string& text, std::size_t from, std::size_t to, int (*test)(int)) {
+    if (from >= to) {
+        return false;
+    }
+    for (std::size_t i = from; i < to; ++i) {
+        if (!test(static_cast<unsigned char>(text[i]))) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// The writing process's id in a temporary's name — "<name>.tmp-<pid>-<n>" (atomic_file) or
+// ".<name>.partial-<pid>.<ext>" (videos) — or -1 for any other name. (Hand-parsed: GCC 12's
+// <regex> trips -Wmaybe-uninitialized in the sanitizer build.)
+long temporaryOwner(const std::string& name) {
+    const std::size_t tmp = name.rfind(".tmp-");
+    if (tmp != std::string::npos) {
+        const std::size_t pidStart = tmp + 5;
+        const std::size_t dash = name.find('-', pidStart);
+        if (dash != std::string::npos && allOf(name, pidStart, dash, isdigit) &&
+            allOf(name, dash + 1, name.size(), isdigit) && dash - pidStart < 10) {
+            return std::stol(name.substr(pidStart, dash - pidStart));
+        }
+    }
+    const std::size_t partial = name.rfind(".partial-");
+    if (!name.empty() && name[0] == '.' && partial != std::string::npos && partial > 0) {
+        const std::size_t pidStart = partial + 9;
+        const std::size_t dot = name.find('.', pidStart);
+        if (dot != std::string::npos && allOf(name, pidStart, dot, isdigit) &&
+            allOf(name, dot + 1, name.size(), isalnum) && dot - pidStart < 10) {
+            return std::stol(name.substr(pidStart, dot - pidStart));
+        }
+    }
+    return -1;
+}
+
+}  // namespace
+
 int removeStaleTemporaries(const fs::path& folder) {
-    static const std::regex atomicTemporary(R"(.*\.tmp-([0-9]+)-[0-9]+)");
-    static const std::regex videoTemporary(R"(\..*\.partial-([0-9]+)\.[A-Za-z0-9]+)");
     std::error_code error;
     if (!fs::is_directory(folder, error)) {
         return 0;
@@ -120,10 +160,8 @@ int removeStaleTemporaries(const fs::path& folder) {
             continue;
         }
         const std::string name = it->path().filename().string();
-        std::smatch match;
-        if ((std::regex_match(name, match, atomicTemporary) ||
-             std::regex_match(name, match, videoTemporary)) &&
-            match[1].length() < 10 && !processRunning(std::stol(match[1].str()))) {
+        const long owner = temporaryOwner(name);
+        if (owner >= 0 && !processRunning(owner)) {
             stale.push_back(it->path());
         }
     }
