@@ -28,14 +28,21 @@ fi
 example="$SCRATCH/example/score_stroke"
 
 # 3. A real evaluator (one epoch of 横) and a real stroke image from the test split.
-"$STUDIO" --batch train-evaluator --out "$SCRATCH/models" --class heng --epochs 1 2>/dev/null
-"$STUDIO" --batch dataset export --out "$SCRATCH/data" --class heng >/dev/null 2>&1
-image=$(find "$SCRATCH/data/heng/test" -name '*.png' | sort | head -1)
-[[ -n "$image" ]] || fail "dataset export wrote no test image"
+"$STUDIO" --batch train-evaluator --out "$SCRATCH/models" --class heng --epochs 1 \
+  >"$SCRATCH/train.log" 2>&1 || { cat "$SCRATCH/train.log" >&2; fail "train-evaluator"; }
+"$STUDIO" --batch dataset export --out "$SCRATCH/data" --class heng >"$SCRATCH/export.log" 2>&1 ||
+  { cat "$SCRATCH/export.log" >&2; fail "dataset export"; }
+# A glob, not `find | sort | head -1`: under pipefail, head closing the pipe early kills sort
+# with SIGPIPE once the listing outgrows one write, and the test then stops without a word.
+shopt -s nullglob
+images=("$SCRATCH"/data/heng/test/*.png)
+((${#images[@]} > 0)) || fail "dataset export wrote no test image"
+image=${images[0]}
 
 # 4. The example's score equals the studio's for the same evaluator and image.
-printed=$("$example" "$SCRATCH/models/heng.cae" "$image")
-"$STUDIO" --batch score --models "$SCRATCH/models" --class heng --csv "$SCRATCH/score.csv" "$image" 2>/dev/null
+printed=$("$example" "$SCRATCH/models/heng.cae" "$image") || fail "score_stroke exited with $?"
+"$STUDIO" --batch score --models "$SCRATCH/models" --class heng --csv "$SCRATCH/score.csv" "$image" \
+  >"$SCRATCH/score.log" 2>&1 || { cat "$SCRATCH/score.log" >&2; fail "--batch score"; }
 expected="heng $(tail -1 "$SCRATCH/score.csv" | cut -d, -f3)"
 echo "example: $printed; --batch score: $expected"
 [[ "$printed" == "$expected" ]] || fail "score_stroke printed '$printed', --batch score gave '$expected'"
