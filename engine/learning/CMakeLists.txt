@@ -3,6 +3,7 @@ calligraphy_engine_module(SOURCES
   learn_checkpoint.cpp
   learn_memory.cpp
   learned_model.cpp
+  path_genome.cpp
   learning_run_folder.cpp
   stroke_fitness.cpp
   stroke_learner.cpp

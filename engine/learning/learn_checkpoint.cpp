@@ -193,7 +193,7 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
     } catch (const InputError& error) {
         in.fail(std::string("has bad settings: ") + error.what());
     }
-    const DeBounds bounds = trajectoryModelBounds(s.points);
+    const DeBounds bounds = trajectoryModelBounds(s.points, 1.0, trajectoryEncodingFor(s.fitness));
     const std::size_t d = bounds.lower.size();
     const auto np = static_cast<std::size_t>(s.populationSize);
 

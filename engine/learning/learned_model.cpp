@@ -1,9 +1,12 @@
 #include "learning/learned_model.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "learning/path_genome.h"
 
 namespace calligraphy {
 
@@ -51,6 +54,28 @@ std::vector<TrajectoryPoint> pointList(const json& document, const char* key,
     return result;
 }
 
+// A path model's genome (learning/path_genome.h): 6T finite numbers inside its bounds; the
+// means and spreads shown beside it are derived from it again, so they cannot disagree.
+TrajectoryModel pathModel(const json& document, const std::string& where, int points) {
+    const json& list = member(document, "genome", where);
+    const DeBounds bounds = pathGenomeBounds(points);
+    if (!list.is_array() || list.size() != bounds.lower.size()) {
+        throw InputError(where + ": \"genome\" must be an array of " +
+                         std::to_string(bounds.lower.size()) + " numbers");
+    }
+    std::vector<double> genome;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const double value = list[i].is_number() ? list[i].get<double>() : std::nan("");
+        if (!(value >= bounds.lower[i] && value <= bounds.upper[i])) {
+            throw InputError(where + ": \"genome\" entry " + std::to_string(i + 1) +
+                             " is not a number in [" + std::to_string(bounds.lower[i]) + ", " +
+                             std::to_string(bounds.upper[i]) + "]");
+        }
+        genome.push_back(value);
+    }
+    return decodeTrajectoryModel(genome, TrajectoryEncoding::Path);
+}
+
 template <typename Parse>
 auto named(const std::string& where, const char* key, Parse parse) {
     try {
@@ -90,6 +115,15 @@ LearnedModel parseLearnedModelJson(const std::string& text, const std::string& w
     }
     learned.model.mean = pointList(document, "mean", where, points);
     learned.model.spread = pointList(document, "spread", where, points);
+    if (document.contains("encoding")) {
+        const TrajectoryEncoding encoding = named(where, "encoding", [&] {
+            return trajectoryEncodingFromName(
+                typed<std::string>(document, "encoding", where, "a string"));
+        });
+        if (encoding == TrajectoryEncoding::Path) {
+            learned.model = pathModel(document, where, points);
+        }
+    }
     learned.fitness = typed<double>(document, "fitness", where, "a number");
     learned.foundAtGeneration = typed<int>(document, "found_at_generation", where, "an integer");
     learned.generations = typed<int>(document, "generations", where, "an integer");

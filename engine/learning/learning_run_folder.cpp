@@ -132,7 +132,7 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     writePngFile(tileImages(gallery, 5, 3), folder / "gallery.png");
     writePngFile(tileImages(state.stages, 15, 3), folder / "stages.png");
     StrokeTrajectory meanPath;
-    meanPath.points = decodeTrajectoryModel(state.population.bestEver).mean;
+    meanPath.points = bestModel(state).mean;
     meanPath.order = state.settings.order;
     const LearningQuality quality = judgeGallery(
         gallery, measures, meanPath, learner.writingSetup(), state.settings.stroke, judge);

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/parallel.h"
 #include "core/random.h"
+#include "learning/path_genome.h"
 #include "learning/stroke_type_check.h"
 
 namespace calligraphy {
@@ -18,6 +19,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 }  // namespace
+
+TrajectoryEncoding trajectoryEncodingFor(FitnessKind kind) {
+    return kind == FitnessKind::Class ? TrajectoryEncoding::Path : TrajectoryEncoding::Points;
+}
 
 const char* fitnessKindName(FitnessKind kind) {
     return kind == FitnessKind::Paper ? "paper" : "class";
@@ -34,9 +39,10 @@ FitnessKind fitnessKindFromName(const std::string& name) {
 }
 
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors) {
-    return sample.score * (0.1 + 0.9 * sample.classProbability) *
+    return sample.score * (0.02 + 0.98 * sample.classProbability) *
            std::exp(-6.0 * extentExcess(sample.inkWidthMm, sample.inkHeightMm, sample.strokeWidthMm,
                                         priors, 0.08)) *
+           std::exp(-6.0 * peakWidthExcess(sample.peakWidthMm, priors, 0.08)) *
            std::exp(-3.0 * std::max(0.0, sample.retrace - 1.1)) * (0.2 + 0.8 * sample.direction);
 }
 
@@ -47,8 +53,13 @@ double classModelFitness(const std::vector<double>& qualities, double diversity,
         sum += q;
     }
     const double mean = qualities.empty() ? 0.0 : sum / static_cast<double>(qualities.size());
-    const double wanted = 0.6 * priors.realDiversity;
-    const double variety = wanted > 0 ? std::min(1.0, diversity / wanted) : 1.0;
+    // Vary as real strokes do: up to 60 % of their diversity is rewarded, beyond 150 % of it
+    // the samples are no longer one class's strokes and the reward falls away again.
+    const double wanted = 0.6 * priors.realDiversity, most = 1.5 * priors.realDiversity;
+    double variety = wanted > 0 ? std::min(1.0, diversity / wanted) : 1.0;
+    if (most > 0 && diversity > most) {
+        variety *= std::exp(-(diversity / most - 1.0));
+    }
     return mean * (0.7 + 0.3 * variety);
 }
 
@@ -60,7 +71,7 @@ StrokeFitness::StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evalua
       samples_(samples),
       order_(order),
       kind_(kind) {
-    trajectoryModelDimension(points);  // checks T
+    trajectoryModelDimension(points, trajectoryEncodingFor(kind));  // checks T
     if (samples < 1) {
         throw std::invalid_argument("The number of samples per model l must be at least 1 (got " +
                                     std::to_string(samples) + ")");
@@ -69,46 +80,8 @@ StrokeFitness::StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evalua
 
 std::vector<double> strokeShapedMember(int points, const StrokePriors& priors, double gammaMm,
                                        Random& random) {
-    const double box = strokeBoxScale(priors, gammaMm);
-    const DeBounds bounds = trajectoryModelBounds(points, box);
-    const double low = std::min(priors.lengthLowMm / gammaMm, box);
-    const double length = random.uniform(low, box);
-    std::vector<double> x{0}, y{0}, shares;
-    double shareSum = 0;
-    for (int t = 1; t < points; ++t) {
-        shares.push_back(random.uniform(0.3, 1.0));
-        shareSum += shares.back();
-    }
-    double heading = random.uniform(0, 6.283185307179586);
-    for (int t = 1; t < points; ++t) {
-        if (t > 1) {
-            heading += random.uniform() < 0.25
-                           ? (random.uniform() < 0.5 ? -1 : 1) * random.uniform(1.2, 2.6)
-                           : 0.5 * random.normal();
-        }
-        const double step = length * shares[static_cast<std::size_t>(t - 1)] / shareSum;
-        x.push_back(x.back() + step * std::cos(heading));
-        y.push_back(y.back() + step * std::sin(heading));
-    }
-    // Fit the walk into the box: shrink it if it is larger, then place it at random inside.
-    const auto [minX, maxX] = std::minmax_element(x.begin(), x.end());
-    const auto [minY, maxY] = std::minmax_element(y.begin(), y.end());
-    const double extent = std::max(*maxX - *minX, *maxY - *minY);
-    const double shrink = extent > box ? box / extent : 1.0;
-    const double offsetX = random.uniform(0, box - (*maxX - *minX) * shrink);
-    const double offsetY = random.uniform(0, box - (*maxY - *minY) * shrink);
-    const double originX = *minX, originY = *minY;
-    std::vector<double> omega(bounds.lower.size());
-    const std::size_t half = omega.size() / 2;
-    for (std::size_t t = 0; t < static_cast<std::size_t>(points); ++t) {
-        omega[3 * t + 0] = offsetX + (x[t] - originX) * shrink;
-        omega[3 * t + 1] = offsetY + (y[t] - originY) * shrink;
-        omega[3 * t + 2] = random.uniform(0.4, 2.5);
-    }
-    for (std::size_t j = half; j < omega.size(); ++j) {
-        omega[j] = bounds.lower[j] + random.uniform() * (bounds.upper[j] - bounds.lower[j]);
-    }
-    return omega;
+    return randomPathGenome(points, strokeBoxScale(priors, gammaMm), priors.lengthLowMm / gammaMm,
+                            random);
 }
 
 std::vector<double> StrokeFitness::initialMember(Random& random) const {
@@ -117,10 +90,10 @@ std::vector<double> StrokeFitness::initialMember(Random& random) const {
 
 DeBounds StrokeFitness::bounds() const {
     if (kind_ == FitnessKind::Class && guide_.priors != nullptr) {
-        return trajectoryModelBounds(points_,
-                                     strokeBoxScale(*guide_.priors, writer_.setup().mapping.gamma));
+        return trajectoryModelBounds(
+            points_, strokeBoxScale(*guide_.priors, writer_.setup().mapping.gamma), encoding());
     }
-    return trajectoryModelBounds(points_);
+    return trajectoryModelBounds(points_, 1.0, encoding());
 }
 
 std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<double>>& candidates,
@@ -137,7 +110,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
     std::vector<TrajectoryModel> models;
     models.reserve(candidates.size());
     for (const auto& omega : candidates) {
-        models.push_back(decodeTrajectoryModel(omega));
+        models.push_back(decodeTrajectoryModel(omega, encoding()));
     }
     std::vector<GrayImage> images(total);
     std::vector<char> written(total, 0);
@@ -162,6 +135,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
             if (guide_.priors != nullptr && written[s]) {
                 const StrokeMotion motion = measureStrokeMotion(trajectory, writer_.setup());
                 measures[s].strokeWidthMm = motion.strokeWidthMm;
+                measures[s].peakWidthMm = motion.peakWidthMm;
                 measures[s].retrace = motion.retrace();
                 measures[s].direction = directionAgreement(motion.shape, *guide_.priors);
             }

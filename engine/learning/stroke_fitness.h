@@ -36,6 +36,9 @@ enum class FitnessKind {
     Class,
 };
 const char* fitnessKindName(FitnessKind kind);  ///< "paper" / "class"
+/// The coordinates each fitness learns its model in: the paper's free points for Paper, the pen
+/// path (learning/path_genome.h) for Class.
+TrajectoryEncoding trajectoryEncodingFor(FitnessKind kind);
 /// InputError for an unknown name.
 FitnessKind fitnessKindFromName(const std::string& name);
 
@@ -52,26 +55,26 @@ struct SampleMeasure {
     double classProbability = 0;  ///< the classifier's probability of the class (class fitness)
     double inkWidthMm = 0, inkHeightMm = 0;
     double strokeWidthMm = 0;  ///< the brush's mean width along the path (StrokeMotion)
+    double peakWidthMm = 0;    ///< the brush's largest width (StrokeMotion)
     double retrace = 1;        ///< path / centre line (StrokeMotion)
     double direction = 1;      ///< directionAgreement of its path
     double quality = 0;        ///< the class fitness of this one sample (classSampleQuality)
 };
 
-/// The class fitness of one sample: score · (0.1 + 0.9·P(class)) · e^(−6·extent excess, aimed
-/// 8 % inside the real range)
+/// The class fitness of one sample: score · (0.02 + 0.98·P(class)) · e^(−6·extent excess, aimed
+/// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside)
 /// · e^(−3·max(0, retrace − 1.1)) · (0.2 + 0.8·direction). Each factor is softened (none reaches
 /// 0 on its own) so that early generations, where most samples are poor, still rank.
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors);
 /// The model's class fitness from its samples' qualities and their images' diversity D: mean
-/// quality · (0.7 + 0.3·min(1, D / (0.6·real diversity))).
+/// quality · (0.7 + 0.3·v), v = min(1, D / (0.6·real diversity)), falling as e^(1 − D/(1.5·real))
+/// beyond 1.5 × the real diversity.
 double classModelFitness(const std::vector<double>& qualities, double diversity,
                          const StrokePriors& priors);
 
-/// A random model whose mean points run along a stroke: a walk from a random start, of a length
-/// drawn from the class's real 5–95 % range, in T − 1 segments with gentle turns and now and
-/// then a sharp one (a fold or a hook), pressures 0.4–2.5, spreads uniform as in Eq. 6. Only a
-/// prior of "a stroke of this size", never a real stroke's median: it knows nothing of the
-/// class's shape, which the learner must find.
+/// A random path model (randomPathGenome) of the class's size: its length drawn from the class's
+/// real 5–95 % range up to the class's box. Only a prior of "a stroke of this size", never a
+/// real stroke's median: it knows nothing of the class's shape, which the learner must find.
 std::vector<double> strokeShapedMember(int points, const StrokePriors& priors, double gammaMm,
                                        Random& random);
 
@@ -96,7 +99,8 @@ class StrokeFitness : public DeProblem {
     void setGuide(const FitnessGuide& guide) { guide_ = guide; }
     FitnessKind kind() const { return kind_; }
 
-    std::size_t dimension() const override { return trajectoryModelDimension(points_); }
+    TrajectoryEncoding encoding() const { return trajectoryEncodingFor(kind_); }
+    std::size_t dimension() const override { return trajectoryModelDimension(points_, encoding()); }
     /// The class fitness sizes the box to the class (strokeBoxScale); the paper's is the whole
     /// stroke frame.
     DeBounds bounds() const override;

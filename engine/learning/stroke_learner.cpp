@@ -143,8 +143,13 @@ std::vector<GrayImage> StrokeLearner::gallery(int count, std::vector<double>* sc
                                  measures);
 }
 
+TrajectoryModel bestModel(const LearnState& state) {
+    return decodeTrajectoryModel(state.population.bestEver,
+                                 trajectoryEncodingFor(state.settings.fitness));
+}
+
 std::string trajectoryModelJson(const LearnState& state) {
-    const TrajectoryModel model = decodeTrajectoryModel(state.population.bestEver);
+    const TrajectoryModel model = bestModel(state);
     nlohmann::json mean = nlohmann::json::array(), spread = nlohmann::json::array();
     for (std::size_t t = 0; t < model.mean.size(); ++t) {
         mean.push_back({model.mean[t].x, model.mean[t].y, model.mean[t].pressure});
@@ -161,6 +166,7 @@ std::string trajectoryModelJson(const LearnState& state) {
         {"points", s.points},
         {"mean", mean},
         {"spread", spread},
+        {"encoding", trajectoryEncodingName(model.encoding)},
         {"fitness", state.population.bestEverFitness},
         {"found_at_generation", state.population.bestEverGeneration},
         {"generations", state.population.generation},
@@ -170,6 +176,9 @@ std::string trajectoryModelJson(const LearnState& state) {
         {"Cr", s.Cr},
         {"seed", s.seed},
     };
+    if (model.encoding == TrajectoryEncoding::Path) {
+        json["genome"] = model.genome;  // what samples are drawn from (learning/path_genome.h)
+    }
     return json.dump(2) + "\n";
 }
 

@@ -106,6 +106,9 @@ class StrokeLearner {
     const std::atomic<bool>* interrupt_ = nullptr;
 };
 
+/// The best model ω_Δ, decoded in the coordinates its fitness learns in.
+TrajectoryModel bestModel(const LearnState& state);
+
 /// model.json: the best model ω_Δ as means and spreads per point, with its fitness and settings.
 std::string trajectoryModelJson(const LearnState& state);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/statistics.h"
 #include "learning/stroke_type_check.h"
@@ -25,6 +26,32 @@ double shapeDistance(const PathShape& a, const PathShape& b, bool reversed) {
                           a.y[static_cast<std::size_t>(i)] - b.y[static_cast<std::size_t>(j)]);
     }
     return sum;
+}
+
+// Twice the largest distance from a median point to the outline's edges: the stroke's widest
+// place (the median runs down the middle of the ink).
+double peakWidth(const StrokeRecord& record) {
+    const std::vector<Polyline> polygons = flattenOutline(record.outline);
+    double widest = 0;
+    for (const Point2& m : record.median) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Polyline& polygon : polygons) {
+            for (std::size_t k = 0; k < polygon.size(); ++k) {
+                const Point2& a = polygon[k];
+                const Point2& b = polygon[(k + 1) % polygon.size()];
+                const double ex = b.x - a.x, ey = b.y - a.y;
+                const double span = ex * ex + ey * ey;
+                const double t =
+                    span > 0 ? std::clamp(((m.x - a.x) * ex + (m.y - a.y) * ey) / span, 0.0, 1.0)
+                             : 0.0;
+                nearest = std::min(nearest, std::hypot(a.x + t * ex - m.x, a.y + t * ey - m.y));
+            }
+        }
+        if (std::isfinite(nearest)) {
+            widest = std::max(widest, 2 * nearest);
+        }
+    }
+    return widest;
 }
 
 }  // namespace
@@ -58,7 +85,7 @@ StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass strok
     StrokePriors priors;
     priors.stroke = stroke;
     const std::vector<StrokeRef>& refs = dataset.strokesOf(stroke, Split::Train);
-    std::vector<double> lengths, aspects, widths;
+    std::vector<double> lengths, aspects, widths, peaks;
     const double mmPerUnit = gammaMm / kFontBox;
     for (std::size_t i = 0; i < refs.size(); ++i) {
         const StrokeRecord& record = dataset.stroke(refs[i]);
@@ -78,6 +105,7 @@ StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass strok
         if (medianLength > 0) {
             widths.push_back(std::abs(area) / medianLength * mmPerUnit);
         }
+        peaks.push_back(peakWidth(record) * mmPerUnit);
         // Spread evenly over the class, so the shapes are not all from the first characters.
         if (priors.medians.size() < kMaxMedians &&
             i % std::max<std::size_t>(1, refs.size() / kMaxMedians) == 0 &&
@@ -99,6 +127,9 @@ StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass strok
     if (!widths.empty()) {
         priors.widthLowMm = quantile(widths, 0.05);
         priors.widthHighMm = quantile(widths, 0.95);
+    }
+    if (!peaks.empty()) {
+        priors.peakWidthHighMm = quantile(peaks, 0.95);
     }
     std::vector<SampleSpec> test = selectClassSamples(dataset, stroke).test;
     test.resize(std::min<std::size_t>(test.size(), 25));
@@ -141,12 +172,17 @@ double extentExcess(double widthMm, double heightMm, double strokeWidthMm,
            outside(strokeWidthMm, priors.widthLowMm, priors.widthHighMm);
 }
 
+double peakWidthExcess(double peakWidthMm, const StrokePriors& priors, double margin) {
+    const double high = priors.peakWidthHighMm * (1 - margin);
+    return high > 0 && peakWidthMm > high ? std::log(peakWidthMm / high) : 0.0;
+}
+
 StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const WritingSetup& setup) {
     const SmoothPath path(orderedPoints(trajectory));
     const StrokeToBoard& mapping = setup.mapping;
     std::vector<double> x(kMotionSamples), y(kMotionSamples), radius(kMotionSamples),
         arc(kMotionSamples);
-    double radiusSum = 0;
+    double radiusSum = 0, radiusPeak = 0;
     int inked = 0;
     for (int i = 0; i < kMotionSamples; ++i) {
         const double s = path.length() * i / (kMotionSamples - 1);
@@ -159,6 +195,7 @@ StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const Writi
         const double r = footprintRadius(setup.brush, mapping.depthPerPressure * p.pressure);
         if (r > 0) {
             radiusSum += r;
+            radiusPeak = std::max(radiusPeak, r);
             ++inked;
         }
         radius[k] = std::max(0.5, r);
@@ -178,6 +215,7 @@ StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const Writi
     }
     motion.shape = pathShape(x, y);
     motion.strokeWidthMm = inked > 0 ? 2 * radiusSum / inked : 0.0;
+    motion.peakWidthMm = 2 * radiusPeak;
     return motion;
 }
 

@@ -28,7 +28,10 @@ struct StrokePriors {
     double lengthLowMm = 0, lengthHighMm = 0;
     double aspectLow = 0, aspectHigh = 0;
     double widthLowMm = 0, widthHighMm = 0;  ///< outline area / median length
-    std::vector<PathShape> medians;          ///< up to 120
+    /// 95 % quantile of the widest place of the outline: twice the largest distance from a
+    /// median point to the outline. What keeps a learnt stroke from ending in a blob.
+    double peakWidthHighMm = 0;
+    std::vector<PathShape> medians;  ///< up to 120
     double realDiversity = 0;
 };
 
@@ -54,6 +57,10 @@ double directionAgreement(const PathShape& shape, const StrokePriors& priors);
 double extentExcess(double widthMm, double heightMm, double strokeWidthMm,
                     const StrokePriors& priors, double margin = 0.0);
 
+/// How far (log units) a stroke whose widest place is `peakWidthMm` lies beyond the class's
+/// 95 % widest place, narrowed by `margin`; 0 inside or when either is unknown.
+double peakWidthExcess(double peakWidthMm, const StrokePriors& priors, double margin = 0.0);
+
 /// The pen path against the ink it leaves (issue 13's "written once, without retracing").
 struct StrokeMotion {
     double pathMm = 0;        ///< length of the whole path the brush tip travels on the paper
@@ -62,6 +69,7 @@ struct StrokeMotion {
                               ///< two radii along the path)
     double retrace() const { return centreLineMm > 0 ? pathMm / centreLineMm : 1.0; }
     double strokeWidthMm = 0;  ///< twice the brush's mean radius where it inks
+    double peakWidthMm = 0;    ///< twice the brush's largest radius
     PathShape shape;           ///< the path's shape, for directionAgreement
 };
 

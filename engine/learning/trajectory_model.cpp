@@ -1,12 +1,32 @@
 #include "learning/trajectory_model.h"
 
+#include "core/errors.h"
+#include "learning/path_genome.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace calligraphy {
 
-std::size_t trajectoryModelDimension(int points) {
+const char* trajectoryEncodingName(TrajectoryEncoding encoding) {
+    return encoding == TrajectoryEncoding::Path ? "path" : "points";
+}
+
+TrajectoryEncoding trajectoryEncodingFromName(const std::string& name) {
+    if (name == "points") {
+        return TrajectoryEncoding::Points;
+    }
+    if (name == "path") {
+        return TrajectoryEncoding::Path;
+    }
+    throw InputError("unknown trajectory encoding '" + name + "' (expected points or path)");
+}
+
+std::size_t trajectoryModelDimension(int points, TrajectoryEncoding encoding) {
+    if (encoding == TrajectoryEncoding::Path) {
+        return pathGenomeDimension(points);
+    }
     if (points < 2) {
         throw std::invalid_argument("A trajectory model needs T ≥ 2 points (got " +
                                     std::to_string(points) + ")");
@@ -14,7 +34,10 @@ std::size_t trajectoryModelDimension(int points) {
     return 6u * static_cast<std::size_t>(points);
 }
 
-DeBounds trajectoryModelBounds(int points, double box) {
+DeBounds trajectoryModelBounds(int points, double box, TrajectoryEncoding encoding) {
+    if (encoding == TrajectoryEncoding::Path) {
+        return pathGenomeBounds(points, box);
+    }
     if (!(box > 0 && box <= 1)) {
         throw std::invalid_argument("the trajectory box must be in (0, 1] (got " +
                                     std::to_string(box) + ")");
@@ -33,7 +56,25 @@ DeBounds trajectoryModelBounds(int points, double box) {
     return bounds;
 }
 
-TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega) {
+TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega,
+                                      TrajectoryEncoding encoding) {
+    if (encoding == TrajectoryEncoding::Path) {
+        if (omega.size() % 6 != 0 || omega.size() < 12) {
+            throw std::invalid_argument(
+                "A path trajectory model vector has 6T values, T ≥ 2 (got " +
+                std::to_string(omega.size()) + ")");
+        }
+        TrajectoryModel model;
+        model.encoding = encoding;
+        model.genome = omega;
+        model.mean = pathGenomePoints(omega, 0, static_cast<int>(omega.size() / 6));
+        for (TrajectoryPoint& p : model.mean) {
+            p = {std::clamp(p.x, 0.0, 1.0), std::clamp(p.y, 0.0, 1.0),
+                 std::clamp(p.pressure, 0.0, kMaxPressure)};
+        }
+        model.spread = pathGenomePointSpread(omega);
+        return model;
+    }
     if (omega.size() % 6 != 0 || omega.size() < 12) {
         throw std::invalid_argument("A trajectory model vector has 6T values, T ≥ 2 (got " +
                                     std::to_string(omega.size()) + ")");
@@ -50,6 +91,9 @@ TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega) {
 }
 
 std::vector<double> encodeTrajectoryModel(const TrajectoryModel& model) {
+    if (model.encoding == TrajectoryEncoding::Path) {
+        return model.genome;
+    }
     std::vector<double> omega;
     for (const TrajectoryPoint& p : model.mean) {
         omega.insert(omega.end(), {p.x, p.y, p.pressure});
@@ -61,6 +105,9 @@ std::vector<double> encodeTrajectoryModel(const TrajectoryModel& model) {
 }
 
 StrokeTrajectory sampleTrajectory(const TrajectoryModel& model, PointOrder order, Random& random) {
+    if (model.encoding == TrajectoryEncoding::Path) {
+        return samplePathGenome(model.genome, order, random);
+    }
     StrokeTrajectory trajectory;
     trajectory.order = order;
     for (std::size_t t = 0; t < model.mean.size(); ++t) {

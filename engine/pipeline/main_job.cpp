@@ -198,7 +198,7 @@ void takeLearnState(const LearnState& state, ClassRunResult& result) {
     result.stages = state.stages;
     result.bestFitness = state.population.bestEverFitness;
     result.bestGeneration = state.population.bestEverGeneration;
-    result.meanPath.points = decodeTrajectoryModel(state.population.bestEver).mean;
+    result.meanPath.points = bestModel(state).mean;
     result.meanPath.order = state.settings.order;
 }
 

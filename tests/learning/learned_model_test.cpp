@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "learning/learned_model.h"
+#include "learning/path_genome.h"
 #include "learning/stroke_learner.h"
 #include "support/test_files.h"
 
@@ -19,6 +20,7 @@ LearnState finishedState() {
     state.settings.stroke = StrokeClass::Na;
     state.settings.generations = 40;
     state.settings.seed = 77;
+    state.settings.fitness = FitnessKind::Paper;  // the paper's free points (Eq. 11)
     TrajectoryModel model;
     for (int t = 0; t < 6; ++t) {
         model.mean.push_back({0.1 + 0.15 * t, 0.8 - 0.12 * t, 0.5 + 0.4 * t});
@@ -53,6 +55,42 @@ TEST(LearnedModel, ReadsBackWhatLearnWrites) {
     const StrokeTrajectory mean = meanTrajectory(learned);
     EXPECT_EQ(mean.order, learned.order);
     EXPECT_DOUBLE_EQ(mean.points[2].y, expected.mean[2].y);
+}
+
+TEST(LearnedModel, APathModelReadsBackAsTheSameDistribution) {
+    LearnState state = finishedState();
+    state.settings.fitness = FitnessKind::Class;  // learns in the path's coordinates
+    Random random(5);
+    state.population.bestEver = randomPathGenome(6, 0.7, 0.3, random);
+    const LearnedModel learned = parseLearnedModelJson(trajectoryModelJson(state), "test");
+    EXPECT_EQ(learned.model.encoding, TrajectoryEncoding::Path);
+    ASSERT_EQ(learned.model.genome.size(), state.population.bestEver.size());
+    for (std::size_t i = 0; i < learned.model.genome.size(); ++i) {
+        EXPECT_DOUBLE_EQ(learned.model.genome[i], state.population.bestEver[i]);
+    }
+    // Samples are drawn from the genome: the model read back samples exactly what learn's does.
+    Random a(9), b(9);
+    const StrokeTrajectory fromFile = sampleTrajectory(learned.model, PointOrder::AsGiven, a);
+    const StrokeTrajectory fromRun = sampleTrajectory(bestModel(state), PointOrder::AsGiven, b);
+    for (std::size_t t = 0; t < fromRun.points.size(); ++t) {
+        EXPECT_DOUBLE_EQ(fromFile.points[t].x, fromRun.points[t].x);
+        EXPECT_DOUBLE_EQ(fromFile.points[t].pressure, fromRun.points[t].pressure);
+    }
+}
+
+TEST(LearnedModel, APathGenomeOutsideItsBoundsIsRefused) {
+    LearnState state = finishedState();
+    state.settings.fitness = FitnessKind::Class;
+    Random random(5);
+    state.population.bestEver = randomPathGenome(6, 0.7, 0.3, random);
+    std::string text = trajectoryModelJson(state);
+    const std::size_t genome = text.find("\"genome\"");
+    ASSERT_NE(genome, std::string::npos);
+    const std::size_t first = text.find_first_of("-0123456789", genome);
+    const std::size_t end = text.find_first_of(",\n", first);
+    text.replace(first, end - first, "7.5");  // x₀ beyond the stroke box
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { parseLearnedModelJson(text, "m"); }),
+                         "\"genome\" entry 1"));
 }
 
 TEST(LearnedModel, BadFilesNameTheProblem) {

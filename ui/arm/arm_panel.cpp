@@ -137,7 +137,7 @@ void ArmPanel::showRun(int run) {
     run_->setCurrentIndex(index);
     const LearnState& state = session_.runs()[static_cast<std::size_t>(run)].state;
     try {
-        const TrajectoryModel model = decodeTrajectoryModel(state.population.bestEver);
+        const TrajectoryModel model = bestModel(state);
         playback_.setTrajectory({model.mean, state.settings.order});
     } catch (const std::exception& error) {
         playback_.clear();

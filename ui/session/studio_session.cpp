@@ -37,11 +37,12 @@ std::string classId(StrokeClass stroke) {
 // One sample of an individual ω, written: what the Evolution panel shows of it. Its seed is
 // apart from the run's own streams, so watching never changes what the run learns.
 GrayImage writeOneSample(const StrokeWriter& writer, const std::vector<double>& omega,
-                         PointOrder order, std::uint64_t seed) {
+                         const LearnSettings& settings, std::uint64_t seed) {
     try {
         Random random(mix64(seed));
         const StrokeTrajectory trajectory =
-            sampleTrajectory(decodeTrajectoryModel(omega), order, random);
+            sampleTrajectory(decodeTrajectoryModel(omega, trajectoryEncodingFor(settings.fitness)),
+                             settings.order, random);
         WrittenStroke written = writer.write(trajectory, seed);
         return written.blank ? GrayImage() : std::move(written.scored);
     } catch (const InputError&) {
@@ -51,7 +52,7 @@ GrayImage writeOneSample(const StrokeWriter& writer, const std::vector<double>& 
 
 IndividualStroke individual(const StrokeWriter& writer, const LearnState& state, std::size_t index,
                             std::uint64_t seed) {
-    return {writeOneSample(writer, state.population.members[index], state.settings.order, seed),
+    return {writeOneSample(writer, state.population.members[index], state.settings, seed),
             state.population.fitness[index]};
 }
 
@@ -353,7 +354,7 @@ void StudioSession::launchLearning(int run, std::optional<LearnState> resumeFrom
                 if (now - lastResample >= std::chrono::milliseconds(kResampleIntervalMs) || force) {
                     lastResample = now;
                     snapshot->bestResample =
-                        writeOneSample(*writer, snapshot->state.population.bestEver, settings.order,
+                        writeOneSample(*writer, snapshot->state.population.bestEver, settings,
                                        mix64(settings.seed ^ 0xBE57u) + resamples++);
                 }
                 post(this, [this, snapshot] {
@@ -457,7 +458,7 @@ void StudioSession::resampleBest(int run, std::uint64_t counter) {
         try {
             const auto writer = makeStrokeWriter(settings.writer);
             auto image = std::make_shared<GrayImage>(writeOneSample(
-                *writer, best, settings.order, mix64(settings.seed ^ 0xBE57u) ^ mix64(counter)));
+                *writer, best, settings, mix64(settings.seed ^ 0xBE57u) ^ mix64(counter)));
             post(this, [this, run, image] { emit bestResampled(run, *image); });
         } catch (const std::exception&) {
             // A picture for the eye only: a failure here leaves the previous one on screen.
@@ -479,7 +480,7 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
             auto sample = std::make_shared<GallerySample>();
             sample->run = run;
             sample->seed = seed;
-            sample->model = decodeTrajectoryModel(state.population.bestEver);
+            sample->model = bestModel(state);
             // Drawn as the learner draws its gallery (engine/export/gallery_samples.h): with the
             // run's own seed these are exactly the strokes of RUN/<class>/gallery.
             LearnedModel learned;

@@ -184,7 +184,7 @@ void TeachingWindow::showRun(int run) {
     }
     variants_->clear();
     try {
-        const TrajectoryModel model = decodeTrajectoryModel(state.population.bestEver);
+        const TrajectoryModel model = bestModel(state);
         playback_.setTrajectory({model.mean, state.settings.order});
     } catch (const std::exception& error) {
         playback_.clear();
