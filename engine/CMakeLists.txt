@@ -85,6 +85,7 @@ add_subdirectory(calibration)
 add_subdirectory(learning)
 add_subdirectory(render)
 add_subdirectory(export)
+add_subdirectory(characters)
 add_subdirectory(pipeline)
 
 # The umbrella: every module, for app/, ui/, tests/ and users of the installed package.

@@ -1,0 +1,57 @@
+#include "characters/character_composition.h"
+
+#include "characters/stroke_types.h"
+#include "core/errors.h"
+#include "core/random.h"
+
+namespace calligraphy {
+
+const char* compositionStyleName(CompositionStyle style) {
+    return style == CompositionStyle::Neat ? "neat" : "varied";
+}
+
+CompositionStyle compositionStyleFromName(const std::string& name) {
+    if (name == "neat") {
+        return CompositionStyle::Neat;
+    }
+    if (name == "varied") {
+        return CompositionStyle::Varied;
+    }
+    throw InputError("style \"" + name +
+                     "\": must be neat (each model's mean) or varied (a sample)");
+}
+
+std::vector<TrajectoryPoint> modelStroke(const LearnedModel& model, CompositionStyle style,
+                                         std::uint64_t seed) {
+    if (style == CompositionStyle::Neat) {
+        return orderedPoints(meanTrajectory(model));
+    }
+    Random random(seed);
+    return orderedPoints(sampleTrajectory(model.model, model.order, random));
+}
+
+ComposedCharacter composeCharacter(const StrokeDataset& dataset, std::uint32_t character,
+                                   const CharacterModels& models, const WritingSetup& setup,
+                                   const CompositionSettings& settings) {
+    const CharacterRecord& record = dataset.characters().at(character);
+    ComposedCharacter composed;
+    composed.character = character;
+    composed.codepoint = record.codepoint;
+    for (std::uint16_t s = 0; s < record.strokes.size(); ++s) {
+        ComposedStroke stroke;
+        stroke.type = strokeTypeOf(dataset, {character, s});
+        stroke.writtenBy = strokeTypeTable()[stroke.type].writtenBy;
+        // One stream per (seed, character, stroke): composing one character never shifts
+        // another's samples.
+        const std::uint64_t strokeSeed =
+            mix64(settings.seed ^ mix64((static_cast<std::uint64_t>(record.codepoint) << 16) | s));
+        const std::vector<TrajectoryPoint> model =
+            modelStroke(models.model(stroke.writtenBy), settings.style, strokeSeed);
+        stroke.placed =
+            placeStroke(model, strokeWidthProfile(record.strokes[s]), setup, settings.placement);
+        composed.strokes.push_back(std::move(stroke));
+    }
+    return composed;
+}
+
+}  // namespace calligraphy

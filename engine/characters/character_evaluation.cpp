@@ -1,0 +1,34 @@
+#include "characters/character_evaluation.h"
+
+#include "characters/em_square.h"
+#include "characters/round_pen.h"
+
+namespace calligraphy {
+
+EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
+                                     const CharacterModels& models, const WritingSetup& setup,
+                                     const CompositionSettings& settings, int pixels) {
+    const CharacterRecord& record = dataset.characters().at(character);
+    EvaluatedCharacter result;
+    result.composed = composeCharacter(dataset, character, models, setup, settings);
+    result.written = writeCharacter(setup, result.composed, pixels);
+    result.glyph = glyphImage(record, pixels);
+    CharacterMeasure& measure = result.measure;
+    measure.character = character;
+    measure.codepoint = record.codepoint;
+    measure.written = compareInk(result.written.ink, result.glyph);
+    measure.roundPen = compareInk(roundPenImage(record, pixels), result.glyph);
+    for (std::size_t s = 0; s < record.strokes.size(); ++s) {
+        const ComposedStroke& composed = result.composed.strokes[s];
+        StrokeMeasure stroke;
+        stroke.type = composed.type;
+        stroke.writtenBy = composed.writtenBy;
+        stroke.fitResidual = composed.placed.fitResidual;
+        stroke.ink =
+            compareInk(result.written.strokeInk[s], strokeOutlineImage(record.strokes[s], pixels));
+        measure.strokes.push_back(stroke);
+    }
+    return result;
+}
+
+}  // namespace calligraphy

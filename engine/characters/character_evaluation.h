@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "characters/character_writer.h"
+#include "characters/ink_metrics.h"
+
+namespace calligraphy {
+
+/// One stroke of a written character against its own outline.
+struct StrokeMeasure {
+    std::size_t type = 0;  ///< into strokeTypeTable()
+    StrokeClass writtenBy{};
+    double fitResidual = 0;  ///< the placement's Procrustes residual
+    InkComparison ink;
+};
+
+/// A written character against its glyph, with the round-pen yardstick (round_pen.h) beside it.
+struct CharacterMeasure {
+    std::uint32_t character = 0;
+    char32_t codepoint = 0;
+    InkComparison written;   ///< the arm's ink against the glyph
+    InkComparison roundPen;  ///< the round pen along the medians against the glyph
+    std::vector<StrokeMeasure> strokes;
+};
+
+/// Everything one character's writing leaves: the images and the figures.
+struct EvaluatedCharacter {
+    ComposedCharacter composed;
+    WrittenCharacter written;
+    GrayImage glyph;  ///< the font's outlines filled, same em square
+    CharacterMeasure measure;
+};
+
+/// Composes, writes (kinematic writer) and measures one character at `pixels` per em square.
+EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
+                                     const CharacterModels& models, const WritingSetup& setup,
+                                     const CompositionSettings& settings, int pixels = 256);
+
+}  // namespace calligraphy

@@ -1,0 +1,47 @@
+#pragma once
+
+#include "characters/outline_width.h"
+#include "characters/procrustes.h"
+#include "robot/writing_setup.h"
+#include "trajectory/stroke_trajectory.h"
+
+namespace calligraphy {
+
+/// How a model's stroke is laid onto a character's stroke.
+struct PlacementSettings {
+    /// Points along both paths for the fit, spaced by arc length.
+    int fitSamples = 64;
+    /// How much of the model's own pressure profile survives (0: the width the outline has; 1:
+    /// the outline's width times the model's pressure over its mean). Measured on the benchmark
+    /// set (README, Characters).
+    double modelPressureWeight = 0.5;
+};
+
+/// A model stroke placed on a character's stroke.
+struct PlacedTrajectory {
+    StrokeTrajectory trajectory;    ///< the unit character frame (em box, y up), as-given order
+    SimilarityTransform placement;  ///< model stroke frame → font units
+    double fitResidual = 0;         ///< relativeResidual of the fit (0 = the median exactly)
+};
+
+/// Places `model` (in writing order, the stroke frame of TrajectoryPoint) onto the stroke whose
+/// median and width profile are given (font units):
+///   1. both paths are resampled by arc length — the model's as the writer draws it (its
+///      Catmull-Rom spline), the median as given — and matched point for point in writing
+///      order, so the model's first point lands at the median's start (the writing direction is
+///      the median's);
+///   2. the least-squares similarity (no reflection) maps the model's points into font units;
+///   3. each point's pressure comes from the outline's half-width at the same arc-length
+///      fraction along the median, turned into the brush depth whose belly has that radius in the
+///      character box of `setup` (font units × γ / 1024 mm), times the model's relative pressure
+///      to the power settings.modelPressureWeight; clamped to the writable range, as are the
+///      points to the character box.
+/// std::invalid_argument for a model of fewer than 2 points or an empty profile.
+PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const WidthProfile& profile,
+                             const WritingSetup& setup, const PlacementSettings& settings = {});
+
+/// The pressure at which the set-up's brush lays a belly `halfWidthUnits` font units wide in its
+/// character box (γ mm for the em box's 1024 units), clamped to [0, 5].
+double pressureForHalfWidth(double halfWidthUnits, const WritingSetup& setup);
+
+}  // namespace calligraphy

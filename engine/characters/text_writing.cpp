@@ -1,0 +1,157 @@
+#include "characters/text_writing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "characters/character_sheet.h"
+#include "characters/character_text.h"
+#include "characters/stroke_types.h"
+#include "core/atomic_file.h"
+#include "core/csv_number.h"
+#include "core/parallel.h"
+#include "io/color_image_file.h"
+
+namespace calligraphy {
+
+namespace {
+
+constexpr std::size_t kFullSizeSheet = 200;
+
+GrayImage shrink(const GrayImage& image, int factor) {
+    if (factor == 1) {
+        return image;
+    }
+    GrayImage result(image.width / factor, image.height / factor, 0.0f);
+    const float weight = 1.0f / static_cast<float>(factor * factor);
+    for (int y = 0; y < result.height * factor; ++y) {
+        for (int x = 0; x < result.width * factor; ++x) {
+            result.at(x / factor, y / factor) += weight * image.at(x, y);
+        }
+    }
+    return result;
+}
+
+std::string inkColumns(const InkComparison& ink) {
+    return formatCsvNumber(ink.iou) + "," + formatCsvNumber(ink.chamferUnits) + "," +
+           std::to_string(ink.xorPixels);
+}
+
+std::string summaryColumns(const InkSummary& ink) {
+    return std::to_string(ink.count) + "," + formatCsvNumber(ink.iou) + "," +
+           formatCsvNumber(ink.chamferUnits) + "," + formatCsvNumber(ink.xorPixels);
+}
+
+void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJobResult& result) {
+    std::ostringstream metrics, strokes, types, summary;
+    metrics << "character,codepoint,strokes,iou,chamfer_units,xor_pixels,round_pen_iou,"
+               "round_pen_chamfer_units,round_pen_xor_pixels\n";
+    strokes << "character,codepoint,stroke,type,written_by,fit_residual,iou,chamfer_units,"
+               "xor_pixels\n";
+    for (const CharacterMeasure& m : result.measures) {
+        const std::string name = dataset.characters()[m.character].utf8();
+        const std::string code = codepointLabel(m.codepoint);
+        metrics << name << "," << code << "," << m.strokes.size() << "," << inkColumns(m.written)
+                << "," << inkColumns(m.roundPen) << "\n";
+        for (std::size_t s = 0; s < m.strokes.size(); ++s) {
+            const StrokeMeasure& stroke = m.strokes[s];
+            strokes << name << "," << code << "," << s + 1 << ","
+                    << strokeTypeTable()[stroke.type].id << ","
+                    << strokeClassInfo(stroke.writtenBy).id << ","
+                    << formatCsvNumber(stroke.fitResidual) << "," << inkColumns(stroke.ink) << "\n";
+        }
+    }
+    types << "type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels\n";
+    for (const TypeSummary& t : result.types) {
+        const StrokeTypeInfo& info = strokeTypeTable()[t.type];
+        types << info.id << "," << info.hanzi << "," << strokeClassInfo(info.writtenBy).id << ","
+              << summaryColumns(t.ink) << "\n";
+    }
+    summary << "what,count,iou,chamfer_units,xor_pixels\n"
+            << "written," << summaryColumns(result.written) << "\n"
+            << "round_pen," << summaryColumns(result.roundPen) << "\n";
+    writeFileAtomically(job.out / "metrics.csv", metrics.str());
+    writeFileAtomically(job.out / "strokes.csv", strokes.str());
+    writeFileAtomically(job.out / "types.csv", types.str());
+    writeFileAtomically(job.out / "summary.csv", summary.str());
+}
+
+}  // namespace
+
+InkSummary summarise(const std::vector<InkComparison>& comparisons) {
+    InkSummary summary;
+    std::size_t withChamfer = 0;
+    for (const InkComparison& c : comparisons) {
+        ++summary.count;
+        summary.iou += c.iou;
+        summary.xorPixels += static_cast<double>(c.xorPixels);
+        // −1 marks a comparison with one side empty: no distance to average.
+        if (c.chamferUnits >= 0) {
+            summary.chamferUnits += c.chamferUnits;
+            ++withChamfer;
+        }
+    }
+    if (summary.count > 0) {
+        summary.iou /= static_cast<double>(summary.count);
+        summary.xorPixels /= static_cast<double>(summary.count);
+    }
+    summary.chamferUnits =
+        withChamfer > 0 ? summary.chamferUnits / static_cast<double>(withChamfer) : -1;
+    return summary;
+}
+
+TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
+                         const TextProgress& progress) {
+    const CharacterModels models = readCharacterModels(job.models);
+    const WritingSetup setup = characterWritingSetup(job.boxMm);
+    std::filesystem::create_directories(job.out);
+    const std::size_t count = job.characters.size();
+    const int factor =
+        std::max(1, static_cast<int>(std::ceil(static_cast<double>(count) / kFullSizeSheet)));
+
+    TextJobResult result;
+    result.measures.resize(count);
+    std::vector<GrayImage> sheetInk(count), sheetGlyph(count);
+    std::mutex progressLock;
+    std::size_t done = 0;
+    parallelFor(count, [&](std::size_t i) {
+        const EvaluatedCharacter evaluated = evaluateCharacter(dataset, job.characters[i], models,
+                                                               setup, job.composition, job.pixels);
+        if (job.characterImages) {
+            writeColorPngFile(characterBesideGlyph(evaluated.written.ink, evaluated.glyph),
+                              job.out / (codepointLabel(evaluated.measure.codepoint) + ".png"));
+        }
+        sheetInk[i] = shrink(evaluated.written.ink, factor);
+        sheetGlyph[i] = shrink(evaluated.glyph, factor);
+        result.measures[i] = evaluated.measure;
+        if (progress) {
+            const std::lock_guard<std::mutex> lock(progressLock);
+            progress(++done, count);
+        }
+    });
+
+    std::vector<const GrayImage*> inkCells, glyphCells;
+    std::vector<InkComparison> written, roundPen;
+    std::map<std::size_t, std::vector<InkComparison>> byType;
+    for (std::size_t i = 0; i < count; ++i) {
+        inkCells.push_back(&sheetInk[i]);
+        glyphCells.push_back(&sheetGlyph[i]);
+        written.push_back(result.measures[i].written);
+        roundPen.push_back(result.measures[i].roundPen);
+        for (const StrokeMeasure& stroke : result.measures[i].strokes) {
+            byType[stroke.type].push_back(stroke.ink);
+        }
+    }
+    result.written = summarise(written);
+    result.roundPen = summarise(roundPen);
+    for (const auto& [type, comparisons] : byType) {
+        result.types.push_back({type, summarise(comparisons)});
+    }
+    writeColorPngFile(characterSheet(inkCells, glyphCells, job.columns), job.out / "sheet.png");
+    writeCsvFiles(dataset, job, result);
+    return result;
+}
+
+}  // namespace calligraphy

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "characters/character_evaluation.h"
+
+namespace calligraphy {
+
+/// One writing of a list of characters, what `--batch write-text` and `character-benchmark` run.
+struct TextJob {
+    std::filesystem::path models;           ///< a run folder (readCharacterModels)
+    std::filesystem::path out;              ///< created if missing
+    std::vector<std::uint32_t> characters;  ///< dataset indices, in writing order
+    CompositionSettings composition;
+    double boxMm = kDefaultCharacterBoxMm;
+    int pixels = 256;             ///< per em square, for the images and the figures
+    int columns = 10;             ///< of the sheet
+    bool characterImages = true;  ///< write OUT/<U+XXXX>.png for each character
+};
+
+/// The mean figures of a set of characters (or strokes).
+struct InkSummary {
+    std::size_t count = 0;
+    double iou = 0, chamferUnits = 0, xorPixels = 0;
+};
+InkSummary summarise(const std::vector<InkComparison>& comparisons);
+
+/// Per stroke type: how its strokes matched their outlines.
+struct TypeSummary {
+    std::size_t type = 0;
+    InkSummary ink;
+};
+
+struct TextJobResult {
+    std::vector<CharacterMeasure> measures;  ///< per character, in the job's order
+    InkSummary written, roundPen;
+    std::vector<TypeSummary> types;  ///< the types that occur, in the table's order
+};
+
+/// Progress: (characters done, characters in all).
+using TextProgress = std::function<void(std::size_t, std::size_t)>;
+
+/// Writes every character and its figures into job.out:
+///   <U+XXXX>.png   the written character beside its glyph (characterBesideGlyph; if asked)
+///   sheet.png      all of them on 田字格 cells over their ghosted glyphs (characterSheet; cells
+///                  shrunk by a whole factor beyond 200 characters, so the sheet stays a picture)
+///   metrics.csv    character,codepoint,strokes,iou,chamfer_units,xor_pixels, then the same
+///                  three for the round pen (round_pen.h)
+///   strokes.csv    character,codepoint,stroke,type,written_by,fit_residual,iou,chamfer_units,
+///                  xor_pixels — each stroke against its own outline
+///   types.csv      type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels
+///   summary.csv    what,count,iou,chamfer_units,xor_pixels for the written text and the round pen
+/// Files are written atomically. InputError for bad models, a box the arm cannot reach, a
+/// character whose class has no model.
+TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
+                         const TextProgress& progress = {});
+
+}  // namespace calligraphy

@@ -1,0 +1,139 @@
+// Placement: the Procrustes fit recovers a known similarity, keeps the writing direction, never
+// mirrors, and turns the outline's width into the brush's pressure.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "characters/character_writer.h"
+#include "characters/procrustes.h"
+#include "characters/stroke_placement.h"
+#include "core/errors.h"
+#include "robot/brush.h"
+#include "trajectory/smooth_path.h"
+
+namespace calligraphy {
+namespace {
+
+// A bent stroke in the stroke frame: right, then down and left (no symmetry a mirror could hide).
+const std::vector<TrajectoryPoint> kModel{{0.1, 0.8, 1.0}, {0.35, 0.82, 2.0}, {0.6, 0.8, 2.0},
+                                          {0.7, 0.6, 2.0}, {0.6, 0.35, 2.0},  {0.45, 0.2, 1.0}};
+
+// A profile whose median is the model's spline mapped by `transform`, with a constant width.
+WidthProfile profileThrough(const SimilarityTransform& transform, double halfWidth) {
+    const SmoothPath path(kModel);
+    WidthProfile profile;
+    for (int i = 0; i < 200; ++i) {
+        const TrajectoryPoint p = path.at(path.length() * i / 199);
+        profile.median.push_back(transform.apply({p.x, p.y}));
+        profile.halfWidth.push_back(halfWidth);
+    }
+    profile.typicalHalfWidth = halfWidth;
+    return profile;
+}
+
+TEST(Procrustes, RecoversAKnownSimilarity) {
+    SimilarityTransform known;
+    known.scale = 640;
+    known.rotation = 0.7;
+    known.tx = 180;
+    known.ty = -40;
+    std::vector<PlanePoint> from, to;
+    for (const TrajectoryPoint& p : kModel) {
+        from.push_back({p.x, p.y});
+        to.push_back(known.apply({p.x, p.y}));
+    }
+    const SimilarityTransform fitted = fitSimilarity(from, to);
+    EXPECT_NEAR(fitted.scale, known.scale, 1e-9 * known.scale);
+    EXPECT_NEAR(fitted.rotation, known.rotation, 1e-12);
+    EXPECT_NEAR(fitted.tx, known.tx, 1e-9);
+    EXPECT_NEAR(fitted.ty, known.ty, 1e-9);
+    EXPECT_NEAR(relativeResidual(from, to, fitted), 0, 1e-12);
+}
+
+TEST(Procrustes, NeverReflects) {
+    // The mirror image of a bent path: the best similarity cannot reproduce it.
+    std::vector<PlanePoint> from, mirrored;
+    for (const TrajectoryPoint& p : kModel) {
+        from.push_back({p.x, p.y});
+        mirrored.push_back({-p.x, p.y});
+    }
+    EXPECT_GT(relativeResidual(from, mirrored, fitSimilarity(from, mirrored)), 0.3);
+}
+
+TEST(Placement, PlacesTheModelOntoATransformedMedian) {
+    SimilarityTransform known;
+    known.scale = 700;
+    known.rotation = -0.4;
+    known.tx = 250;
+    known.ty = 200;
+    const WritingSetup setup = characterWritingSetup();
+    const PlacedTrajectory placed =
+        placeStroke(kModel, profileThrough(known, 40), setup, PlacementSettings{64, 0.0});
+    EXPECT_NEAR(placed.placement.scale, known.scale, 0.01 * known.scale);
+    EXPECT_NEAR(placed.placement.rotation, known.rotation, 0.01);
+    EXPECT_NEAR(placed.placement.tx, known.tx, 5);
+    EXPECT_NEAR(placed.placement.ty, known.ty, 5);
+    EXPECT_LT(placed.fitResidual, 0.01);
+    // Each point where the transform puts it, in the character frame; first point first.
+    ASSERT_EQ(placed.trajectory.points.size(), kModel.size());
+    for (std::size_t i = 0; i < kModel.size(); ++i) {
+        const PlanePoint font = known.apply({kModel[i].x, kModel[i].y});
+        EXPECT_NEAR(placed.trajectory.points[i].x, font.x / 1024, 0.005) << i;
+        EXPECT_NEAR(placed.trajectory.points[i].y, (font.y + 124) / 1024, 0.005) << i;
+    }
+}
+
+TEST(Placement, KeepsTheMediansWritingDirection) {
+    // A model written left to right placed on a median written right to left: the fit turns it
+    // round, so that the model's first point lands where the median starts.
+    const std::vector<TrajectoryPoint> rightwards{
+        {0.1, 0.5, 1}, {0.3, 0.52, 2}, {0.5, 0.53, 2}, {0.7, 0.54, 2}, {0.9, 0.55, 1}};
+    WidthProfile profile;
+    for (int i = 0; i <= 20; ++i) {
+        profile.median.push_back({800.0 - 30.0 * i, 300.0 + 2.5 * i});
+        profile.halfWidth.push_back(40);
+    }
+    profile.typicalHalfWidth = 40;
+    const PlacedTrajectory placed = placeStroke(rightwards, profile, characterWritingSetup());
+    EXPECT_NEAR(placed.trajectory.points.front().x * 1024, 800, 5);
+    EXPECT_NEAR(placed.trajectory.points.front().y * 1024 - 124, 300, 5);
+    EXPECT_NEAR(placed.trajectory.points.back().x * 1024, 200, 5);
+    EXPECT_NEAR(placed.placement.rotation, std::atan2(50, -600) - std::atan2(0.05, 0.8), 0.01);
+}
+
+TEST(Placement, PressureLaysTheOutlinesWidth) {
+    const WritingSetup setup = characterWritingSetup();
+    for (const double halfWidth : {20.0, 45.0, 70.0}) {
+        const double pressure = pressureForHalfWidth(halfWidth, setup);
+        const double radiusMm =
+            footprintRadius(setup.brush, pressure * setup.mapping.depthPerPressure);
+        EXPECT_NEAR(radiusMm, halfWidth * setup.mapping.gamma / 1024, 1e-6) << halfWidth;
+    }
+    SimilarityTransform known;
+    known.scale = 600;
+    known.tx = 200;
+    known.ty = 100;
+    const PlacedTrajectory placed =
+        placeStroke(kModel, profileThrough(known, 45), setup, PlacementSettings{64, 0.0});
+    for (const TrajectoryPoint& p : placed.trajectory.points) {
+        EXPECT_NEAR(p.pressure, pressureForHalfWidth(45, setup), 1e-9);
+    }
+}
+
+TEST(CharacterBox, RefusesABoxTheArmCannotReachNamingThePoint) {
+    EXPECT_NO_THROW(characterWritingSetup(60));
+    try {
+        characterWritingSetup(400);
+        FAIL() << "a 400 mm box was accepted";
+    } catch (const InputError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("character box of 400 mm"), std::string::npos) << message;
+        EXPECT_NE(message.find("unreachable"), std::string::npos) << message;
+    }
+    EXPECT_THROW(characterWritingSetup(0), InputError);
+    EXPECT_THROW(characterWritingSetup(std::nan("")), InputError);
+}
+
+}  // namespace
+}  // namespace calligraphy
