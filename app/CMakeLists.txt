@@ -4,6 +4,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 add_library(calligraphy_batch STATIC
   batch/batch_main.cpp
   batch/calibrate_command.cpp
+  batch/character_commands.cpp
   batch/classifier_command.cpp
   batch/command_line.cpp
   batch/common_options.cpp

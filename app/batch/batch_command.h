@@ -30,6 +30,8 @@ std::vector<BatchCommand> renderCommands();
 std::vector<BatchCommand> exportCommands();
 /// `calibrate …` (app/batch/calibrate_command.cpp): brush calibration.
 std::vector<BatchCommand> calibrationCommands();
+/// `write-text` and `character-benchmark` (app/batch/character_commands.cpp): whole characters.
+std::vector<BatchCommand> characterCommands();
 /// `run` (app/batch/run_command.cpp): the main job, the whole pipeline with its report.
 std::vector<BatchCommand> pipelineCommands();
 

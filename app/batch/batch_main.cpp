@@ -15,7 +15,8 @@ namespace {
 std::vector<BatchCommand> allCommands() {
     std::vector<BatchCommand> commands = datasetCommands();
     for (auto group : {evaluatorCommands, classifierCommands, robotCommands, learningCommands,
-                       renderCommands, exportCommands, calibrationCommands, pipelineCommands}) {
+                       renderCommands, exportCommands, calibrationCommands, characterCommands,
+                       pipelineCommands}) {
         for (BatchCommand& command : group()) {
             commands.push_back(std::move(command));
         }

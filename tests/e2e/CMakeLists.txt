@@ -40,3 +40,5 @@ calligraphy_add_test(NAME batch_calibrate_test LABELS e2e SOURCES batch_calibrat
 
 calligraphy_add_test(NAME batch_bad_input_test LABELS e2e SOURCES batch_bad_input_test.cpp
   LIBS calligraphy_engine opencv_imgcodecs ZLIB::ZLIB)
+
+calligraphy_add_test(NAME batch_write_text_test LABELS e2e SOURCES batch_write_text_test.cpp)

@@ -1,0 +1,92 @@
+// `--batch write-text` and `character-benchmark` through the real binary, with models that a
+// tiny real learning run makes (heng only: 一二三 and 十 need no other class, since 竖 is
+// written by heng's model), and bad input: text, models, box.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support/run_studio.h"
+#include "support/test_files.h"
+
+using calligraphy::testing::quoted;
+using calligraphy::testing::readLines;
+using calligraphy::testing::runStudio;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path& workFolder() {
+    static const fs::path folder = calligraphy::testing::freshFolder("write-text");
+    return folder;
+}
+
+// A heng model learnt for real, at tiny settings (one evaluator epoch, six generations, the
+// paper's fitness).
+const fs::path& run() {
+    static const fs::path folder = [] {
+        const fs::path models = workFolder() / "models", path = workFolder() / "run";
+        const auto trained =
+            runStudio("--batch train-evaluator --class heng --epochs 1 --out " + quoted(models));
+        EXPECT_EQ(trained.status, 0) << trained.err;
+        // `learn` judges its gallery with the stroke-type classifier: a tiny one.
+        const auto classifier = runStudio(
+            "--batch train-classifier --per-type 10 --fakes 60 --epochs 1 --out " + quoted(models));
+        EXPECT_EQ(classifier.status, 0) << classifier.err;
+        const auto learnt =
+            runStudio("--batch learn --models " + quoted(models) + " --out " + quoted(path) +
+                      " --class heng --generations 6 --population 6 --samples 2 "
+                      "--fitness paper --seed 2");
+        EXPECT_EQ(learnt.status, 0) << learnt.err;
+        return path;
+    }();
+    return folder;
+}
+
+TEST(BatchWriteText, WritesImagesSheetAndMetrics) {
+    const fs::path out = workFolder() / "text";
+    const auto result = runStudio("--batch write-text --models " + quoted(run()) +
+                                  " --text '一二 三十' --pixels 128 --out " + quoted(out));
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.out.find("4 characters"), std::string::npos) << result.out;
+    for (const char* file : {"U+4E00.png", "U+4E8C.png", "U+4E09.png", "U+5341.png", "sheet.png",
+                             "metrics.csv", "strokes.csv", "types.csv", "summary.csv"}) {
+        EXPECT_TRUE(fs::exists(out / file)) << file;
+    }
+    const auto metrics = readLines(out / "metrics.csv");
+    ASSERT_EQ(metrics.size(), 5u);
+    EXPECT_EQ(metrics[0].rfind("character,codepoint,strokes,iou,chamfer_units,xor_pixels", 0), 0u);
+    EXPECT_EQ(metrics[4].rfind("十,U+5341,2,", 0), 0u) << metrics[4];
+    const auto strokes = readLines(out / "strokes.csv");
+    ASSERT_EQ(strokes.size(), 1u + 1 + 2 + 3 + 2);
+    EXPECT_EQ(strokes.back().rfind("十,U+5341,2,shu,heng,", 0), 0u) << strokes.back();
+}
+
+TEST(BatchWriteText, BadInputIsExitTwoNamingWhatAndWhy) {
+    const std::string base = "--batch write-text --models " + quoted(run()) + " --out " +
+                             quoted(workFolder() / "bad") + " --text ";
+    const auto expectError = [&](const std::string& arguments, const std::string& part) {
+        const auto result = runStudio(arguments);
+        EXPECT_EQ(result.status, 2) << arguments << "\n" << result.err;
+        EXPECT_NE(result.err.find(part), std::string::npos) << arguments << "\n" << result.err;
+    };
+    expectError(base + "''", "text: empty");
+    expectError(base + "'永a'", "\"a\" (U+0061), is not in the dataset");
+    std::string many;
+    for (int i = 0; i < 10000; ++i) {
+        many += "一";
+    }
+    expectError(base + many, "10000 characters");
+    // 永 needs classes this run has not learnt.
+    expectError(base + "永", "no learned model for class");
+    expectError(base + "一 --size 400", "character box of 400 mm");
+    expectError(base + "一 --style bold", "style \"bold\"");
+    expectError("--batch write-text --models " + quoted(workFolder() / "none") + " --out " +
+                    quoted(workFolder() / "bad") + " --text 一",
+                "no such run folder");
+    expectError("--batch write-text --models " + quoted(run()) + " --text 一", "--out");
+    EXPECT_EQ(runStudio("--batch write-text --help").status, 0);
+    EXPECT_EQ(runStudio("--batch character-benchmark --help").status, 0);
+}
+
+}  // namespace
