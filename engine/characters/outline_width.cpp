@@ -16,17 +16,6 @@ constexpr double kEndFloor = 0.5;
 
 }  // namespace
 
-double WidthProfile::halfWidthAt(double fraction) const {
-    if (halfWidth.empty()) {
-        return 0;
-    }
-    const double position = std::clamp(fraction, 0.0, 1.0) * (halfWidth.size() - 1);
-    const auto low = static_cast<std::size_t>(std::floor(position));
-    const std::size_t high = std::min(low + 1, halfWidth.size() - 1);
-    const double u = position - static_cast<double>(low);
-    return (1 - u) * halfWidth[low] + u * halfWidth[high];
-}
-
 WidthProfile strokeWidthProfile(const StrokeRecord& stroke, int samples) {
     if (samples < 2) {
         throw std::invalid_argument("strokeWidthProfile: at least 2 samples");

@@ -16,10 +16,9 @@ namespace calligraphy {
 /// there still lays a belly, so each value is floored at half the profile's median value (the
 /// stroke's typical half-width), which keeps the ends from vanishing without overshooting.
 struct WidthProfile {
-    std::vector<PlanePoint> median;             ///< the resampled median, font units
-    std::vector<double> halfWidth;              ///< font units, one per median point
-    double typicalHalfWidth = 0;                ///< the profile's median value before flooring
-    double halfWidthAt(double fraction) const;  ///< linear in the arc-length fraction
+    std::vector<PlanePoint> median;  ///< the resampled median, font units
+    std::vector<double> halfWidth;   ///< font units, one per median point
+    double typicalHalfWidth = 0;     ///< the profile's median value before flooring
 };
 
 /// std::invalid_argument for samples < 2; a stroke without a median gets an empty profile.

@@ -97,6 +97,51 @@ SimilarityTransform fitSimilarity(const std::vector<PlanePoint>& from,
     return transform;
 }
 
+std::size_t nearestIndex(const std::vector<PlanePoint>& points, const PlanePoint& p) {
+    std::size_t best = 0;
+    double bestDistance = 1e300;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double d = std::norm(complexOf(points[i]) - complexOf(p));
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+SimilarityTransform refineByClosestPoints(const std::vector<PlanePoint>& from,
+                                          const std::vector<PlanePoint>& to,
+                                          SimilarityTransform initial, int iterations) {
+    std::vector<std::size_t> previous;
+    for (int round = 0; round < iterations; ++round) {
+        std::vector<PlanePoint> moved;
+        for (const PlanePoint& p : from) {
+            moved.push_back(initial.apply(p));
+        }
+        std::vector<PlanePoint> pairedFrom, pairedTo;
+        std::vector<std::size_t> pairs;
+        for (std::size_t i = 0; i < from.size(); ++i) {
+            const std::size_t j = nearestIndex(to, moved[i]);
+            pairedFrom.push_back(from[i]);
+            pairedTo.push_back(to[j]);
+            pairs.push_back(j);
+        }
+        for (const PlanePoint& q : to) {
+            const std::size_t i = nearestIndex(moved, q);
+            pairedFrom.push_back(from[i]);
+            pairedTo.push_back(q);
+            pairs.push_back(i);
+        }
+        if (pairs == previous) {
+            break;
+        }
+        previous = std::move(pairs);
+        initial = fitSimilarity(pairedFrom, pairedTo);
+    }
+    return initial;
+}
+
 double relativeResidual(const std::vector<PlanePoint>& from, const std::vector<PlanePoint>& to,
                         const SimilarityTransform& transform) {
     const Complex toCentre = centroid(to);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace calligraphy {
@@ -37,6 +38,19 @@ struct SimilarityTransform {
 /// the scale is 1 and only the centroids are matched.
 SimilarityTransform fitSimilarity(const std::vector<PlanePoint>& from,
                                   const std::vector<PlanePoint>& to);
+
+/// Refines `initial` by symmetric closest-point iterations (ICP with a similarity): each round
+/// pairs every transformed `from` point with its nearest `to` point and every `to` point with its
+/// nearest transformed `from` point, and refits on all the pairs. Pairing both ways keeps the
+/// scale from collapsing onto part of `to`, as one-way ICP does; it matches the two paths as
+/// shapes, whatever their parametrisation (a model that writes its bar twice over lies on the
+/// bar instead of being squeezed to a third of it). Stops early when the pairs no longer change.
+SimilarityTransform refineByClosestPoints(const std::vector<PlanePoint>& from,
+                                          const std::vector<PlanePoint>& to,
+                                          SimilarityTransform initial, int iterations);
+
+/// The index of the point of `points` nearest to `p` (points not empty).
+std::size_t nearestIndex(const std::vector<PlanePoint>& points, const PlanePoint& p);
 
 /// After fitting: RMS of the residuals over the RMS distance of `to` from its centroid (0 = a
 /// perfect fit, 1 = no better than the centroid).

@@ -31,24 +31,23 @@ PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const Wi
     const std::vector<PlanePoint> target = resampleByArcLength(profile.median, settings.fitSamples);
 
     PlacedTrajectory placed;
-    placed.placement = fitSimilarity(drawn, target);
+    placed.placement = refineByClosestPoints(drawn, target, fitSimilarity(drawn, target),
+                                             settings.closestPointIterations);
     placed.fitResidual = relativeResidual(drawn, target, placed.placement);
 
-    // Where each model point lies along its own path, to read the width at the same place
-    // along the median. The polygon's fractions stand in for the spline's (they differ by the
-    // chord error of a few per cent).
+    // Each placed point takes the width of the outline where the median passes nearest to it.
     std::vector<PlanePoint> corners;
     double meanPressure = 0;
     for (const TrajectoryPoint& p : model) {
         corners.push_back({p.x, p.y});
         meanPressure += p.pressure / static_cast<double>(model.size());
     }
-    const std::vector<double> fractions = arcLengthFractions(corners);
     placed.trajectory.order = PointOrder::AsGiven;
     for (std::size_t i = 0; i < model.size(); ++i) {
         const PlanePoint font = placed.placement.apply(corners[i]);
         const PlanePoint unit = characterFrameOf(font);
-        double pressure = pressureForHalfWidth(profile.halfWidthAt(fractions[i]), setup);
+        const std::size_t nearest = nearestIndex(profile.median, font);
+        double pressure = pressureForHalfWidth(profile.halfWidth[nearest], setup);
         if (meanPressure > 0) {
             pressure *= std::pow(model[i].pressure / meanPressure, settings.modelPressureWeight);
         }

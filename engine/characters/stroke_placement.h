@@ -11,10 +11,13 @@ namespace calligraphy {
 struct PlacementSettings {
     /// Points along both paths for the fit, spaced by arc length.
     int fitSamples = 64;
+    /// Rounds of symmetric closest-point refinement after the arc-length fit (0: the arc-length
+    /// Procrustes fit alone). Measured on the benchmark set (README, Characters).
+    int closestPointIterations = 10;
     /// How much of the model's own pressure profile survives (0: the width the outline has; 1:
     /// the outline's width times the model's pressure over its mean). Measured on the benchmark
     /// set (README, Characters).
-    double modelPressureWeight = 0.5;
+    double modelPressureWeight = 0.0;
 };
 
 /// A model stroke placed on a character's stroke.
@@ -30,9 +33,11 @@ struct PlacedTrajectory {
 ///      Catmull-Rom spline), the median as given — and matched point for point in writing
 ///      order, so the model's first point lands at the median's start (the writing direction is
 ///      the median's);
-///   2. the least-squares similarity (no reflection) maps the model's points into font units;
-///   3. each point's pressure comes from the outline's half-width at the same arc-length
-///      fraction along the median, turned into the brush depth whose belly has that radius in the
+///   2. the least-squares similarity (no reflection) maps the model's points into font units,
+///      then refined by symmetric closest points (refineByClosestPoints), so that a model whose
+///      path runs over itself still lies along the median;
+///   3. each point's pressure comes from the outline's half-width where the median passes
+///      nearest to it, turned into the brush depth whose belly has that radius in the
 ///      character box of `setup` (font units × γ / 1024 mm), times the model's relative pressure
 ///      to the power settings.modelPressureWeight; clamped to the writable range, as are the
 ///      points to the character box.

@@ -19,6 +19,13 @@ namespace {
 const std::vector<TrajectoryPoint> kModel{{0.1, 0.8, 1.0}, {0.35, 0.82, 2.0}, {0.6, 0.8, 2.0},
                                           {0.7, 0.6, 2.0}, {0.6, 0.35, 2.0},  {0.45, 0.2, 1.0}};
 
+// Placement with the outline's width alone (no model pressure).
+PlacementSettings outlineOnly() {
+    PlacementSettings settings;
+    settings.modelPressureWeight = 0;
+    return settings;
+}
+
 // A profile whose median is the model's spline mapped by `transform`, with a constant width.
 WidthProfile profileThrough(const SimilarityTransform& transform, double halfWidth) {
     const SmoothPath path(kModel);
@@ -69,7 +76,7 @@ TEST(Placement, PlacesTheModelOntoATransformedMedian) {
     known.ty = 200;
     const WritingSetup setup = characterWritingSetup();
     const PlacedTrajectory placed =
-        placeStroke(kModel, profileThrough(known, 40), setup, PlacementSettings{64, 0.0});
+        placeStroke(kModel, profileThrough(known, 40), setup, outlineOnly());
     EXPECT_NEAR(placed.placement.scale, known.scale, 0.01 * known.scale);
     EXPECT_NEAR(placed.placement.rotation, known.rotation, 0.01);
     EXPECT_NEAR(placed.placement.tx, known.tx, 5);
@@ -115,7 +122,7 @@ TEST(Placement, PressureLaysTheOutlinesWidth) {
     known.tx = 200;
     known.ty = 100;
     const PlacedTrajectory placed =
-        placeStroke(kModel, profileThrough(known, 45), setup, PlacementSettings{64, 0.0});
+        placeStroke(kModel, profileThrough(known, 45), setup, outlineOnly());
     for (const TrajectoryPoint& p : placed.trajectory.points) {
         EXPECT_NEAR(p.pressure, pressureForHalfWidth(45, setup), 1e-9);
     }
