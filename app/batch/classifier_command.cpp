@@ -11,6 +11,7 @@
 #include "batch/batch_main.h"
 #include "batch/common_options.h"
 #include "core/atomic_file.h"
+#include "core/settings_table.h"
 #include "evaluation/stroke_type_classifier.h"
 #include "learning/stroke_type_training.h"
 
@@ -36,10 +37,10 @@ std::string scorecardText(const StrokeTypeScorecard& card) {
 int trainClassifier(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--out", "MODELS", "folder for MODELS/stroke-types.cls and MODELS/stroke-types.csv"},
-        {"--epochs", "N", "training epochs (default 8)"},
-        {"--per-type", "N", "real training strokes per stroke type (default 240)"},
-        {"--fakes", "N", "generated not-a-stroke images (default 2800)"},
-        {"--seed", "S", "seed of the data draw, the fakes and the initialisation (default 1)"},
+        settingOption(settings::kClassifierEpochs),
+        settingOption(settings::kClassifierPerType),
+        settingOption(settings::kClassifierFakes),
+        settingOption(settings::kSeed),
         kDatasetOption};
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
@@ -55,12 +56,10 @@ int trainClassifier(const std::vector<std::string>& arguments) {
     const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
     StrokeTypeTrainingOptions training;
-    training.epochs = static_cast<int>(options.integer("--epochs", training.epochs, 1, 1000));
-    training.perLabel = static_cast<std::size_t>(
-        options.integer("--per-type", static_cast<long>(training.perLabel), 10, 5000));
-    training.fakes = static_cast<std::size_t>(
-        options.integer("--fakes", static_cast<long>(training.fakes), 60, 100000));
-    training.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
+    training.epochs = static_cast<int>(options.integer(settings::kClassifierEpochs));
+    training.perLabel = static_cast<std::size_t>(options.integer(settings::kClassifierPerType));
+    training.fakes = static_cast<std::size_t>(options.integer(settings::kClassifierFakes));
+    training.seed = static_cast<std::uint64_t>(options.integer(settings::kSeed));
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);
     StrokeTypeClassifier classifier =

@@ -93,6 +93,52 @@ long ParsedOptions::integer(const std::string& name, long fallback, long minimum
     return value;
 }
 
+long ParsedOptions::integer(const Setting& setting) const {
+    const std::string flag(setting.flag);
+    return integer(flag, static_cast<long>(setting.integerDefault),
+                   static_cast<long>(setting.integerMinimum),
+                   static_cast<long>(setting.integerMaximum));
+}
+
+double ParsedOptions::number(const Setting& setting) const {
+    const std::string flag(setting.flag);
+    if (!has(flag)) {
+        return setting.numberDefault;
+    }
+    const std::string& text = required(flag);
+    std::size_t used = 0;
+    double value = 0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || !setting.accepts(value)) {
+        throw InputError(command_ + ": " + flag + " must be a number in " + setting.rangeText() +
+                         ", not '" + text + "'");
+    }
+    return value;
+}
+
+std::string ParsedOptions::choice(const Setting& setting) const {
+    const std::string flag(setting.flag);
+    const std::string text = value(flag, setting.choiceDefault());
+    if (!setting.acceptsChoice(text)) {
+        throw InputError(command_ + ": " + flag + " must be " + setting.rangeText() + ", not '" +
+                         text + "'");
+    }
+    return text;
+}
+
+OptionSpec settingOption(const Setting& setting) {
+    std::string help(setting.help);
+    if (!setting.symbol.empty()) {
+        help += " " + std::string(setting.symbol);
+    }
+    help += " (" + setting.rangeText() + ", default " + setting.defaultText() + ")";
+    return {std::string(setting.flag), std::string(setting.valueName), help};
+}
+
 std::string usageText(const std::string& command, const std::string& synopsis,
                       const std::string& description, const std::vector<OptionSpec>& specs) {
     std::ostringstream out;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/setting.h"
+
 namespace calligraphy::batch {
 
 /// One option a batch command accepts.
@@ -34,11 +36,21 @@ class ParsedOptions {
     long integer(const std::string& name, long fallback, long minimum, long maximum) const;
     const std::vector<std::string>& positional() const { return positional_; }
 
+    // A setting of core/settings_table.h by its flag: its default when absent, InputError naming
+    // the flag when outside the table's range (the configuration refuses the same values).
+    long integer(const Setting& setting) const;
+    double number(const Setting& setting) const;
+    std::string choice(const Setting& setting) const;
+
   private:
     std::string command_;
     std::map<std::string, std::vector<std::string>> values_;
     std::vector<std::string> positional_;
 };
+
+/// The option of a setting of core/settings_table.h: its flag, value name and help with the
+/// range and the default, "trajectory points T (2 … 32, default 6)".
+OptionSpec settingOption(const Setting& setting);
 
 /// "Usage: calligraphy-studio --batch COMMAND [options]" and the options, for --help.
 std::string usageText(const std::string& command, const std::string& synopsis,

@@ -16,6 +16,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/image_grid.h"
+#include "core/settings_table.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/model_file.h"
 #include "evaluation/verification.h"
@@ -45,10 +46,10 @@ int trainEvaluators(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--out", "MODELS", "folder for MODELS/<class>.cae and MODELS/<class>.history.csv"},
         {"--class", "ID", "train only this class (default: all nine)", true},
-        {"--epochs", "N", "at most N epochs (default 40; early stopping may end sooner)"},
-        {"--batch-size", "N", "images per Adam step (default 64)"},
-        {"--patience", "N", "stop after N epochs without a better validation loss (default 6)"},
-        {"--seed", "S", "seed of initialisation, validation split and batch order (default 1)"},
+        settingOption(settings::kEvaluatorEpochs),
+        settingOption(settings::kEvaluatorBatch),
+        settingOption(settings::kEvaluatorPatience),
+        settingOption(settings::kSeed),
         kDatasetOption};
     const std::optional<ParsedOptions> parsed =
         parseCommandLine(arguments, specs,
@@ -62,13 +63,10 @@ int trainEvaluators(const std::vector<std::string>& arguments) {
     const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
     TrainingOptions training;
-    training.maxEpochs =
-        static_cast<int>(options.integer("--epochs", training.maxEpochs, 1, 100000));
-    training.batchSize =
-        static_cast<int>(options.integer("--batch-size", training.batchSize, 1, 4096));
-    training.patience =
-        static_cast<int>(options.integer("--patience", training.patience, 1, 100000));
-    training.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
+    training.maxEpochs = static_cast<int>(options.integer(settings::kEvaluatorEpochs));
+    training.batchSize = static_cast<int>(options.integer(settings::kEvaluatorBatch));
+    training.patience = static_cast<int>(options.integer(settings::kEvaluatorPatience));
+    training.seed = static_cast<std::uint64_t>(options.integer(settings::kSeed));
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);

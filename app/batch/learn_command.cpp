@@ -18,6 +18,7 @@
 #include "batch/common_options.h"
 #include "core/errors.h"
 #include "core/folder_lock.h"
+#include "core/settings_table.h"
 #include "evaluation/model_file.h"
 #include "evaluation/stroke_type_classifier.h"
 #include "learning/learn_memory.h"
@@ -75,51 +76,52 @@ int learn(const std::vector<std::string>& arguments) {
         {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
         {"--class", "ID", "the stroke class to learn", true},
         {"--out", "RUN", "run folder: RUN/<class>/…"},
-        {"--generations", "G", "generations (default 2000, the paper's)"},
-        {"--population", "NP", "population size Np ≥ 4 (default 60)"},
-        {"--samples", "L", "strokes sampled per model and generation, l (default 8)"},
-        {"--points", "T", "trajectory points T ≥ 2 (default 6)"},
-        {"--seed", "S", "seed of the whole run (default 1)"},
-        {"--writer", "KIND", "kinematic (default) or simulated"},
-        {"--order", "ORDER",
-         "point order: as-given (default: the points' own order) or sorted-xy (the paper's)"},
-        {"--fitness", "KIND",
-         "class (default: the class's evaluator with the stroke-type classifier, true size, "
-         "motion and variety) or paper (the paper's Eq. 14)"},
-        {"--checkpoint-every", "N", "write RUN/<class>/checkpoint every N generations (50)"},
+        settingOption(settings::kGenerations),
+        settingOption(settings::kPopulation),
+        settingOption(settings::kSamples),
+        settingOption(settings::kPoints),
+        settingOption(settings::kF),
+        settingOption(settings::kCr),
+        settingOption(settings::kSeed),
+        settingOption(settings::kWriter),
+        settingOption(settings::kOrder),
+        settingOption(settings::kFitness),
+        settingOption(settings::kCheckpointEvery),
         {"--resume", "", "continue from RUN/<class>/checkpoint where there is one"},
         {"--stop-after", "G",
          "stop after generation G with a checkpoint, to continue later with --resume"},
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "learn",
-            "--models MODELS --class ID --out RUN [--generations G --population NP --samples L "
-            "--seed S --writer kinematic|simulated] [--resume]",
-            "Learns the trajectory model of a stroke by differential evolution (the paper's "
-            "Algorithm 1, F = 0.9, Cr = 0.6) against the class's evaluator, and writes "
-            "RUN/<class>/history.csv, gallery/NNN.png (25 samples), stages/NN.png (15), "
-            "model.json and checkpoint. A resumed run ends bit-identical to an uninterrupted one. "
-            "Prints the time per generation split into writing, scoring and DE.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"learn",
+         "--models MODELS --class ID --out RUN [--generations G --population NP --samples L "
+         "--seed S --writer kinematic|simulated] [--resume]",
+         "Learns the trajectory model of a stroke by differential evolution (the paper's "
+         "Algorithm 1) against the class's evaluator, and writes RUN/<class>/history.csv, "
+         "gallery/NNN.png (25 samples), stages/NN.png (15), model.json and checkpoint. A resumed "
+         "run ends bit-identical to an uninterrupted one. Prints the time per generation split "
+         "into writing, scoring and DE."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "learn");
+    const ParsedOptions& options = *parsed;
     const fs::path models = options.required("--models");
     const fs::path run = options.required("--out");
     if (options.all("--class").empty()) {
         throw InputError("learn needs --class ID (the stroke to learn)");
     }
     LearnSettings base;
-    base.generations = static_cast<int>(options.integer("--generations", 2000, 1, 100000000));
-    base.populationSize = static_cast<int>(options.integer("--population", 60, 4, 100000));
-    base.samples = static_cast<int>(options.integer("--samples", 8, 1, 100000));
-    base.points = static_cast<int>(options.integer("--points", 6, 2, 1000));
-    base.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
-    base.writer = writerKindFromName(options.value("--writer", "kinematic"));
-    base.order = pointOrderFromName(options.value("--order", "as-given"));
-    base.fitness = fitnessKindFromName(options.value("--fitness", "class"));
-    const int every = static_cast<int>(options.integer("--checkpoint-every", 50, 1, 100000000));
+    base.generations = static_cast<int>(options.integer(settings::kGenerations));
+    base.populationSize = static_cast<int>(options.integer(settings::kPopulation));
+    base.samples = static_cast<int>(options.integer(settings::kSamples));
+    base.points = static_cast<int>(options.integer(settings::kPoints));
+    base.F = options.number(settings::kF);
+    base.Cr = options.number(settings::kCr);
+    base.seed = static_cast<std::uint64_t>(options.integer(settings::kSeed));
+    base.writer = writerKindFromName(options.choice(settings::kWriter));
+    base.order = pointOrderFromName(options.choice(settings::kOrder));
+    base.fitness = fitnessKindFromName(options.choice(settings::kFitness));
+    const int every = static_cast<int>(options.integer(settings::kCheckpointEvery));
     const int stopAfter =
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));
     checkLearnSettings(base);

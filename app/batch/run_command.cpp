@@ -2,7 +2,8 @@
 // classes with a report, interruptible with Ctrl-C and resumable.
 //
 // Exit status: 0 finished, 2 bad input (a one-line reason naming the bad key or file),
-// 1 internal failure, 130 interrupted by SIGINT or SIGTERM (128 + SIGINT, as shells report
+// 1 internal failure or a finished job in which some classes failed (each listed on stderr and in
+// the report), 130 interrupted by SIGINT or SIGTERM (128 + SIGINT, as shells report
 // Ctrl-C): the run stopped at the next epoch or generation boundary, left a checkpoint, and
 // `--resume` continues it.
 
@@ -10,6 +11,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "batch/batch_command.h"
 #include "batch/batch_main.h"
@@ -78,21 +80,22 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
          "for tests: behave as if Ctrl-C were pressed after N learning generations of this "
          "session"},
     };
-    if (wantsHelp(arguments)) {
-        std::cout << usageText(
-            "run", "[--config FILE | --preset quick|paper] --out DIR [--resume]",
-            "The main job: the dataset, an evaluator per class (trained, or reused from the "
-            "cache when dataset and settings are unchanged), their verification against graded "
-            "strokes (Fig. 6), learning each stroke (Algorithm 1), galleries, style variants, "
-            "renders of the arm writing and a self-contained report DIR/report.html with "
-            "DIR/summary.json and "
-            "every figure in DIR/figures/. Without --config or --preset it runs the quick "
-            "preset. Ctrl-C stops at the next generation with a checkpoint (exit status 130); "
-            "--resume continues without redoing finished work.",
-            specs);
+    const std::optional<ParsedOptions> parsed = parseCommandLine(
+        arguments, specs,
+        {"run", "[--config FILE | --preset quick|paper] --out DIR [--resume]",
+         "The main job: the dataset, an evaluator per class (trained, or reused from the "
+         "cache when dataset and settings are unchanged), their verification against graded "
+         "strokes (Fig. 6), learning each stroke (Algorithm 1), galleries, style variants, "
+         "renders of the arm writing and a self-contained report DIR/report.html with "
+         "DIR/summary.json and every figure in DIR/figures/. Without --config or --preset it "
+         "runs the quick preset. Ctrl-C stops at the next generation with a checkpoint (exit "
+         "status 130); --resume continues without redoing finished work. A class that fails "
+         "(its learning throws, say) is reported in the report and summary.json and the job "
+         "goes on with the others, exiting with status 1 at the end."});
+    if (!parsed) {
         return kExitSuccess;
     }
-    const ParsedOptions options(arguments, specs, "run");
+    const ParsedOptions& options = *parsed;
     if (options.has("--config") && options.has("--preset")) {
         throw InputError("run: give --config FILE or --preset NAME, not both");
     }
@@ -132,13 +135,24 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
         };
     }
     const StopOnSignals handlers;
-    if (runMainJob(config, job) == MainJobOutcome::Interrupted) {
+    const MainJobResult result = runMainJob(config, job);
+    if (result.outcome == MainJobOutcome::Interrupted) {
         std::cerr << "run: interrupted; continue with --batch run --resume --out "
                   << job.out.string()
                   << (options.has("--config") ? " --config " + options.required("--config")
                                               : " --preset " + options.value("--preset", "quick"))
                   << "\n";
         return kExitInterrupted;
+    }
+    if (!result.failures.empty()) {
+        std::cerr << "run: finished with " << result.failures.size() << " failed class"
+                  << (result.failures.size() == 1 ? "" : "es") << " (see "
+                  << (job.out / "report.html").string() << "):\n";
+        for (const std::string& failure : result.failures) {
+            std::cerr << "  " << failure << "\n";
+        }
+        std::cout << "run: finished with failures: " << (job.out / "report.html").string() << "\n";
+        return kExitInternalFailure;
     }
     std::cout << "run: finished: " << (job.out / "report.html").string() << "\n";
     return kExitSuccess;

@@ -10,6 +10,8 @@ calligraphy_engine_module(SOURCES
   statistics.cpp
   parallel.cpp
   sealed_file.cpp
+  setting.cpp
+  settings_table.cpp
   PRIVATE_HEADERS json_reading.h opencv_image.h
 )
 target_link_libraries(calligraphy_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB)

@@ -6,18 +6,22 @@
 #include <vector>
 
 #include "core/gray_image.h"
+#include "core/settings_table.h"
 #include "evaluation/stroke_evaluator.h"
 
 namespace calligraphy {
 
 /// How an evaluator is trained (§3.2.1: MSE of Eq. 3, Adam).
 struct TrainingOptions {
-    int maxEpochs = 40;
-    int batchSize = 64;
-    float learningRate = 1e-3f;
-    double validationFraction = 0.1;  ///< held out from the class's training split
-    int patience = 6;                 ///< epochs without a better validation loss before stopping
-    std::uint64_t seed = 1;
+    // Defaults: core/settings_table.h.
+    int maxEpochs = static_cast<int>(settings::kEvaluatorEpochs.integerDefault);
+    int batchSize = static_cast<int>(settings::kEvaluatorBatch.integerDefault);
+    float learningRate = static_cast<float>(settings::kEvaluatorLearningRate.numberDefault);
+    /// held out from the class's training split
+    double validationFraction = settings::kEvaluatorValidationFraction.numberDefault;
+    /// epochs without a better validation loss before stopping
+    int patience = static_cast<int>(settings::kEvaluatorPatience.integerDefault);
+    std::uint64_t seed = static_cast<std::uint64_t>(settings::kSeed.integerDefault);
 };
 
 /// Progress hooks (tiny-dnn's on_batch / on_epoch). Return false from onEpoch, or set the

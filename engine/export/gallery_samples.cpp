@@ -1,14 +1,9 @@
 #include "export/gallery_samples.h"
 
 #include "core/random.h"
+#include "core/seed_salts.h"
 
 namespace calligraphy {
-
-namespace {
-// StrokeLearner::gallery's salt ("gallery" in ASCII). Kept equal by a test that compares the
-// learner's gallery images with these trajectories written again.
-constexpr std::uint64_t kGallerySalt = 0x67616c6c657279ull;
-}  // namespace
 
 std::vector<StrokeTrajectory> modelSamples(const TrajectoryModel& model, PointOrder order,
                                            int count, std::uint64_t seed) {
@@ -23,7 +18,7 @@ std::vector<StrokeTrajectory> modelSamples(const TrajectoryModel& model, PointOr
 
 std::vector<StrokeTrajectory> galleryTrajectories(const LearnedModel& learned, int count,
                                                   std::uint64_t runSeed) {
-    return modelSamples(learned.model, learned.order, count, mix64(runSeed ^ kGallerySalt));
+    return modelSamples(learned.model, learned.order, count, seed_salts::gallerySeed(runSeed));
 }
 
 }  // namespace calligraphy

@@ -4,6 +4,7 @@ calligraphy_engine_module(SOURCES
   learn_memory.cpp
   learned_model.cpp
   learning_run_folder.cpp
+  model_gallery.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
   stroke_priors.cpp

@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "learning/stroke_learner.h"
 
 namespace calligraphy {
 
@@ -129,6 +130,36 @@ StrokeTrajectory meanTrajectory(const LearnedModel& learned) {
     trajectory.points = learned.model.mean;
     trajectory.order = learned.order;
     return trajectory;
+}
+
+std::string trajectoryModelJson(const LearnState& state) {
+    const TrajectoryModel model = decodeTrajectoryModel(state.population.bestEver);
+    nlohmann::json mean = nlohmann::json::array(), spread = nlohmann::json::array();
+    for (std::size_t t = 0; t < model.mean.size(); ++t) {
+        mean.push_back({model.mean[t].x, model.mean[t].y, model.mean[t].pressure});
+        spread.push_back({model.spread[t].x, model.spread[t].y, model.spread[t].pressure});
+    }
+    const LearnSettings& s = state.settings;
+    nlohmann::json json = {
+        {"format", "calligraphy-trajectory-model"},
+        {"version", 1},
+        {"class", std::string(strokeClassInfo(s.stroke).id)},
+        {"order", pointOrderName(s.order)},
+        {"writer", writerKindName(s.writer)},
+        {"fitness_kind", fitnessKindName(s.fitness)},
+        {"points", s.points},
+        {"mean", mean},
+        {"spread", spread},
+        {"fitness", state.population.bestEverFitness},
+        {"found_at_generation", state.population.bestEverGeneration},
+        {"generations", state.population.generation},
+        {"population", s.populationSize},
+        {"samples", s.samples},
+        {"F", s.F},
+        {"Cr", s.Cr},
+        {"seed", s.seed},
+    };
+    return json.dump(2) + "\n";
 }
 
 }  // namespace calligraphy

@@ -11,6 +11,8 @@
 
 namespace calligraphy {
 
+struct LearnState;  // learning/stroke_learner.h
+
 /// A run's result for one class as `learn` leaves it in RUN/<class>/model.json (written by
 /// trajectoryModelJson): the best model ω_Δ with the settings that found it. What `render`,
 /// `export` and the studio's gallery start from.
@@ -32,6 +34,10 @@ struct LearnedModel {
 /// Parses model.json; InputError naming `where` and the bad key for anything else (not JSON,
 /// another format or version, a missing or mistyped key, means outside the stroke box).
 LearnedModel parseLearnedModelJson(const std::string& text, const std::string& where);
+
+/// model.json's text for a run as it stands: the best model ω_Δ as means and spreads per point,
+/// with its fitness and settings (what parseLearnedModelJson reads).
+std::string trajectoryModelJson(const LearnState& state);
 
 /// RUN/<class>/model.json.
 std::filesystem::path learnedModelPath(const std::filesystem::path& run, StrokeClass stroke);

@@ -12,6 +12,7 @@
 #include "core/json_reading.h"
 #include "io/image_file.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/learned_model.h"
 #include "strokes/training_sets.h"
 
 namespace calligraphy {

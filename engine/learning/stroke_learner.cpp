@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "core/errors.h"
+#include "learning/model_gallery.h"
 
 namespace calligraphy {
 
@@ -15,33 +15,42 @@ namespace {
 // The settings are checked before the fitness member is built from them.
 const StrokeWriter& checkedWriter(const LearnSettings& settings, const StrokeWriter& writer);
 
-std::string withValue(const char* what, long value) {
-    std::string text = std::to_string(value);
-    return std::string(what) + " (got " + text + ")";
+// "the trajectory points T must be at least 2 (got 1)", naming the bound of the table's range
+// that was crossed.
+void checkBound(long value, const Setting& setting, const std::string& what) {
+    const char* side = value < setting.integerMinimum ? "at least " : "at most ";
+    const std::int64_t bound =
+        value < setting.integerMinimum ? setting.integerMinimum : setting.integerMaximum;
+    if (!setting.accepts(std::int64_t{value})) {
+        throw InputError(what + " must be " + side + std::to_string(bound) + " (got " +
+                         std::to_string(value) + ")");
+    }
+}
+
+void checkNumber(double value, const Setting& setting, const std::string& what) {
+    if (!setting.accepts(value)) {
+        std::ostringstream got;
+        got << value;
+        throw InputError(what + " must be in " + setting.rangeText() + " (got " + got.str() + ")");
+    }
 }
 
 }  // namespace
 
+bool LearnSettings::operator==(const LearnSettings& o) const {
+    return stroke == o.stroke && generations == o.generations &&
+           populationSize == o.populationSize && samples == o.samples && points == o.points &&
+           F == o.F && Cr == o.Cr && seed == o.seed && order == o.order && writer == o.writer &&
+           fitness == o.fitness;
+}
+
 void checkLearnSettings(const LearnSettings& s) {
-    if (s.generations < 1) {
-        throw InputError(
-            withValue("the number of generations G must be at least 1", s.generations));
-    }
-    if (s.populationSize < 4) {
-        throw InputError(
-            withValue("the population size Np must be at least 4 for DE/rand/1", s.populationSize));
-    }
-    if (s.samples < 1) {
-        throw InputError(withValue("the samples per model l must be at least 1", s.samples));
-    }
-    if (s.points < 2) {
-        throw InputError(withValue("the trajectory points T must be at least 2", s.points));
-    }
-    try {
-        checkDeSettings(learnerDeSettings(s));
-    } catch (const std::invalid_argument& error) {
-        throw InputError(error.what());
-    }
+    checkBound(s.generations, settings::kGenerations, "the number of generations G");
+    checkBound(s.populationSize, settings::kPopulation, "the population size Np");
+    checkBound(s.samples, settings::kSamples, "the samples per model l");
+    checkBound(s.points, settings::kPoints, "the trajectory points T");
+    checkNumber(s.F, settings::kF, "the scale factor F");
+    checkNumber(s.Cr, settings::kCr, "the crossover rate Cr");
 }
 
 DeSettings learnerDeSettings(const LearnSettings& settings) {
@@ -91,12 +100,7 @@ void StrokeLearner::start() {
 }
 
 void StrokeLearner::resume(LearnState state) {
-    const LearnSettings& a = state.settings;
-    const LearnSettings& b = state_.settings;
-    if (a.stroke != b.stroke || a.populationSize != b.populationSize || a.samples != b.samples ||
-        a.points != b.points || a.F != b.F || a.Cr != b.Cr || a.seed != b.seed ||
-        a.order != b.order || a.writer != b.writer || a.generations != b.generations ||
-        a.fitness != b.fitness) {
+    if (state.settings != state_.settings) {
         // G too: the 15 stages are placed at fractions of G, so a run cannot be stretched.
         throw InputError(
             "the checkpoint was made with other settings (class, G, Np, l, T, F, Cr, seed, order, "
@@ -138,39 +142,8 @@ void StrokeLearner::recordStages() {
 
 std::vector<GrayImage> StrokeLearner::gallery(int count, std::vector<double>* scores,
                                               std::vector<SampleMeasure>* measures) {
-    return fitness_.writeSamples(state_.population.bestEver, count,
-                                 mix64(state_.settings.seed ^ 0x67616c6c657279ull), scores,
-                                 measures);
-}
-
-std::string trajectoryModelJson(const LearnState& state) {
-    const TrajectoryModel model = decodeTrajectoryModel(state.population.bestEver);
-    nlohmann::json mean = nlohmann::json::array(), spread = nlohmann::json::array();
-    for (std::size_t t = 0; t < model.mean.size(); ++t) {
-        mean.push_back({model.mean[t].x, model.mean[t].y, model.mean[t].pressure});
-        spread.push_back({model.spread[t].x, model.spread[t].y, model.spread[t].pressure});
-    }
-    const LearnSettings& s = state.settings;
-    nlohmann::json json = {
-        {"format", "calligraphy-trajectory-model"},
-        {"version", 1},
-        {"class", std::string(strokeClassInfo(s.stroke).id)},
-        {"order", pointOrderName(s.order)},
-        {"writer", writerKindName(s.writer)},
-        {"fitness_kind", fitnessKindName(s.fitness)},
-        {"points", s.points},
-        {"mean", mean},
-        {"spread", spread},
-        {"fitness", state.population.bestEverFitness},
-        {"found_at_generation", state.population.bestEverGeneration},
-        {"generations", state.population.generation},
-        {"population", s.populationSize},
-        {"samples", s.samples},
-        {"F", s.F},
-        {"Cr", s.Cr},
-        {"seed", s.seed},
-    };
-    return json.dump(2) + "\n";
+    return writeModelGallery(fitness_, state_.population.bestEver, count, state_.settings.seed,
+                             scores, measures);
 }
 
 }  // namespace calligraphy

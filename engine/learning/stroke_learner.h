@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/gray_image.h"
+#include "core/settings_table.h"
 #include "evaluation/stroke_evaluator.h"
 #include "learning/differential_evolution.h"
 #include "learning/stroke_fitness.h"
@@ -20,13 +21,14 @@ namespace calligraphy {
 /// written in their own order (our choice, measured; see `order`).
 struct LearnSettings {
     StrokeClass stroke = StrokeClass::Heng;
-    int generations = 2000;
-    int populationSize = 60;
-    int samples = 8;
+    // Defaults and limits: core/settings_table.h.
+    int generations = static_cast<int>(settings::kGenerations.integerDefault);
+    int populationSize = static_cast<int>(settings::kPopulation.integerDefault);
+    int samples = static_cast<int>(settings::kSamples.integerDefault);
     int points = kDefaultTrajectoryPoints;
-    double F = 0.9;
-    double Cr = 0.6;
-    std::uint64_t seed = 1;
+    double F = settings::kF.numberDefault;
+    double Cr = settings::kCr.numberDefault;
+    std::uint64_t seed = static_cast<std::uint64_t>(settings::kSeed.integerDefault);
     /// The points' own order, not the paper's sort by (x, y) (§3.3.1): measured on all nine
     /// classes (Np = 30, l = 4, G = 150, seed 1), as-given reached a higher final mean fitness in
     /// 8 of 9 classes (the ninth tied) and its galleries were recognised by the independent check
@@ -36,9 +38,16 @@ struct LearnSettings {
     WriterKind writer = WriterKind::Kinematic;
     /// The class fitness (issue 13) by default; FitnessKind::Paper is the paper's Eq. 14.
     FitnessKind fitness = FitnessKind::Class;
-};
 
-/// InputError naming the bad setting: G < 1, Np < 4, l < 1, T < 2, F ∉ (0, 2], Cr ∉ [0, 1].
+    /// Every field equal (what resuming a checkpoint requires).
+    bool operator==(const LearnSettings& other) const;
+    bool operator!=(const LearnSettings& other) const { return !(*this == other); }
+};
+static_assert(settings::kPoints.integerDefault == kDefaultTrajectoryPoints);
+
+/// InputError naming the bad setting when G, Np, l, T, F or Cr is outside its range in
+/// core/settings_table.h (G ∈ 1 … 10⁸, Np ∈ 4 … 100000, l ∈ 1 … 1000, T ∈ 2 … 32,
+/// F ∈ (0, 2], Cr ∈ [0, 1]).
 void checkLearnSettings(const LearnSettings& settings);
 
 /// The DE configuration Algorithm 1 uses: targets re-evaluated on fresh samples each generation
@@ -106,7 +115,6 @@ class StrokeLearner {
     const std::atomic<bool>* interrupt_ = nullptr;
 };
 
-/// model.json: the best model ω_Δ as means and spreads per point, with its fitness and settings.
-std::string trajectoryModelJson(const LearnState& state);
+/// model.json is written by trajectoryModelJson (learning/learned_model.h), beside its reader.
 
 }  // namespace calligraphy

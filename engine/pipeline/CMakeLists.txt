@@ -13,12 +13,18 @@ calligraphy_engine_module(SOURCES
   base64.cpp
   evaluator_cache.cpp
   main_job.cpp
+  main_job_evaluators.cpp
+  main_job_learning.cpp
+  main_job_outputs.cpp
+  main_job_verification.cpp
   progress_reporter.cpp
   run_config.cpp
+  run_folder_contents.cpp
   run_folder_guard.cpp
   run_report.cpp
   style_variants.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/run_config_presets.cpp
   PUBLIC core evaluation learning robot strokes trajectory PRIVATE io plot render
+  PRIVATE_HEADERS main_job_steps.h
 )
 target_link_libraries(calligraphy_pipeline PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

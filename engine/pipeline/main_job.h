@@ -5,6 +5,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "pipeline/run_config.h"
 
@@ -23,6 +24,14 @@ struct MainJobOptions {
 };
 
 enum class MainJobOutcome { Finished, Interrupted };
+
+/// How the job ended, and the classes that failed on the way ("na: learning: …"), in the
+/// configuration's order. A failed class does not stop the job: the other classes go on, and
+/// the report and summary.json list the failure.
+struct MainJobResult {
+    MainJobOutcome outcome = MainJobOutcome::Interrupted;
+    std::vector<std::string> failures;
+};
 
 /// The main job (`--batch run`): for the configuration's classes, in order
 ///   1 dataset       the embedded dataset or config.dataset, checksummed for the cache key
@@ -52,7 +61,12 @@ enum class MainJobOutcome { Finished, Interrupted };
 /// evaluators already cached and the classes already learnt, continues the interrupted class
 /// from its checkpoint (bit-identical to an uninterrupted run) and ends with the same results.
 /// Without resume, DIR's previous outputs (but not the evaluator cache) are replaced.
-/// InputError for a bad dataset, a resume without a run in DIR or with another configuration.
-MainJobOutcome runMainJob(const RunConfig& config, const MainJobOptions& options);
+/// A class that fails in a step (its evaluator's training, its verification, its learning or
+/// its render throws) is recorded, skipped by the later steps, shown in the report and
+/// summary.json ("failures") and returned in MainJobResult::failures; the job goes on with the
+/// other classes. InputError for a bad dataset, a resume without a run in DIR or with another
+/// configuration, an unreadable timings.json; any error training the stroke-type classifier
+/// (no class could learn without it) ends the job.
+MainJobResult runMainJob(const RunConfig& config, const MainJobOptions& options);
 
 }  // namespace calligraphy

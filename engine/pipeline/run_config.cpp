@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "core/settings_table.h"
 #include "pipeline/run_config_presets.h"
 
 namespace calligraphy {
@@ -19,7 +20,7 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr std::int64_t kMaxSeed = std::int64_t{1} << 62;
+using settings::kMaxSeed;
 
 std::string describe(const Json& value) {
     std::string text = value.dump();
@@ -141,6 +142,23 @@ class Section {
         return value->get<std::string>();
     }
 
+    // A row of core/settings_table.h, read by the last part of its key (this section holds the
+    // rest), with the row's default and range.
+    long long integer(const Setting& setting) {
+        return integer(nameOf(setting), setting.integerDefault, setting.integerMinimum,
+                       setting.integerMaximum);
+    }
+    double number(const Setting& setting) {
+        return number(nameOf(setting), setting.numberDefault, setting.numberMinimum,
+                      setting.numberMaximum, setting.minimumExcluded);
+    }
+    bool boolean(const Setting& setting) {
+        return boolean(nameOf(setting), setting.booleanDefault);
+    }
+    std::string choice(const Setting& setting) {
+        return choice(nameOf(setting), setting.choiceDefault(), setting.choiceList());
+    }
+
     // A nested object; an absent one reads as empty (all defaults).
     Section section(const std::string& name) {
         static const Json kEmpty = Json::object();
@@ -168,6 +186,15 @@ class Section {
     }
 
   private:
+    std::string nameOf(const Setting& setting) const {
+        const std::string name(setting.name());
+        if (key(name) != setting.key) {
+            throw std::logic_error("setting " + std::string(setting.key) + " read in section " +
+                                   prefix_);
+        }
+        return name;
+    }
+
     const Json& object_;
     std::string prefix_;
     std::string source_;
@@ -237,7 +264,7 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
     top.integer("version", 1, 1, 1);
     config.description = top.string("description", "");
     config.classes = readClasses(top);
-    config.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, kMaxSeed));
+    config.seed = static_cast<std::uint64_t>(top.integer(settings::kSeed));
     config.dataset = top.string("dataset", "embedded");
     if (config.dataset.empty()) {
         top.fail("dataset", "\"embedded\" or the path of a dataset file", Json(config.dataset));
@@ -248,63 +275,58 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
 
     Section evaluator = top.section("evaluator");
     EvaluatorConfig& e = config.evaluator;
-    e.epochs = static_cast<int>(evaluator.integer("epochs", e.epochs, 1, 100000));
-    e.batch = static_cast<int>(evaluator.integer("batch", e.batch, 1, 4096));
-    e.patience = static_cast<int>(evaluator.integer("patience", e.patience, 1, 100000));
-    e.learningRate = evaluator.number("learning_rate", e.learningRate, 0, 1, true);
-    e.validationFraction =
-        evaluator.number("validation_fraction", e.validationFraction, 0, 0.5, true);
+    e.epochs = static_cast<int>(evaluator.integer(settings::kEvaluatorEpochs));
+    e.batch = static_cast<int>(evaluator.integer(settings::kEvaluatorBatch));
+    e.patience = static_cast<int>(evaluator.integer(settings::kEvaluatorPatience));
+    e.learningRate = evaluator.number(settings::kEvaluatorLearningRate);
+    e.validationFraction = evaluator.number(settings::kEvaluatorValidationFraction);
     e.cache = resolvePath(evaluator.string("cache", ""), baseFolder);
     evaluator.rejectUnknownKeys();
 
     Section classifier = top.section("classifier");
     ClassifierConfig& k = config.classifier;
-    k.epochs = static_cast<int>(classifier.integer("epochs", k.epochs, 1, 1000));
-    k.perType = static_cast<int>(classifier.integer("per_type", k.perType, 10, 5000));
-    k.fakes = static_cast<int>(classifier.integer("fakes", k.fakes, 60, 100000));
+    k.epochs = static_cast<int>(classifier.integer(settings::kClassifierEpochs));
+    k.perType = static_cast<int>(classifier.integer(settings::kClassifierPerType));
+    k.fakes = static_cast<int>(classifier.integer(settings::kClassifierFakes));
     classifier.rejectUnknownKeys();
 
     Section verification = top.section("verification");
     VerificationConfig& v = config.verification;
     v.strokesPerGrade =
-        static_cast<int>(verification.integer("strokes_per_grade", v.strokesPerGrade, 5, 100));
-    v.seed = static_cast<std::uint64_t>(
-        verification.integer("seed", static_cast<long long>(v.seed), 0, kMaxSeed));
+        static_cast<int>(verification.integer(settings::kVerificationStrokesPerGrade));
+    v.seed = static_cast<std::uint64_t>(verification.integer(settings::kVerificationSeed));
     verification.rejectUnknownKeys();
 
     Section learning = top.section("learning");
     LearningConfig& l = config.learning;
-    l.points = static_cast<int>(learning.integer("points", l.points, 2, 32));
-    l.population = static_cast<int>(learning.integer("population", l.population, 4, 100000));
-    l.generations = static_cast<int>(learning.integer("generations", l.generations, 1, 100000000));
-    l.samples = static_cast<int>(learning.integer("samples", l.samples, 1, 1000));
-    l.F = learning.number("F", l.F, 0, 2, true);
-    l.Cr = learning.number("Cr", l.Cr, 0, 1, false);
-    l.writer =
-        writerKindFromName(learning.choice("writer", "kinematic", {"kinematic", "simulated"}));
-    l.order = pointOrderFromName(learning.choice("order", "as-given", {"as-given", "sorted-xy"}));
-    l.fitness = fitnessKindFromName(learning.choice("fitness", "class", {"class", "paper"}));
-    l.checkpointEvery =
-        static_cast<int>(learning.integer("checkpoint_every", l.checkpointEvery, 1, 100000000));
+    l.points = static_cast<int>(learning.integer(settings::kPoints));
+    l.population = static_cast<int>(learning.integer(settings::kPopulation));
+    l.generations = static_cast<int>(learning.integer(settings::kGenerations));
+    l.samples = static_cast<int>(learning.integer(settings::kSamples));
+    l.F = learning.number(settings::kF);
+    l.Cr = learning.number(settings::kCr);
+    l.writer = writerKindFromName(learning.choice(settings::kWriter));
+    l.order = pointOrderFromName(learning.choice(settings::kOrder));
+    l.fitness = fitnessKindFromName(learning.choice(settings::kFitness));
+    l.checkpointEvery = static_cast<int>(learning.integer(settings::kCheckpointEvery));
     learning.rejectUnknownKeys();
 
     Section gallery = top.section("gallery");
-    config.gallery.count = static_cast<int>(gallery.integer("count", config.gallery.count, 4, 400));
-    config.gallery.styles =
-        static_cast<int>(gallery.integer("styles", config.gallery.styles, 2, 5));
+    config.gallery.count = static_cast<int>(gallery.integer(settings::kGalleryCount));
+    config.gallery.styles = static_cast<int>(gallery.integer(settings::kGalleryStyles));
     gallery.rejectUnknownKeys();
 
     Section render = top.section("render");
     RenderConfig& r = config.render;
-    r.enabled = render.boolean("enabled", r.enabled);
-    r.width = static_cast<int>(render.integer("width", r.width, 64, 4096));
-    r.height = static_cast<int>(render.integer("height", r.height, 64, 4096));
-    r.moment = render.number("moment", r.moment, 0, 1, false);
+    r.enabled = render.boolean(settings::kRenderEnabled);
+    r.width = static_cast<int>(render.integer(settings::kRenderWidth));
+    r.height = static_cast<int>(render.integer(settings::kRenderHeight));
+    r.moment = render.number(settings::kRenderMoment);
     render.rejectUnknownKeys();
 
     Section report = top.section("report");
     config.report.title = report.string("title", config.report.title);
-    config.report.inkOnPaper = report.boolean("ink_on_paper", config.report.inkOnPaper);
+    config.report.inkOnPaper = report.boolean(settings::kReportInkOnPaper);
     report.rejectUnknownKeys();
 
     top.rejectUnknownKeys();

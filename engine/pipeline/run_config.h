@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/settings_table.h"
 #include "learning/stroke_fitness.h"
 #include "robot/stroke_writer.h"
 #include "strokes/stroke_class.h"
@@ -23,96 +24,66 @@ namespace calligraphy {
 /// version                      integer         1                       1
 /// description                  string          any (for people)        ""
 /// classes                      "all" or array  of distinct class ids   "all" (the nine)
-/// seed                         integer         0 … 2^62                1  (evaluator training
-///                                                                         and learning)
 /// dataset                      string          "embedded" or a .csds   "embedded"
 ///                                              path (relative: to the config file's folder)
-/// evaluator.epochs             integer         1 … 100000              40 (at most; early stop)
-/// evaluator.batch              integer         1 … 4096                64 (images per Adam step)
-/// evaluator.patience           integer         1 … 100000              6
-/// evaluator.learning_rate      number          (0, 1]                  0.001
-/// evaluator.validation_fraction number         (0, 0.5]                0.1
 /// evaluator.cache              string          a folder, "" = DIR/evaluators   ""
-/// verification.strokes_per_grade integer       5 … 100                 100 (the paper's 100)
-/// verification.seed            integer         0 … 2^62                20190610
-/// learning.points              integer         2 … 32                  6  (T)
-/// learning.population          integer         4 … 100000              60 (Np)
-/// learning.generations         integer         1 … 100000000           2000 (G)
-/// learning.samples             integer         1 … 1000                8  (l)
-/// learning.F                   number          (0, 2]                  0.9
-/// learning.Cr                  number          [0, 1]                  0.6
-/// learning.writer              string          kinematic | simulated   kinematic
-/// learning.order               string          as-given | sorted-xy    as-given
-/// learning.fitness             string          class | paper           class (issue 13; paper =
-///                                                                         the paper's Eq. 14)
-/// learning.checkpoint_every    integer         1 … 100000000           50
-/// gallery.count                integer         4 … 400                 25 (Fig. 10)
-/// gallery.styles               integer         2 … 5                   2  (Fig. 11 variants)
-/// render.enabled               boolean                                 true
-/// render.width, render.height  integer         64 … 4096               960 × 540
-/// render.moment                number          [0, 1]                  0.6 (fraction of the
-///                                                                         writing shown)
 /// report.title                 string          any                     "Calligraphy Studio — …"
-/// report.ink_on_paper          boolean         show stroke images as   true
-///                                              black ink on white (false: white on black,
-///                                              as scored)
+/// and every row of core/settings_table.h (seed, evaluator.*, classifier.*, verification.*,
+/// learning.*, gallery.*, render.*, report.ink_on_paper), whose defaults the structs below take.
 struct EvaluatorConfig {
-    int epochs = 40;
-    int batch = 64;
-    int patience = 6;
-    double learningRate = 1e-3;
-    double validationFraction = 0.1;
+    int epochs = static_cast<int>(settings::kEvaluatorEpochs.integerDefault);
+    int batch = static_cast<int>(settings::kEvaluatorBatch.integerDefault);
+    int patience = static_cast<int>(settings::kEvaluatorPatience.integerDefault);
+    double learningRate = settings::kEvaluatorLearningRate.numberDefault;
+    double validationFraction = settings::kEvaluatorValidationFraction.numberDefault;
     std::string cache;  ///< "" = DIR/evaluators
 };
 
-/// classifier.epochs            integer         1 … 1000                8
-/// classifier.per_type          integer         10 … 5000               240 (real strokes per type)
-/// classifier.fakes             integer         60 … 100000             2800 (generated negatives)
 struct ClassifierConfig {
-    int epochs = 8;
-    int perType = 240;
-    int fakes = 2800;
+    int epochs = static_cast<int>(settings::kClassifierEpochs.integerDefault);
+    int perType = static_cast<int>(settings::kClassifierPerType.integerDefault);
+    int fakes = static_cast<int>(settings::kClassifierFakes.integerDefault);
 };
 
 struct VerificationConfig {
-    int strokesPerGrade = 100;
-    std::uint64_t seed = 20190610;
+    int strokesPerGrade = static_cast<int>(settings::kVerificationStrokesPerGrade.integerDefault);
+    std::uint64_t seed = static_cast<std::uint64_t>(settings::kVerificationSeed.integerDefault);
 };
 
 struct LearningConfig {
-    int points = 6;
-    int population = 60;
-    int generations = 2000;
-    int samples = 8;
-    double F = 0.9;
-    double Cr = 0.6;
-    WriterKind writer = WriterKind::Kinematic;
+    int points = static_cast<int>(settings::kPoints.integerDefault);
+    int population = static_cast<int>(settings::kPopulation.integerDefault);
+    int generations = static_cast<int>(settings::kGenerations.integerDefault);
+    int samples = static_cast<int>(settings::kSamples.integerDefault);
+    double F = settings::kF.numberDefault;
+    double Cr = settings::kCr.numberDefault;
+    WriterKind writer = WriterKind::Kinematic;  // the rows' first choices (settings_table_test)
     PointOrder order = PointOrder::AsGiven;
     FitnessKind fitness = FitnessKind::Class;
-    int checkpointEvery = 50;
+    int checkpointEvery = static_cast<int>(settings::kCheckpointEvery.integerDefault);
 };
 
 struct GalleryConfig {
-    int count = 25;
-    int styles = 2;
+    int count = static_cast<int>(settings::kGalleryCount.integerDefault);
+    int styles = static_cast<int>(settings::kGalleryStyles.integerDefault);
 };
 
 struct RenderConfig {
-    bool enabled = true;
-    int width = 960;
-    int height = 540;
-    double moment = 0.6;
+    bool enabled = settings::kRenderEnabled.booleanDefault;
+    int width = static_cast<int>(settings::kRenderWidth.integerDefault);
+    int height = static_cast<int>(settings::kRenderHeight.integerDefault);
+    double moment = settings::kRenderMoment.numberDefault;
 };
 
 struct ReportConfig {
     std::string title = "Calligraphy Studio — a robot learns the nine basic strokes";
-    bool inkOnPaper = true;
+    bool inkOnPaper = settings::kReportInkOnPaper.booleanDefault;
 };
 
 struct RunConfig {
     std::string description;
     std::vector<StrokeClass> classes;  ///< in the paper's order; never empty
-    std::uint64_t seed = 1;
+    std::uint64_t seed = static_cast<std::uint64_t>(settings::kSeed.integerDefault);
     /// "embedded" or an absolute path (a relative one is resolved when the file is read).
     std::string dataset = "embedded";
     EvaluatorConfig evaluator;

@@ -28,7 +28,11 @@ const StrokeClassInfo& info(const ClassRunResult& result) {
 }
 
 std::string id(const ClassRunResult& result) {
-    return std::string(info(result).id);
+    return strokeClassId(result.stroke);
+}
+
+bool verified(const ClassRunResult& result) {
+    return !result.scoresByGrade[0].empty() && !result.scoresByGrade[2].empty();
 }
 
 std::string fixed(double value, int digits) {
@@ -156,9 +160,11 @@ void makeFigures(const RunResults& results, Figures& figures) {
     std::vector<FitnessCurvePanel> curves;
     std::vector<GrayImage> allStages;
     for (const ClassRunResult& result : results.classes) {
-        boxes.push_back(boxPanel(result));
-        figures.add("fig6_" + id(result) + ".png",
-                    renderBoxPlots({boxPanel(result)}, 1, id(result) + ": scores by grade"));
+        if (verified(result)) {
+            boxes.push_back(boxPanel(result));
+            figures.add("fig6_" + id(result) + ".png",
+                        renderBoxPlots({boxPanel(result)}, 1, id(result) + ": scores by grade"));
+        }
         if (!result.history.empty()) {
             curves.push_back(fitnessPanel(result));
             figures.add("fig8_" + id(result) + ".png",
@@ -190,8 +196,11 @@ void makeFigures(const RunResults& results, Figures& figures) {
             figures.add("render_" + id(result) + ".png", readFileBytes(*result.render));
         }
     }
-    figures.add("fig6_verification.png",
-                renderBoxPlots(boxes, 3, "Scores of graded test strokes (cf. the paper's Fig. 6)"));
+    if (!boxes.empty()) {
+        figures.add(
+            "fig6_verification.png",
+            renderBoxPlots(boxes, 3, "Scores of graded test strokes (cf. the paper's Fig. 6)"));
+    }
     if (!curves.empty()) {
         figures.add(
             "fig8_fitness.png",
@@ -275,6 +284,8 @@ std::string summaryTable(const RunResults& results) {
                          : "")
                  << ">" << fixed(r.quality.galleryPairwiseDifference, 3) << " ("
                  << fixed(r.quality.realPairwiseDifference, 3) << ")</td>";
+        } else if (!r.failure.empty()) {
+            html << "<td colspan=\"9\" class=\"miss\">failed in " << escape(r.failure) << "</td>";
         } else {
             html << "<td colspan=\"9\">not learnt</td>";
         }
@@ -350,15 +361,22 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
                 "each generation, the blue line is their mean, the red one the best found so "
                 "far.</figcaption></figure>";
     }
-    html << "<figure>" << figures.img("fig6_" + name + ".png", name + " verification")
-         << "<figcaption><b>The judge of this stroke (cf. Fig. 6).</b> Scores its evaluator gives "
-            "to graded test strokes it never trained on; good strokes should score high, poor "
-            "ones low. AUC "
-         << fixed(r.aucGoodVsPoor, 3) << ", Spearman's ρ " << fixed(r.spearman, 2)
-         << (r.meetsTarget ? ""
-                           : " — <span class=\"miss\">misses the target (AUC ≥ 0.95, "
-                             "medians rising)</span>")
-         << ".</figcaption></figure>";
+    if (!r.failure.empty()) {
+        html << "<p class=\"note\">This stroke failed in " << escape(r.failure)
+             << "; the other strokes went on.</p>\n";
+    }
+    if (figures.has("fig6_" + name + ".png")) {
+        html << "<figure>" << figures.img("fig6_" + name + ".png", name + " verification")
+             << "<figcaption><b>The judge of this stroke (cf. Fig. 6).</b> Scores its evaluator "
+                "gives "
+                "to graded test strokes it never trained on; good strokes should score high, poor "
+                "ones low. AUC "
+             << fixed(r.aucGoodVsPoor, 3) << ", Spearman's ρ " << fixed(r.spearman, 2)
+             << (r.meetsTarget ? ""
+                               : " — <span class=\"miss\">misses the target (AUC ≥ 0.95, "
+                                 "medians rising)</span>")
+             << ".</figcaption></figure>";
+    }
     html << "</div>\n";
     if (figures.has("render_" + name + ".png")) {
         html << "<figure class=\"render\">"
@@ -409,8 +427,20 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
             "real strokes takes for this stroke. Diversity: the mean difference between two "
             "gallery strokes, beside the same for real strokes.</p>\n";
 
+    std::string failures;
+    for (const ClassRunResult& r : results.classes) {
+        if (!r.failure.empty()) {
+            failures += "<li>" + escape(id(r) + ": " + r.failure) + "</li>";
+        }
+    }
+    if (!failures.empty()) {
+        html << "<p class=\"note\">Some strokes failed; the job went on with the others:</p><ul>"
+             << failures << "</ul>\n";
+    }
     html << "<h2>The judges: evaluators on graded strokes</h2>\n<figure>"
-         << figures.img("fig6_verification.png", "Box plots of scores by grade")
+         << (figures.has("fig6_verification.png")
+                 ? figures.img("fig6_verification.png", "Box plots of scores by grade")
+                 : std::string())
          << "<figcaption><b>Cf. the paper's Fig. 6.</b> For each stroke, the scores its "
             "evaluator gives to test strokes graded poor (distorted, broken, blobs, other "
             "strokes), acceptable (moderately warped, thickened or bent) and good (real strokes "
@@ -459,6 +489,7 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
 
 std::string runSummaryJson(const RunResults& results) {
     Json classes = Json::array();
+    Json failures = Json::array();
     for (const ClassRunResult& r : results.classes) {
         Json item{
             {"class", id(r)},
@@ -504,11 +535,15 @@ std::string runSummaryJson(const RunResults& results) {
             item["gallery"]["read_as"] = readAs;
         }
         item["render"] = r.render ? Json(r.render->filename().string()) : Json(nullptr);
+        if (!r.failure.empty()) {
+            item["failure"] = r.failure;
+            failures.push_back(id(r) + ": " + r.failure);
+        }
         classes.push_back(item);
     }
     char crc[16];
     std::snprintf(crc, sizeof crc, "%08x", static_cast<unsigned>(results.dataset.crc32));
-    const Json summary{
+    Json summary{
         {"format", "calligraphy-run-summary"},
         {"version", 1},
         {"title", results.config.report.title},
@@ -524,6 +559,9 @@ std::string runSummaryJson(const RunResults& results) {
         {"renders", {{"available", results.renderNote.empty()}, {"note", results.renderNote}}},
         {"classes", classes},
     };
+    if (!failures.empty()) {  // absent when every class finished, as before issue 14
+        summary["failures"] = failures;
+    }
     return summary.dump(2) + "\n";
 }
 

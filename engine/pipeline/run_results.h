@@ -19,6 +19,8 @@ namespace calligraphy {
 /// What the main job found for one class: the figures of the report and summary.json.
 struct ClassRunResult {
     StrokeClass stroke = StrokeClass::Heng;
+    /// Why the class failed ("learning: …": the step and the error), empty when it did not.
+    std::string failure;
 
     // The evaluator and its verification (Fig. 6), on strokes_per_grade strokes per grade.
     bool evaluatorFromCache = false;

@@ -36,6 +36,10 @@ const StrokeClassInfo& strokeClassInfo(StrokeClass stroke) {
     return kTable[static_cast<std::size_t>(stroke)];
 }
 
+std::string strokeClassId(StrokeClass stroke) {
+    return std::string(strokeClassInfo(stroke).id);
+}
+
 std::optional<StrokeClass> strokeClassFromId(std::string_view id) {
     for (const StrokeClassInfo& info : kTable) {
         if (info.id == id) {

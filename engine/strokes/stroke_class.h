@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "strokes/outline.h"
@@ -39,6 +40,9 @@ struct StrokeClassInfo {
 const std::array<StrokeClassInfo, kStrokeClassCount>& strokeClassTable();
 
 const StrokeClassInfo& strokeClassInfo(StrokeClass stroke);
+
+/// The class's id as a string ("hengzhegou"): file names, messages.
+std::string strokeClassId(StrokeClass stroke);
 
 /// The class with this id, if any ("heng", "duanpie", …).
 std::optional<StrokeClass> strokeClassFromId(std::string_view id);

@@ -40,3 +40,11 @@ calligraphy_add_test(NAME batch_calibrate_test LABELS e2e SOURCES batch_calibrat
 
 calligraphy_add_test(NAME batch_bad_input_test LABELS e2e SOURCES batch_bad_input_test.cpp
   LIBS calligraphy_engine opencv_imgcodecs ZLIB::ZLIB)
+
+calligraphy_add_test(NAME settings_bounds_test LABELS e2e SOURCES settings_bounds_test.cpp
+  LIBS calligraphy_engine)
+target_include_directories(settings_bounds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+calligraphy_add_test(NAME batch_run_classes_test LABELS e2e SOURCES batch_run_classes_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_include_directories(batch_run_classes_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

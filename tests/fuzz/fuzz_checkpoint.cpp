@@ -5,6 +5,7 @@
 
 #include "fuzz_support.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/learned_model.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace calligraphy;

@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/learned_model.h"
 #include "robot/stroke_writer.h"
 #include "strokes/dataset_file.h"
 

@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "evaluation/evaluator_training.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/learned_model.h"
 #include "learning/stroke_learner.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"

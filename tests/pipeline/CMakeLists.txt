@@ -6,3 +6,6 @@ calligraphy_add_test(NAME evaluator_cache_test LABELS unit
 
 calligraphy_add_test(NAME report_parts_test LABELS unit
   SOURCES report_parts_test.cpp LIBS calligraphy_engine opencv_core opencv_imgcodecs)
+
+calligraphy_add_test(NAME settings_table_test LABELS unit
+  SOURCES settings_table_test.cpp LIBS calligraphy_engine nlohmann_json::nlohmann_json)

@@ -1,0 +1,182 @@
+// Steps 1 and 2 of the main job: the dataset, the evaluators (cached or trained) and the
+// stroke-type classifier.
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "evaluation/model_file.h"
+#include "learning/stroke_type_training.h"
+#include "pipeline/main_job_steps.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
+
+namespace calligraphy {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// "hanzi-writer-data 2.0.1, cnchar 3.2.6, …": the packages the data came from.
+std::string provenanceLine(const StrokeDataset& dataset) {
+    std::string line;
+    for (const auto& [key, value] : dataset.provenance()) {
+        if (key.rfind("npm:", 0) == 0) {
+            line += (line.empty() ? "" : ", ") + key.substr(4) + " " + value;
+        }
+    }
+    return line.empty() ? "provenance unknown" : line;
+}
+
+TrainingOptions trainingOptions(const RunConfig& config) {
+    TrainingOptions training;
+    training.maxEpochs = config.evaluator.epochs;
+    training.batchSize = config.evaluator.batch;
+    training.patience = config.evaluator.patience;
+    training.learningRate = static_cast<float>(config.evaluator.learningRate);
+    training.validationFraction = config.evaluator.validationFraction;
+    training.seed = config.seed;
+    return training;
+}
+
+enum class Trained { Yes, Failed, Interrupted };
+
+// Trains the class's evaluator into the cache.
+Trained trainOne(MainJobContext& job, ClassRunResult& result, std::size_t index, std::size_t count,
+                 double& epochsDone) {
+    const StrokeClass stroke = result.stroke;
+    const std::string id = strokeClassId(stroke);
+    try {
+        const std::vector<GrayImage> images =
+            renderSamples(*job.dataset, selectClassSamples(*job.dataset, stroke).train);
+        StrokeEvaluator evaluator(stroke);
+        TrainingCallbacks callbacks;
+        callbacks.stop = job.options.stop;
+        callbacks.onEpoch = [&](const EpochRecord& epoch) {
+            epochsDone += 1;
+            job.progress.update(
+                epochsDone, id + " (" + std::to_string(index + 1) + "/" + std::to_string(count) +
+                                ") epoch " + std::to_string(epoch.epoch) + "/" +
+                                std::to_string(job.training.maxEpochs) + ": validation loss " +
+                                fixedDigits(epoch.validationLoss, 3));
+            return true;
+        };
+        trainEvaluator(evaluator, images, job.training, callbacks);
+        if (evaluator.training().cancelled || job.stopRequested()) {
+            return Trained::Interrupted;  // a half-trained evaluator is not cached
+        }
+        job.progress.skip(job.training.maxEpochs - evaluator.training().epochsRun);
+        evaluator.training().datasetSource =
+            job.config.dataset + " (" + job.results.datasetProvenance + ")";
+        job.cache->store(evaluator);
+        job.progress.note("evaluator " + id + ": " +
+                          std::to_string(evaluator.training().epochsRun) + " epochs → " +
+                          job.cache->modelPath(stroke).string());
+        return Trained::Yes;
+    } catch (const std::exception& error) {
+        job.fail(result, "evaluator training", error.what());
+        return Trained::Failed;
+    }
+}
+
+}  // namespace
+
+void loadDatasetStep(MainJobContext& job) {
+    const RunConfig& config = job.config;
+    job.progress.beginStep(1, kMainJobSteps, "dataset", config.dataset, 0);
+    if (config.dataset != "embedded") {
+        job.storage = loadDatasetFile(config.dataset);
+    }
+    job.dataset = config.dataset == "embedded" ? &defaultDataset() : &job.storage;
+    job.results.dataset = identifyDataset(config.dataset);
+    job.results.datasetProvenance = provenanceLine(*job.dataset);
+    job.progress.note("dataset: " + std::to_string(job.dataset->characters().size()) +
+                      " characters, " + std::to_string(job.dataset->strokeCount()) + " strokes (" +
+                      job.results.datasetProvenance + ")");
+}
+
+bool trainEvaluatorsStep(MainJobContext& job) {
+    const RunConfig& config = job.config;
+    job.training = trainingOptions(config);
+    job.results.cacheKey = evaluatorCacheKey(job.results.dataset, job.training);
+    const fs::path cacheRoot = !job.options.cache.empty()        ? job.options.cache
+                               : !config.evaluator.cache.empty() ? fs::path(config.evaluator.cache)
+                                                                 : job.options.out / "evaluators";
+    job.cache = std::make_unique<EvaluatorCache>(cacheRoot, job.results.cacheKey);
+    job.results.cacheFolder = job.cache->folder();
+    const std::size_t classCount = job.results.classes.size();
+    job.cached.resize(classCount);
+    std::vector<std::size_t> toTrain;
+    for (std::size_t i = 0; i < classCount; ++i) {
+        job.cached[i] = job.cache->find(job.results.classes[i].stroke);
+        if (!job.cached[i]) {
+            toTrain.push_back(i);
+        }
+    }
+    job.progress.beginStep(2, kMainJobSteps, "evaluators",
+                           std::to_string(classCount - toTrain.size()) + " of " +
+                               std::to_string(classCount) + " cached in " +
+                               job.cache->folder().string(),
+                           static_cast<double>(toTrain.size()) * job.training.maxEpochs);
+    double epochsDone = 0;
+    for (std::size_t k = 0; k < toTrain.size(); ++k) {
+        if (job.stopRequested()) {
+            return false;
+        }
+        ClassRunResult& result = job.results.classes[toTrain[k]];
+        const Trained trained = trainOne(job, result, k, toTrain.size(), epochsDone);
+        if (trained == Trained::Interrupted) {
+            return false;
+        }
+        if (trained == Trained::Yes) {
+            job.trained.push_back(result.stroke);
+        }
+    }
+    return true;
+}
+
+// The stroke-type classifier: the class fitness learns with it and every gallery is judged by
+// it. Cached beside the evaluators (the same data and seed make the same classifier). Not a
+// class's failure: without it no class can learn, so an error here ends the job.
+bool trainClassifierStep(MainJobContext& job) {
+    StrokeTypeTrainingOptions options;
+    options.seed = job.config.seed;
+    options.epochs = job.config.classifier.epochs;
+    options.perLabel = static_cast<std::size_t>(job.config.classifier.perType);
+    options.fakes = static_cast<std::size_t>(job.config.classifier.fakes);
+    const fs::path path = strokeTypeClassifierPath(job.cache->folder());
+    const fs::path keyPath = job.cache->folder() / "stroke-types.key";
+    const std::string key = "epochs=" + std::to_string(options.epochs) +
+                            "\nper_type=" + std::to_string(options.perLabel) +
+                            "\nfakes=" + std::to_string(options.fakes) + "\n";
+    const auto readKey = [&] {
+        const std::vector<std::uint8_t> bytes = readFileBytes(keyPath);
+        return std::string(bytes.begin(), bytes.end());
+    };
+    if (fs::exists(path) && fs::exists(keyPath) && readKey() == key) {
+        try {
+            job.classifier = loadStrokeTypeClassifier(path);
+        } catch (const InputError& error) {
+            job.progress.note(std::string("stroke-type classifier: ") + error.what() +
+                              "; training it again");
+        }
+    }
+    if (!job.classifier) {
+        job.progress.note(
+            "stroke-type classifier: training on every stroke type and generated fakes");
+        job.classifier = trainStrokeTypeClassifier(
+            *job.dataset, options,
+            [&](int epoch, int epochs, double accuracy) {
+                job.progress.note("stroke-type classifier: epoch " + std::to_string(epoch) + "/" +
+                                  std::to_string(epochs) + ", held-out accuracy " +
+                                  fixedDigits(accuracy, 3));
+            },
+            job.options.stop);
+        fs::create_directories(job.cache->folder());
+        saveStrokeTypeClassifier(*job.classifier, path);
+        writeFileAtomically(keyPath, key);
+    }
+    return !job.stopRequested();
+}
+
+}  // namespace calligraphy

@@ -1,0 +1,237 @@
+// Step 4 of the main job: Algorithm 1 for each class, with checkpoints, resumable.
+
+#include <chrono>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/json_reading.h"
+#include "evaluation/model_file.h"
+#include "learning/learning_run_folder.h"
+#include "learning/stroke_learner.h"
+#include "learning/stroke_priors.h"
+#include "learning/stroke_type_check.h"
+#include "pipeline/main_job_steps.h"
+#include "robot/stroke_writer.h"
+
+namespace calligraphy {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+LearnSettings learnSettings(const RunConfig& config, StrokeClass stroke) {
+    LearnSettings settings;
+    settings.stroke = stroke;
+    settings.generations = config.learning.generations;
+    settings.populationSize = config.learning.population;
+    settings.samples = config.learning.samples;
+    settings.points = config.learning.points;
+    settings.F = config.learning.F;
+    settings.Cr = config.learning.Cr;
+    settings.seed = config.seed;
+    settings.order = config.learning.order;
+    settings.writer = config.learning.writer;
+    settings.fitness = config.learning.fitness;
+    return settings;
+}
+
+// Learning seconds per class, kept in DIR/timings.json across the sessions of a resumed run.
+class Timings {
+  public:
+    explicit Timings(fs::path file) : file_(std::move(file)) {}
+
+    void load() {
+        if (!fs::exists(file_)) {
+            return;
+        }
+        const auto json = readOutsideJson(file_, file_.string());
+        try {
+            for (auto it = json.begin(); it != json.end(); ++it) {
+                seconds_[it.key()] = it->at("learning_seconds").get<double>();
+            }
+        } catch (const nlohmann::json::exception& error) {
+            throw InputError(file_.string() + ": unreadable (" + error.what() + ")");
+        }
+    }
+    double get(const std::string& id) const {
+        const auto it = seconds_.find(id);
+        return it == seconds_.end() ? 0.0 : it->second;
+    }
+    void add(const std::string& id, double seconds) {
+        seconds_[id] += seconds;
+        nlohmann::ordered_json json = nlohmann::ordered_json::object();
+        for (const auto& [key, value] : seconds_) {
+            json[key] = {{"learning_seconds", value}};
+        }
+        writeFileAtomically(file_, json.dump(2) + "\n");
+    }
+
+  private:
+    fs::path file_;
+    std::map<std::string, double> seconds_;
+};
+
+void takeLearnState(const LearnState& state, ClassRunResult& result) {
+    result.history = state.history;
+    result.stages = state.stages;
+    result.bestFitness = state.population.bestEverFitness;
+    result.bestGeneration = state.population.bestEverGeneration;
+    result.meanPath.points = decodeTrajectoryModel(state.population.bestEver).mean;
+    result.meanPath.order = state.settings.order;
+}
+
+// The generations still to run, for the step's ETA.
+double generationsLeft(const MainJobContext& job, const fs::path& runFolder) {
+    double left = 0;
+    for (const ClassRunResult& result : job.results.classes) {
+        const fs::path folder = learningClassFolder(runFolder, result.stroke);
+        int done = 0;
+        try {
+            if (job.options.resume && isFinishedLearningFolder(folder)) {
+                done = job.config.learning.generations;
+            } else if (job.options.resume) {
+                if (const auto state = readLearningCheckpoint(folder)) {
+                    done = state->population.generation;
+                }
+            }
+        } catch (const InputError&) {
+            done = 0;  // the class's own step says what is wrong with its checkpoint
+        }
+        left += job.config.learning.generations - done;
+    }
+    return left;
+}
+
+// What a finished class of a resumed run left, read back.
+void keepFinished(MainJobContext& job, ClassRunResult& result, const fs::path& folder,
+                  const Timings& timings) {
+    const auto state = readLearningCheckpoint(folder);
+    if (!state || !state->finished()) {
+        throw InputError(folder.string() +
+                         ": has quality.json but no finished checkpoint; start the run "
+                         "again without --resume");
+    }
+    takeLearnState(*state, result);
+    result.quality = readLearningQuality(folder);
+    result.gallery = readLearningGallery(folder);
+    result.learningSeconds = timings.get(strokeClassId(result.stroke));
+    job.progress.note("learning " + strokeClassId(result.stroke) + ": already finished, kept");
+}
+
+// Shared by the classes of one session.
+struct LearningSession {
+    std::unique_ptr<StrokeWriter> writer;
+    std::unique_ptr<StrokeTypeCheck> typeCheck;  // built when the first class finishes
+    Timings timings;
+    double generationsDone = 0;
+    int generationsThisSession = 0;
+};
+
+enum class Learnt { Finished, Stopped };
+
+Learnt learnOne(MainJobContext& job, LearningSession& session, ClassRunResult& result,
+                std::size_t index, const fs::path& folder) {
+    const RunConfig& config = job.config;
+    const std::string id = strokeClassId(result.stroke);
+    const std::size_t classCount = job.results.classes.size();
+    StrokeEvaluator evaluator = loadEvaluator(job.cache->modelPath(result.stroke));
+    StrokeLearner learner(learnSettings(config, result.stroke), *session.writer, evaluator);
+    const StrokePriors priors =
+        measureStrokePriors(*job.dataset, result.stroke, defaultWritingSetup().mapping.gamma);
+    learner.setGuide({&*job.classifier, &priors});
+    std::optional<LearnState> saved;
+    if (job.options.resume && (saved = readLearningCheckpoint(folder))) {
+        learner.resume(std::move(*saved));
+        job.progress.note("learning " + id + ": resuming after generation " +
+                          std::to_string(learner.state().population.generation));
+    } else {
+        learner.start();
+    }
+    const auto begin = std::chrono::steady_clock::now();
+    LearningLoop loop;
+    loop.checkpointEvery = config.learning.checkpointEvery;
+    loop.stop = job.options.stop;
+    loop.onGeneration = [&](const DeLogLine& line) {
+        session.generationsDone += 1;
+        ++session.generationsThisSession;
+        job.progress.update(session.generationsDone,
+                            id + " (" + std::to_string(index + 1) + "/" +
+                                std::to_string(classCount) + ") generation " +
+                                std::to_string(line.generation) + "/" +
+                                std::to_string(config.learning.generations) + ": best " +
+                                fixedDigits(line.best, 4) + ", mean " + fixedDigits(line.mean, 4));
+        if (job.options.onGeneration) {
+            job.options.onGeneration(session.generationsThisSession);
+        }
+    };
+    const bool finished = runLearningGenerations(folder, learner, loop);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (!finished) {
+        session.timings.add(id, seconds);
+        job.progress.note("learning " + id + ": stopped after generation " +
+                          std::to_string(learner.state().population.generation) +
+                          " with a checkpoint; continue with --resume");
+        return Learnt::Stopped;
+    }
+    if (!session.typeCheck) {
+        session.typeCheck = std::make_unique<StrokeTypeCheck>(*job.dataset);
+    }
+    result.quality =
+        writeLearningResults(folder, learner, {&*job.classifier, session.typeCheck.get(), &priors},
+                             config.gallery.count, &result.gallery);
+    session.timings.add(id, seconds);
+    takeLearnState(learner.state(), result);
+    result.learningSeconds = session.timings.get(id);
+    job.progress.note(
+        "learning " + id + ": final mean " + fixedDigits(result.history.back().mean, 4) +
+        ", best " + fixedDigits(result.bestFitness, 4) + ", recognised " +
+        fixedDigits(result.quality.recognisedAsClass * 100, 0) + " % → " + folder.string());
+    return Learnt::Finished;
+}
+
+}  // namespace
+
+bool learnClassesStep(MainJobContext& job) {
+    const RunConfig& config = job.config;
+    const fs::path runFolder = job.options.out / "run";
+    LearningSession session{makeStrokeWriter(config.learning.writer), nullptr,
+                            Timings(job.options.out / "timings.json")};
+    if (job.options.resume) {
+        session.timings.load();
+    }
+    const std::size_t classCount = job.results.classes.size();
+    job.progress.beginStep(4, kMainJobSteps, "learning",
+                           std::to_string(classCount) +
+                               " classes, Np = " + std::to_string(config.learning.population) +
+                               ", G = " + std::to_string(config.learning.generations) +
+                               ", l = " + std::to_string(config.learning.samples),
+                           generationsLeft(job, runFolder));
+    for (std::size_t i = 0; i < classCount; ++i) {
+        ClassRunResult& result = job.results.classes[i];
+        if (!result.failure.empty()) {
+            continue;
+        }
+        const fs::path folder = learningClassFolder(runFolder, result.stroke);
+        try {
+            if (job.options.resume && isFinishedLearningFolder(folder)) {
+                keepFinished(job, result, folder, session.timings);
+                continue;
+            }
+            if (job.stopRequested()) {
+                return false;
+            }
+            if (learnOne(job, session, result, i, folder) == Learnt::Stopped) {
+                return false;
+            }
+        } catch (const std::exception& error) {
+            job.fail(result, "learning", error.what());
+        }
+    }
+    return true;
+}
+
+}  // namespace calligraphy
