@@ -82,7 +82,7 @@
 <context>
     <name>StudioApp</name>
     <message>
-        <location filename="../ui/studio_app.cpp" line="+31"/>
+        <location filename="../ui/studio_app.cpp" line="+32"/>
         <source>Calligraphy Studio</source>
         <translation>书法工作室</translation>
     </message>
@@ -239,7 +239,7 @@
 <context>
     <name>calligraphy::ui::EvaluatorPanel</name>
     <message>
-        <location filename="../ui/evaluator/evaluator_panel.cpp" line="+60"/>
+        <location filename="../ui/evaluator/evaluator_panel.cpp" line="+63"/>
         <source>poor</source>
         <translation>差</translation>
     </message>
@@ -309,7 +309,12 @@
         <translation>按等级的评分（图 6）</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+8"/>
+        <source>No evaluator trained yet — tick the classes and Train evaluators, or File ▸ Open run folder… to load the evaluators a --batch run trained.</source>
+        <translation>尚未训练评估器——勾选笔画类别后点击“训练评估器”，或用“文件 ▸ 打开运行文件夹…”载入 --batch run 训练好的评估器。</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Training %1: epoch %2, batch %3 of %4</source>
         <extracomment>%1 class, %2 epoch (1-based), %3/%4 batch of batches.</extracomment>
         <translation>正在训练 %1：第 %2 轮，第 %3/%4 批</translation>
@@ -325,7 +330,7 @@
         <translation>训练完成。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+21"/>
         <source>Training</source>
         <translation>训练</translation>
     </message>
@@ -335,12 +340,12 @@
         <translation>要训练评估器的笔画类别</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+9"/>
         <source>At most this many epochs; training stops earlier when the held-out loss stops improving</source>
         <translation>最多训练这么多轮；留出集损失不再下降时提前停止</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Training images per class (the paper: 500)</source>
         <translation>每类训练图像数（论文：500）</translation>
     </message>
@@ -485,7 +490,7 @@
 <context>
     <name>calligraphy::ui::EvolutionPanel</name>
     <message>
-        <location filename="../ui/evolution/evolution_panel.cpp" line="+34"/>
+        <location filename="../ui/evolution/evolution_panel.cpp" line="+37"/>
         <source>%1 · %2</source>
         <extracomment>Under a stroke of the Evolution panel: %1 which individual, %2 its fitness.</extracomment>
         <translation>%1 · %2</translation>
@@ -572,7 +577,12 @@
         <translation>学习阶段</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+3"/>
+        <source>No learning run yet — train an evaluator in the Evaluator panel, then Start learning; or File ▸ Open run folder… to see and continue a --batch run.</source>
+        <translation>尚无学习运行——先在“评估器”面板训练评估器，再点击“开始学习”；或用“文件 ▸ 打开运行文件夹…”查看并继续 --batch run 的运行。</translation>
+    </message>
+    <message>
+        <location line="+68"/>
         <source>Settings</source>
         <translation>设置</translation>
     </message>
@@ -582,7 +592,7 @@
         <translation>要学习的笔画类别；需要已训练好的评估器</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>T: points of the trajectory (the paper: 6)</source>
         <translation>T：轨迹的点数（论文：6）</translation>
     </message>
@@ -597,7 +607,7 @@
         <translation>G：代数（论文：2000）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>l: strokes sampled per model and generation (Eq. 14)</source>
         <translation>l：每个模型每代采样的笔画数（式 14）</translation>
     </message>
@@ -607,12 +617,12 @@
         <translation>本次学习的随机种子：相同的种子得到相同的结果</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>F: the scale factor of the mutation, Eq. 7 (the paper: 0.9)</source>
         <translation>F：变异的缩放因子，式 7（论文：0.9）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>Cr: the crossover rate, Eq. 8 (the paper: 0.6)</source>
         <translation>Cr：交叉率，式 8（论文：0.6）</translation>
     </message>
@@ -697,8 +707,8 @@
         <translation>点的顺序</translation>
     </message>
     <message>
-        <location line="-80"/>
-        <location line="+132"/>
+        <location line="-70"/>
+        <location line="+125"/>
         <location line="+24"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
@@ -766,7 +776,7 @@
 <context>
     <name>calligraphy::ui::GalleryPanel</name>
     <message>
-        <location filename="../ui/gallery/gallery_panel.cpp" line="+60"/>
+        <location filename="../ui/gallery/gallery_panel.cpp" line="+61"/>
         <source>&amp;Resample gallery</source>
         <translation>重新采样作品集(&amp;R)</translation>
     </message>
@@ -924,7 +934,12 @@
         <translation>风格变体</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+11"/>
+        <source>No learnt model yet — learn a stroke in the Evolution panel, or File ▸ Open run folder… to see a --batch run&apos;s galleries.</source>
+        <translation>尚无学得的模型——在“进化”面板学习一个笔画，或用“文件 ▸ 打开运行文件夹…”查看 --batch run 的作品集。</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>Run %1 · %2 · %3/%4 generations · best %5</source>
         <extracomment>A learning run in a list: %1 its number, %2 class, %3/%4 generations run of G, %5 best.</extracomment>
         <translation>第 %1 次学习 · %2 · %3/%4 代 · 最好 %5</translation>
@@ -952,12 +967,12 @@
     <name>calligraphy::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+48"/>
-        <location line="+217"/>
+        <location line="+235"/>
         <source>Calligraphy Studio</source>
         <translation>书法工作室</translation>
     </message>
     <message>
-        <location line="-208"/>
+        <location line="-226"/>
         <source>Project saved to %1</source>
         <translation>项目已保存到 %1</translation>
     </message>
@@ -1026,6 +1041,16 @@
         <location line="+1"/>
         <source>&amp;Open project…</source>
         <translation>打开项目(&amp;O)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Open &amp;run folder…</source>
+        <translation>打开运行文件夹(&amp;R)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Load what `--batch run` or `--batch learn` wrote: evaluators, every class&apos;s history, gallery and checkpoint</source>
+        <translation>载入 `--batch run` 或 `--batch learn` 写出的内容：评估器，以及每个笔画类别的历史、作品集和检查点</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1103,7 +1128,12 @@
         <translation>关于 &amp;Qt</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+58"/>
+        <source>Open a run folder (--batch run --out DIR, or --batch learn --out RUN)</source>
+        <translation>打开运行文件夹（--batch run --out DIR 或 --batch learn --out RUN）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Open project</source>
         <translation>打开项目</translation>
     </message>
@@ -1208,7 +1238,7 @@
 <context>
     <name>calligraphy::ui::StudioSession</name>
     <message>
-        <location filename="../ui/session/studio_session.cpp" line="+130"/>
+        <location filename="../ui/session/studio_session.cpp" line="+132"/>
         <source>Training the evaluators</source>
         <translation>训练评估器</translation>
     </message>
@@ -1223,22 +1253,22 @@
         <translation>请至少选择一个笔画类别。</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+92"/>
         <source>Inspecting the evaluator</source>
         <translation>查看评估器</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+15"/>
         <source>Verifying the evaluator</source>
         <translation>验证评估器</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+10"/>
         <source>Scoring %1</source>
         <translation>为 %1 打分</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+15"/>
         <source>Starting the learning run</source>
         <translation>开始学习</translation>
     </message>
@@ -1255,12 +1285,12 @@
     </message>
     <message>
         <location line="+6"/>
-        <location line="+247"/>
+        <location line="+219"/>
         <source>There is no run %1.</source>
         <translation>没有第 %1 次学习。</translation>
     </message>
     <message>
-        <location line="-242"/>
+        <location line="-214"/>
         <source>This run has already run all its generations.</source>
         <translation>这次学习已经跑完了全部代数。</translation>
     </message>
@@ -1270,7 +1300,7 @@
         <translation>学习</translation>
     </message>
     <message>
-        <location line="+152"/>
+        <location line="+154"/>
         <source>Sampling the gallery</source>
         <translation>采样作品集</translation>
     </message>
@@ -1280,26 +1310,31 @@
         <translation>这次学习还没有学到的模型。</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+40"/>
         <source>Exporting %1</source>
         <translation>正在导出 %1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+35"/>
         <source>Saving the project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <location line="+15"/>
+        <location line="+34"/>
         <source>Opening the project</source>
         <translation>打开项目</translation>
     </message>
     <message>
-        <location line="-13"/>
-        <location line="+13"/>
+        <location line="+2"/>
+        <location line="+19"/>
+        <location line="+31"/>
         <source>Stop the training or learning first.</source>
         <translation>请先停止训练或学习。</translation>
+    </message>
+    <message>
+        <location line="-33"/>
+        <source>Opening the run folder</source>
+        <translation>正在打开运行文件夹</translation>
     </message>
 </context>
 <context>

@@ -31,7 +31,9 @@ add_library(calligraphy_ui STATIC
   teaching/practice_grid_view.cpp
   teaching/teaching_window.cpp
   widgets/image_grid.cpp
+  widgets/empty_state.cpp
   widgets/run_selector.cpp
+  widgets/setting_spin_box.cpp
 )
 calligraphy_target(calligraphy_ui)
 target_include_directories(calligraphy_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

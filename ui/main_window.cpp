@@ -113,6 +113,12 @@ void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open project…"), this, &MainWindow::chooseProjectToOpen);
     open->setShortcut(QKeySequence::Open);
+    QAction* openRun =
+        file->addAction(tr("Open &run folder…"), this, &MainWindow::chooseRunFolderToOpen);
+    openRun->setObjectName(QStringLiteral("openRunFolder"));
+    openRun->setToolTip(
+        tr("Load what `--batch run` or `--batch learn` wrote: evaluators, every class's "
+           "history, gallery and checkpoint"));
     QAction* save = file->addAction(tr("&Save project"), this, [this] {
         if (session_->projectFolder().isEmpty()) {
             chooseProjectToSave();
@@ -228,6 +234,18 @@ void MainWindow::openProject(const QString& folder) {
 void MainWindow::saveProject(const QString& folder) {
     session_->setLearnSettings(evolution_->settings());
     session_->saveProject(folder);
+}
+
+void MainWindow::openRunFolder(const QString& folder) {
+    session_->openRunFolder(folder);
+}
+
+void MainWindow::chooseRunFolderToOpen() {
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Open a run folder (--batch run --out DIR, or --batch learn --out RUN)"));
+    if (!folder.isEmpty()) {
+        openRunFolder(folder);
+    }
 }
 
 void MainWindow::chooseProjectToOpen() {

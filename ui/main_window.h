@@ -54,6 +54,8 @@ class MainWindow : public QMainWindow {
     /// Opens a project folder / saves to one (File ▸ Open project…, Save project as…).
     void openProject(const QString& folder);
     void saveProject(const QString& folder);
+    /// Opens a `--batch run` or `learn` folder into the panels (File ▸ Open run folder…).
+    void openRunFolder(const QString& folder);
 
     /// Writes the geometry and dock layout to QSettings (closeEvent does it too).
     void saveLayout() const;
@@ -71,6 +73,7 @@ class MainWindow : public QMainWindow {
     void restoreLayout();
     void showAbout();
     void chooseProjectToOpen();
+    void chooseRunFolderToOpen();
     void chooseProjectToSave();
     std::vector<QDockWidget*> docks() const;
 

@@ -11,6 +11,8 @@
 
 #include "export/gallery_samples.h"
 #include "learning/learned_model.h"
+#include "learning/stroke_learner.h"
+#include "robot/stroke_writer.h"
 #include "session/studio_session.h"
 #include "strokes/dataset_file.h"
 #include "tiny_evaluator.h"
@@ -153,6 +155,42 @@ TEST(StudioSessionTest, AFinishedRunIsSampledIntoAGalleryWithVariants) {
     for (const double score : gallery->scores) {
         EXPECT_GE(score, 0.0);
         EXPECT_LE(score, 1.0);
+    }
+}
+
+// The studio's gallery is the one `--batch learn` and `run` write (StrokeLearner::gallery, the
+// engine's writeModelGallery): the same model and seed give the same images with the simulated
+// writer too, whose strokes depend on the seed each is written with (before issue 14 the studio
+// wrote sample k with seed + k and its galleries differed from RUN/<class>/gallery).
+TEST(StudioSessionTest, TheGalleryIsTheBatchGalleryWithTheSimulatedWriterToo) {
+    const auto session = sessionWithEvaluator();
+    QSignalSpy ended(session.get(), &StudioSession::learningEnded);
+    LearnSettings settings = smallRun(1);
+    settings.writer = WriterKind::Simulated;
+    settings.populationSize = 4;
+    settings.samples = 1;
+    const int run = session->startLearning(settings);
+    ASSERT_TRUE(ended.wait(120000));
+    const LearnState state = session->runs()[0].state;
+    ASSERT_TRUE(state.finished());
+
+    std::optional<GallerySample> gallery;
+    QObject::connect(session.get(), &StudioSession::galleryReady,
+                     [&](const GallerySample& sample) { gallery = sample; });
+    constexpr int kCount = 4;
+    session->sampleGallery(run, state.settings.seed, kCount);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return gallery.has_value(); }, 60000));
+
+    const auto writer = makeStrokeWriter(WriterKind::Simulated);
+    StrokeEvaluator evaluator = test::tinyEvaluator();
+    StrokeLearner learner(state.settings, *writer, evaluator);
+    learner.resume(state);
+    std::vector<double> scores;
+    const std::vector<GrayImage> expected = learner.gallery(kCount, &scores);
+    ASSERT_EQ(gallery->images.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(gallery->images[i].pixels, expected[i].pixels) << "sample " << i;
+        EXPECT_DOUBLE_EQ(gallery->scores[i], scores[i]) << "sample " << i;
     }
 }
 

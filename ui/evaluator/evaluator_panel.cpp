@@ -24,11 +24,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/settings_table.h"
 #include "core/statistics.h"
 #include "dataset/display_names.h"
 #include "dataset/gray_image_conversion.h"
 #include "session/studio_session.h"
+#include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
+#include "widgets/setting_spin_box.h"
 
 namespace calligraphy::ui {
 
@@ -118,7 +121,12 @@ EvaluatorPanel::EvaluatorPanel(StudioSession& session, QWidget* parent)
     bottom->addWidget(boxPlotBox, 2);
     bottom->addWidget(createScoringBox(), 1);
 
+    auto* empty =
+        new EmptyState(tr("No evaluator trained yet — tick the classes and Train evaluators, or "
+                          "File ▸ Open run folder… "
+                          "to load the evaluators a --batch run trained."));
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(empty);
     layout->addLayout(top, 1);
     layout->addLayout(bottom, 1);
     setAcceptDrops(true);
@@ -148,6 +156,9 @@ EvaluatorPanel::EvaluatorPanel(StudioSession& session, QWidget* parent)
     });
     connect(&session_, &StudioSession::evaluatorsChanged, this,
             &EvaluatorPanel::refreshClassChoices);
+    const auto showEmpty = [this, empty] { empty->showWhile(session_.evaluatorClasses().empty()); };
+    showEmpty();
+    connect(&session_, &StudioSession::evaluatorsChanged, this, showEmpty);
     connect(&session_, &StudioSession::evaluatorInspected, this, &EvaluatorPanel::showInspection);
     connect(&session_, &StudioSession::evaluatorVerified, this, &EvaluatorPanel::showVerification);
     connect(&session_, &StudioSession::imageScored, this, &EvaluatorPanel::showScore);
@@ -173,12 +184,10 @@ QWidget* EvaluatorPanel::createTrainingBox() {
         item->setCheckState(Qt::Unchecked);
     }
     classes_->setMinimumWidth(200);
-    epochs_ = new QSpinBox;
-    epochs_->setRange(1, 1000);
+    epochs_ = settingSpinBox(settings::kEvaluatorEpochs,
+                             tr("At most this many epochs; training stops earlier when the "
+                                "held-out loss stops improving"));
     epochs_->setValue(session_.trainingOptions().maxEpochs);
-    epochs_->setToolTip(
-        tr("At most this many epochs; training stops earlier when the held-out "
-           "loss stops improving"));
     images_ = new QSpinBox;
     images_->setRange(10, 500);
     images_->setValue(500);

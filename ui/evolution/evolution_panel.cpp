@@ -12,11 +12,14 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "core/settings_table.h"
 #include "dataset/display_names.h"
 #include "dataset/gray_image_conversion.h"
 #include "evolution/fitness_chart.h"
 #include "session/studio_session.h"
+#include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
+#include "widgets/setting_spin_box.h"
 
 namespace calligraphy::ui {
 
@@ -108,7 +111,14 @@ EvolutionPanel::EvolutionPanel(StudioSession& session, QWidget* parent)
     auto* stagesBox = new QGroupBox(tr("Learning stages"));
     (new QVBoxLayout(stagesBox))->addWidget(stages_);
 
+    auto* empty = new EmptyState(tr(
+        "No learning run yet — train an evaluator in the Evaluator panel, then Start learning; or "
+        "File ▸ Open run folder… to see and continue a --batch run."));
+    const auto showEmpty = [this, empty] { empty->showWhile(session_.runs().empty()); };
+    showEmpty();
+    connect(&session_, &StudioSession::runsChanged, this, showEmpty);
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(empty);
     layout->addLayout(controls);
     layout->addLayout(middle, 1);
     layout->addWidget(stagesBox);
@@ -177,25 +187,15 @@ QWidget* EvolutionPanel::createSettingsForm() {
         stroke_->addItem(strokeClassLabel(info.stroke), static_cast<int>(info.stroke));
     }
     stroke_->setToolTip(tr("The stroke class to learn; it needs a trained evaluator"));
-    const auto spin = [](int low, int high, const QString& tip) {
-        auto* spinBox = new QSpinBox;
-        spinBox->setRange(low, high);
-        spinBox->setToolTip(tip);
-        return spinBox;
-    };
-    points_ = spin(2, 50, tr("T: points of the trajectory (the paper: 6)"));
-    population_ = spin(4, 1000, tr("Np: population size (the paper: 60)"));
-    generations_ = spin(1, 1000000, tr("G: generations (the paper: 2000)"));
-    samples_ = spin(1, 100, tr("l: strokes sampled per model and generation (Eq. 14)"));
-    seed_ = spin(0, 2147483647, tr("The run's seed: the same seed gives the same run"));
-    F_ = new QDoubleSpinBox;
-    F_->setRange(0.01, 2.0);
-    F_->setSingleStep(0.05);
-    F_->setToolTip(tr("F: the scale factor of the mutation, Eq. 7 (the paper: 0.9)"));
-    Cr_ = new QDoubleSpinBox;
-    Cr_->setRange(0.0, 1.0);
-    Cr_->setSingleStep(0.05);
-    Cr_->setToolTip(tr("Cr: the crossover rate, Eq. 8 (the paper: 0.6)"));
+    points_ = settingSpinBox(settings::kPoints, tr("T: points of the trajectory (the paper: 6)"));
+    population_ = settingSpinBox(settings::kPopulation, tr("Np: population size (the paper: 60)"));
+    generations_ = settingSpinBox(settings::kGenerations, tr("G: generations (the paper: 2000)"));
+    samples_ = settingSpinBox(settings::kSamples,
+                              tr("l: strokes sampled per model and generation (Eq. 14)"));
+    seed_ = settingSpinBox(settings::kSeed, tr("The run's seed: the same seed gives the same run"));
+    F_ = settingDoubleSpinBox(settings::kF,
+                              tr("F: the scale factor of the mutation, Eq. 7 (the paper: 0.9)"));
+    Cr_ = settingDoubleSpinBox(settings::kCr, tr("Cr: the crossover rate, Eq. 8 (the paper: 0.6)"));
     writer_ = new QComboBox;
     writer_->addItem(tr("kinematic (fast)"), static_cast<int>(WriterKind::Kinematic));
     writer_->addItem(tr("simulated arm (Bullet)"), static_cast<int>(WriterKind::Simulated));

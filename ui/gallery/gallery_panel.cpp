@@ -18,6 +18,7 @@
 #include "dataset/gray_image_conversion.h"
 #include "gallery/envelope_view.h"
 #include "session/studio_session.h"
+#include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
 
 namespace calligraphy::ui {
@@ -167,7 +168,14 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
     body->addWidget(galleryBox, 2);
     body->addLayout(side, 1);
     body->addWidget(compareBox, 2);
+    auto* empty = new EmptyState(
+        tr("No learnt model yet — learn a stroke in the Evolution panel, or File ▸ Open run "
+           "folder… to see a --batch run's galleries."));
+    const auto showEmpty = [this, empty] { empty->showWhile(session_.runs().empty()); };
+    showEmpty();
+    connect(&session_, &StudioSession::runsChanged, this, showEmpty);
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(empty);
     layout->addLayout(controls);
     layout->addLayout(body, 1);
     setMinimumSize(640, 360);

@@ -8,11 +8,16 @@
 #include <numeric>
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/random.h"
+#include "core/seed_salts.h"
 #include "evaluation/model_file.h"
 #include "export/gallery_samples.h"
 #include "io/image_file.h"
+#include "learning/model_gallery.h"
+#include "learning/stroke_fitness.h"
+#include "pipeline/run_folder_contents.h"
 #include "pipeline/style_variants.h"
 #include "robot/stroke_writer.h"
 #include "session/project_file.h"
@@ -28,10 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 QString reasonOf(const std::exception& error) {
     return QString::fromStdString(error.what());
-}
-
-std::string classId(StrokeClass stroke) {
-    return std::string(strokeClassInfo(stroke).id);
 }
 
 // One sample of an individual ω, written: what the Evolution panel shows of it. Its seed is
@@ -120,7 +121,7 @@ std::shared_ptr<const std::vector<std::uint8_t>> StudioSession::evaluatorFile(
     StrokeClass stroke) const {
     const auto found = evaluators_.find(stroke);
     if (found == evaluators_.end()) {
-        throw InputError("no evaluator for the class " + classId(stroke) +
+        throw InputError("no evaluator for the class " + strokeClassId(stroke) +
                          ": train one in the Evaluator panel first");
     }
     return found->second.file;
@@ -211,7 +212,7 @@ void StudioSession::withEvaluator(const QString& what, StrokeClass stroke,
     }
     workers_->start([this, what, stroke, file, job = std::move(job)] {
         try {
-            StrokeEvaluator evaluator = decodeEvaluator(*file, classId(stroke) + ".cae");
+            StrokeEvaluator evaluator = decodeEvaluator(*file, strokeClassId(stroke) + ".cae");
             job(evaluator);
         } catch (const std::exception& error) {
             post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
@@ -326,7 +327,8 @@ void StudioSession::launchLearning(int run, std::optional<LearnState> resumeFrom
     workers_->start([this, what, run, settings, file, control, resumeFrom]() mutable {
         bool finished = false;
         try {
-            StrokeEvaluator evaluator = decodeEvaluator(*file, classId(settings.stroke) + ".cae");
+            StrokeEvaluator evaluator =
+                decodeEvaluator(*file, strokeClassId(settings.stroke) + ".cae");
             const auto writer = makeStrokeWriter(settings.writer);
             StrokeLearner learner(settings, *writer, evaluator);
             learner.setInterrupt(&control->interrupt);
@@ -354,7 +356,7 @@ void StudioSession::launchLearning(int run, std::optional<LearnState> resumeFrom
                     lastResample = now;
                     snapshot->bestResample =
                         writeOneSample(*writer, snapshot->state.population.bestEver, settings.order,
-                                       mix64(settings.seed ^ 0xBE57u) + resamples++);
+                                       mix64(settings.seed ^ seed_salts::kBestSoFar) + resamples++);
                 }
                 post(this, [this, snapshot] {
                     runs_[static_cast<std::size_t>(snapshot->run)].state = snapshot->state;
@@ -456,8 +458,9 @@ void StudioSession::resampleBest(int run, std::uint64_t counter) {
     workers_->start([this, run, counter, best, settings] {
         try {
             const auto writer = makeStrokeWriter(settings.writer);
-            auto image = std::make_shared<GrayImage>(writeOneSample(
-                *writer, best, settings.order, mix64(settings.seed ^ 0xBE57u) ^ mix64(counter)));
+            auto image = std::make_shared<GrayImage>(
+                writeOneSample(*writer, best, settings.order,
+                               mix64(settings.seed ^ seed_salts::kBestSoFar) ^ mix64(counter)));
             post(this, [this, run, image] { emit bestResampled(run, *image); });
         } catch (const std::exception&) {
             // A picture for the eye only: a failure here leaves the previous one on screen.
@@ -488,30 +491,12 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
             learned.writer = state.settings.writer;
             learned.model = sample->model;
             sample->trajectories = galleryTrajectories(learned, count, seed);
-            std::vector<GrayImage> written;
-            std::vector<std::size_t> writtenIndex;
-            for (int k = 0; k < count; ++k) {
-                GrayImage image(28, 28, 0.0f);
-                try {
-                    WrittenStroke stroke =
-                        writer->write(sample->trajectories[static_cast<std::size_t>(k)], seed + k);
-                    if (!stroke.blank) {
-                        image = std::move(stroke.scored);
-                        written.push_back(image);
-                        writtenIndex.push_back(static_cast<std::size_t>(k));
-                    }
-                } catch (const InputError&) {
-                    // Unwritable (all points at one place): shown black, scored 0, as in Eq. 14.
-                }
-                sample->images.push_back(std::move(image));
-            }
-            sample->scores.assign(sample->images.size(), 0.0);
-            if (!written.empty()) {
-                const std::vector<double> scores = evaluator.score(written);
-                for (std::size_t i = 0; i < scores.size(); ++i) {
-                    sample->scores[writtenIndex[i]] = scores[i];
-                }
-            }
+            // Written and scored by the engine's one gallery function, as `--batch learn` and
+            // `run` write RUN/<class>/gallery: the same strokes with either writer.
+            StrokeFitness fitness(*writer, evaluator, static_cast<int>(sample->model.mean.size()),
+                                  1, state.settings.order, FitnessKind::Paper);
+            sample->images =
+                writeModelGallery(fitness, state.population.bestEver, count, seed, &sample->scores);
             // Fig. 11: the same k-means split the main job's report shows (largest style first).
             const std::vector<StyleVariant> styles = findStyleVariants(sample->images, 2);
             sample->variant.assign(sample->images.size(), 0);
@@ -607,35 +592,66 @@ void StudioSession::openProject(const QString& folder) {
     }
     workers_->start([this, what, folder] {
         try {
-            auto contents = std::make_shared<ProjectContents>(readProject(folder));
-            // Training records are read here, off the GUI thread (decoding validates too).
-            auto records = std::make_shared<std::map<StrokeClass, TrainingRecord>>();
-            for (const auto& [stroke, file] : contents->evaluators) {
-                (*records)[stroke] = decodeEvaluator(*file, classId(stroke) + ".cae").training();
-            }
-            post(this, [this, folder, contents, records] {
-                if (isLearning() || isTraining()) {
-                    fail(tr("Opening the project"), tr("Stop the training or learning first."));
-                    return;
-                }
-                evaluators_.clear();
-                for (const auto& [stroke, file] : contents->evaluators) {
-                    evaluators_[stroke] = {file, records->at(stroke)};
-                }
-                runs_.clear();
-                for (const LearnState& state : contents->runs) {
-                    runs_.push_back({state, false});
-                }
-                learnSettings_ = contents->learnSettings;
-                trainingOptions_ = contents->trainingOptions;
-                projectFolder_ = folder;
-                emit evaluatorsChanged();
-                emit runsChanged();
-                emit projectOpened(folder);
-            });
+            adoptContents(what, folder, readProject(folder), true);
         } catch (const std::exception& error) {
             post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
         }
+    });
+}
+
+void StudioSession::openRunFolder(const QString& folder) {
+    const QString what = tr("Opening the run folder");
+    if (isLearning() || isTraining()) {
+        fail(what, tr("Stop the training or learning first."));
+        return;
+    }
+    workers_->start([this, what, folder] {
+        try {
+            const RunFolderContents run = readRunFolder(folder.toStdString());
+            ProjectContents contents;
+            for (const auto& [stroke, file] : run.evaluators) {
+                contents.evaluators[stroke] =
+                    std::make_shared<const std::vector<std::uint8_t>>(readFileBytes(file));
+            }
+            contents.runs = run.runs;
+            contents.learnSettings = run.runs.empty() ? learnSettings_ : run.runs.back().settings;
+            contents.trainingOptions = trainingOptions_;
+            adoptContents(what, folder, std::move(contents), false);
+        } catch (const std::exception& error) {
+            post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
+        }
+    });
+}
+
+void StudioSession::adoptContents(const QString& what, const QString& folder, ProjectContents read,
+                                  bool isProject) {
+    auto contents = std::make_shared<ProjectContents>(std::move(read));
+    // Training records are read here, off the GUI thread (decoding validates too).
+    auto records = std::make_shared<std::map<StrokeClass, TrainingRecord>>();
+    for (const auto& [stroke, file] : contents->evaluators) {
+        (*records)[stroke] = decodeEvaluator(*file, strokeClassId(stroke) + ".cae").training();
+    }
+    post(this, [this, what, folder, contents, records, isProject] {
+        if (isLearning() || isTraining()) {
+            fail(what, tr("Stop the training or learning first."));
+            return;
+        }
+        evaluators_.clear();
+        for (const auto& [stroke, file] : contents->evaluators) {
+            evaluators_[stroke] = {file, records->at(stroke)};
+        }
+        runs_.clear();
+        for (const LearnState& state : contents->runs) {
+            runs_.push_back({state, false});
+        }
+        learnSettings_ = contents->learnSettings;
+        trainingOptions_ = contents->trainingOptions;
+        if (isProject) {
+            projectFolder_ = folder;
+        }
+        emit evaluatorsChanged();
+        emit runsChanged();
+        emit projectOpened(folder);
     });
 }
 

@@ -17,6 +17,7 @@
 #include "evaluation/verification.h"
 #include "learning/stroke_learner.h"
 #include "session/gallery_export.h"
+#include "session/project_file.h"
 #include "session/session_results.h"
 #include "strokes/stroke_dataset.h"
 
@@ -124,6 +125,12 @@ class StudioSession : public QObject {
     /// Opens on a worker; the session's evaluators, runs and settings are replaced when it has
     /// been read completely → projectOpened. Refused while anything is training or learning.
     void openProject(const QString& folder);
+    /// Opens what `--batch run --out DIR` or `--batch learn --out RUN` wrote (pipeline/
+    /// run_folder_contents.h) on a worker: its evaluators and every class's run (from its
+    /// checkpoint, so an unfinished one can be continued) replace the session's → projectOpened.
+    /// The project folder stays as it was (saving asks for one). Refused while anything is
+    /// training or learning.
+    void openRunFolder(const QString& folder);
 
     /// Reports a failure of work done outside the session's workers (a panel's own) the same
     /// way: workFailed.
@@ -169,6 +176,11 @@ class StudioSession : public QObject {
 
     void launchLearning(int run, std::optional<LearnState> resumeFrom);
     void fail(const QString& what, const QString& reason);
+    /// On a worker: decodes `contents`' evaluators, then on the GUI thread replaces the
+    /// session's evaluators, runs and settings with them (a project's folder becomes the
+    /// project folder).
+    void adoptContents(const QString& what, const QString& folder, ProjectContents contents,
+                       bool isProject);
     /// Runs `job` on a worker with its own decoded copy of the class's evaluator; a missing
     /// evaluator, or an exception from the job, reaches the user as `what` failing.
     void withEvaluator(const QString& what, StrokeClass stroke,
