@@ -63,7 +63,7 @@ class Commands {
     }
 
   private:
-    testing::ProcessResult run(const std::string& value) const {
+    calligraphy::testing::ProcessResult run(const std::string& value) const {
         return runStudio(commandLine(command_, out_) + " " + std::string(setting_.flag) + " " +
                          value);
     }

@@ -8,7 +8,6 @@ namespace calligraphy::ui {
 /// the user what to do next (open a run folder, train the evaluators, start a run), in place of
 /// empty charts and grey boxes. Its object name is "emptyState" (tests and screenshots find it).
 class EmptyState : public QLabel {
-    Q_OBJECT
   public:
     explicit EmptyState(const QString& text, QWidget* parent = nullptr);
 
