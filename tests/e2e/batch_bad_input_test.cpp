@@ -318,8 +318,8 @@ TEST(BadInputTable, EveryRowExitsTwoNamingTheThing) {
         {"--batch dataset info --dataset " + q(f / "a-folder.json"), {"a-folder.json"}},
         // Memory a setting needs.
         {"--batch learn --models " + m + " --out " + q(f / "r") +
-             " --class hengxiegou --population 100000 --samples 100000",
-         {"Np = 100000 and l = 100000 needs about", "TiB", "--population"}},
+             " --class hengxiegou --population 100000 --samples 1000",
+         {"Np = 100000 and l = 1000 needs about", "TiB", "--population"}},
         // Outputs that are not ours to replace.
         {"--batch run --out " + q(f / "a-file"), {"a-file", "exists and is not a folder"}},
         {"--batch learn --models " + m + kTinyLearn + " --out " + q(f / "a-file"),
