@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     shoot(window, QStringLiteral("datasetBrowserDock"), out + QStringLiteral("/dataset.png"));
+    // A first start: the panels with nothing yet say what to do next.
+    shoot(window, QStringLiteral("evaluatorDock"), out + QStringLiteral("/evaluator-empty.png"));
+    shoot(window, QStringLiteral("evolutionDock"), out + QStringLiteral("/evolution-empty.png"));
+    shoot(window, QStringLiteral("galleryDock"), out + QStringLiteral("/gallery-empty.png"));
 
     EvaluatorPanel& evaluator = *window.evaluatorPanel();
     window.findChild<QDockWidget*>(QStringLiteral("evaluatorDock"))->raise();
