@@ -5,6 +5,7 @@ calligraphy_engine_module(SOURCES
   learned_model.cpp
   path_genome.cpp
   learning_run_folder.cpp
+  model_gallery.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
   stroke_priors.cpp
