@@ -43,6 +43,7 @@ double classSampleQuality(const SampleMeasure& sample, const StrokePriors& prior
            std::exp(-6.0 * extentExcess(sample.inkWidthMm, sample.inkHeightMm, sample.strokeWidthMm,
                                         priors, 0.08)) *
            std::exp(-6.0 * peakWidthExcess(sample.peakWidthMm, priors, 0.08)) *
+           std::exp(-3.0 * turningExcess(sample.turning, priors)) *
            std::exp(-3.0 * std::max(0.0, sample.retrace - 1.1)) * (0.2 + 0.8 * sample.direction);
 }
 
@@ -138,6 +139,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
                 measures[s].peakWidthMm = motion.peakWidthMm;
                 measures[s].retrace = motion.retrace();
                 measures[s].direction = directionAgreement(motion.shape, *guide_.priors);
+                measures[s].turning = totalTurning(motion.shape);
             }
         } catch (const InputError&) {
             written[s] = 0;  // unwritable sample (e.g. collapsed to one point): scores 0

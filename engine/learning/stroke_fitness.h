@@ -58,11 +58,12 @@ struct SampleMeasure {
     double peakWidthMm = 0;    ///< the brush's largest width (StrokeMotion)
     double retrace = 1;        ///< path / centre line (StrokeMotion)
     double direction = 1;      ///< directionAgreement of its path
+    double turning = 0;        ///< totalTurning of its path's shape
     double quality = 0;        ///< the class fitness of this one sample (classSampleQuality)
 };
 
 /// The class fitness of one sample: score · (0.02 + 0.98·P(class)) · e^(−6·extent excess, aimed
-/// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside)
+/// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside) · e^(−3·turning excess)
 /// · e^(−3·max(0, retrace − 1.1)) · (0.2 + 0.8·direction). Each factor is softened (none reaches
 /// 0 on its own) so that early generations, where most samples are poor, still rank.
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors);

@@ -131,6 +131,13 @@ StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass strok
     if (!peaks.empty()) {
         priors.peakWidthHighMm = quantile(peaks, 0.95);
     }
+    std::vector<double> turnings;
+    for (const PathShape& median : priors.medians) {
+        turnings.push_back(totalTurning(median));
+    }
+    if (!turnings.empty()) {
+        priors.turningHigh = quantile(turnings, 0.95);
+    }
     std::vector<SampleSpec> test = selectClassSamples(dataset, stroke).test;
     test.resize(std::min<std::size_t>(test.size(), 25));
     priors.realDiversity = meanPairwiseDifference(renderSamples(dataset, test));
@@ -170,6 +177,24 @@ double extentExcess(double widthMm, double heightMm, double strokeWidthMm,
     return outside(length, priors.lengthLowMm, priors.lengthHighMm) +
            outside(aspect, priors.aspectLow, priors.aspectHigh) +
            outside(strokeWidthMm, priors.widthLowMm, priors.widthHighMm);
+}
+
+double totalTurning(const PathShape& shape) {
+    double turning = 0;
+    for (std::size_t i = 2; i < shape.x.size(); ++i) {
+        const double ax = shape.x[i - 1] - shape.x[i - 2], ay = shape.y[i - 1] - shape.y[i - 2];
+        const double bx = shape.x[i] - shape.x[i - 1], by = shape.y[i] - shape.y[i - 1];
+        if ((ax != 0 || ay != 0) && (bx != 0 || by != 0)) {
+            turning += std::abs(std::atan2(ax * by - ay * bx, ax * bx + ay * by));
+        }
+    }
+    return turning;
+}
+
+double turningExcess(double turning, const StrokePriors& priors) {
+    // A floor of a quarter turn: a class of straight strokes still lets a stroke bend a little.
+    const double high = std::max(priors.turningHigh, 0.5 * 3.14159265358979323846);
+    return turning > high ? std::log(turning / high) : 0.0;
 }
 
 double peakWidthExcess(double peakWidthMm, const StrokePriors& priors, double margin) {

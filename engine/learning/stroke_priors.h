@@ -31,6 +31,10 @@ struct StrokePriors {
     /// 95 % quantile of the widest place of the outline: twice the largest distance from a
     /// median point to the outline. What keeps a learnt stroke from ending in a blob.
     double peakWidthHighMm = 0;
+    /// 95 % quantile of the medians' total turning (totalTurning of their shapes, radians): a
+    /// 横 barely turns, a 竖折折钩 turns about 3.5 rad; a wavy bar or a curl turns more than its
+    /// class ever does.
+    double turningHigh = 0;
     std::vector<PathShape> medians;  ///< up to 120
     double realDiversity = 0;
 };
@@ -56,6 +60,12 @@ double directionAgreement(const PathShape& shape, const StrokePriors& priors);
 /// at each end (the fitness aims inside it, so that samples land in it).
 double extentExcess(double widthMm, double heightMm, double strokeWidthMm,
                     const StrokePriors& priors, double margin = 0.0);
+
+/// The sum of the absolute angles between consecutive segments of a shape (radians).
+double totalTurning(const PathShape& shape);
+/// How far (log units) a path turning `turning` radians lies beyond the class's 95 % total
+/// turning; 0 inside or when unknown.
+double turningExcess(double turning, const StrokePriors& priors);
 
 /// How far (log units) a stroke whose widest place is `peakWidthMm` lies beyond the class's
 /// 95 % widest place, narrowed by `margin`; 0 inside or when either is unknown.

@@ -106,6 +106,26 @@ TEST(StrokePriors, TrueScaleRangesComeFromRealStrokes) {
     EXPECT_LT(strokeBoxScale(duanpie, 60), strokeBoxScale(heng, 60));
 }
 
+TEST(StrokePriors, RealStrokesSayHowWideAndHowCurvedTheClassIs) {
+    const StrokePriors& heng = hengPriors();
+    EXPECT_GT(heng.peakWidthHighMm, heng.widthHighMm);  // the widest place beats the mean width
+    EXPECT_LT(heng.peakWidthHighMm, 20.0);
+    EXPECT_LT(heng.turningHigh, 3.0);  // a 横 hardly turns
+    EXPECT_EQ(peakWidthExcess(0.5 * heng.peakWidthHighMm, heng), 0.0);
+    EXPECT_GT(peakWidthExcess(2 * heng.peakWidthHighMm, heng), 0.5);
+    PathShape bar, zigzag;
+    for (int i = 0; i < kShapePoints; ++i) {
+        bar.x.push_back(i);
+        bar.y.push_back(0);
+        zigzag.x.push_back(i);
+        zigzag.y.push_back(i % 2);
+    }
+    EXPECT_NEAR(totalTurning(bar), 0.0, 1e-12);
+    EXPECT_GT(totalTurning(zigzag), 10.0);
+    EXPECT_EQ(turningExcess(totalTurning(bar), heng), 0.0);
+    EXPECT_GT(turningExcess(totalTurning(zigzag), heng), 1.0);
+}
+
 TEST(ClassFitness, EachIngredientLowersAPoorSample) {
     const StrokePriors& priors = hengPriors();
     SampleMeasure good;
@@ -117,33 +137,52 @@ TEST(ClassFitness, EachIngredientLowersAPoorSample) {
     good.strokeWidthMm = 0.5 * (priors.widthLowMm + priors.widthHighMm);
     const double best = classSampleQuality(good, priors);
     EXPECT_NEAR(best, 0.9, 1e-9);
-    SampleMeasure rejected = good, scrubbed = good, backwards = good, huge = good;
+    good.peakWidthMm = 0.8 * priors.peakWidthHighMm;
+    good.turning = 0.1;
+    SampleMeasure rejected = good, scrubbed = good, backwards = good, huge = good, blob = good,
+                  curled = good;
+    blob.peakWidthMm = 2.5 * priors.peakWidthHighMm;         // a stroke ending in a blot
+    curled.turning = 3 * std::max(priors.turningHigh, 1.6);  // a wavy bar, a curled end
     rejected.classProbability = 0;
     scrubbed.retrace = 2;
     backwards.direction = 0;
     huge.inkWidthMm *= 4;
     huge.inkHeightMm *= 4;
-    for (const SampleMeasure& poor : {rejected, scrubbed, backwards, huge}) {
+    for (const SampleMeasure& poor : {rejected, scrubbed, backwards, huge, blob, curled}) {
         EXPECT_LT(classSampleQuality(poor, priors), 0.5 * best);
     }
     // Variety: samples that all look alike lose part of their fitness.
     EXPECT_LT(classModelFitness({0.8, 0.8}, 0.0, priors),
               classModelFitness({0.8, 0.8}, priors.realDiversity, priors));
     EXPECT_DOUBLE_EQ(classModelFitness({0.8, 0.8}, priors.realDiversity, priors), 0.8);
+    // ... and so do samples that vary far more than real strokes of the class.
+    EXPECT_LT(classModelFitness({0.8, 0.8}, 4 * priors.realDiversity, priors),
+              classModelFitness({0.8, 0.8}, priors.realDiversity, priors));
 }
 
 TEST(ClassFitness, InitialModelsAreStrokesOfTheClassSizeInsideTheBox) {
     const StrokePriors& priors = hengPriors();
     const double box = strokeBoxScale(priors, 60);
-    const DeBounds bounds = trajectoryModelBounds(6, box);
+    const DeBounds bounds = trajectoryModelBounds(6, box, TrajectoryEncoding::Path);
     Random random(5);
     for (int k = 0; k < 20; ++k) {
         const std::vector<double> omega = strokeShapedMember(6, priors, 60, random);
         ASSERT_EQ(omega.size(), bounds.lower.size());
         for (std::size_t j = 0; j < omega.size(); ++j) {
-            EXPECT_GE(omega[j], bounds.lower[j]);
+            EXPECT_GE(omega[j], bounds.lower[j] - 1e-12);
             EXPECT_LE(omega[j], bounds.upper[j] + 1e-12);
         }
+        // Its mean path lies in the box, at least as long as the class's short real strokes.
+        const TrajectoryModel model = decodeTrajectoryModel(omega, TrajectoryEncoding::Path);
+        double length = 0;
+        for (std::size_t t = 0; t < model.mean.size(); ++t) {
+            EXPECT_LE(std::max(model.mean[t].x, model.mean[t].y), box + 1e-9);
+            if (t > 0) {
+                length += std::hypot(model.mean[t].x - model.mean[t - 1].x,
+                                     model.mean[t].y - model.mean[t - 1].y);
+            }
+        }
+        EXPECT_GE(length * 60, std::min(priors.lengthLowMm, box * 60) - 1e-6);
     }
     EXPECT_THROW(trajectoryModelBounds(6, 0.0), std::invalid_argument);
 }
