@@ -24,7 +24,6 @@ add_library(calligraphy_ui STATIC
   gallery/envelope_view.cpp
   gallery/gallery_panel.cpp
   session/gallery_export.cpp
-  session/project_file.cpp
   session/studio_session.cpp
   session/worker_threads.cpp
   session/writing_playback.cpp

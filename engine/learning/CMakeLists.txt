@@ -9,6 +9,7 @@ calligraphy_engine_module(SOURCES
   stroke_priors.cpp
   stroke_type_check.cpp
   stroke_type_training.cpp
+  studio_project.cpp
   test_problems.cpp
   trajectory_model.cpp
   PUBLIC core evaluation robot strokes trajectory PRIVATE io

@@ -21,11 +21,10 @@ const SealedFormat kCheckpointFormat{{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}
 // Version 1's bare magic, recognised to say what it is.
 constexpr char kVersion1Magic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
 
-// The limits `learn` accepts on its command line (app/batch/learn_command.cpp).
-constexpr std::uint64_t kMaxGenerations = 100000000;
-constexpr std::uint64_t kMaxPopulation = 100000;
-constexpr std::uint64_t kMaxSamples = 100000;
-constexpr std::uint64_t kMaxPoints = 1000;
+constexpr std::uint64_t kMaxGenerations = kMaxStoredGenerations;
+constexpr std::uint64_t kMaxPopulation = kMaxStoredPopulation;
+constexpr std::uint64_t kMaxSamples = kMaxStoredSamples;
+constexpr std::uint64_t kMaxPoints = kMaxStoredPoints;
 constexpr int kImageSide = AutoEncoder::kImageSize;
 
 void putDouble(ByteWriter& out, double value) {

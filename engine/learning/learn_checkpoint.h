@@ -13,6 +13,13 @@ namespace calligraphy {
 /// the fitness kind (issue 13).
 inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
+/// The largest settings a stored run may hold (a checkpoint, a studio project's settings): the
+/// limits `learn` accepts on its command line (app/batch/learn_command.cpp).
+inline constexpr int kMaxStoredGenerations = 100000000;
+inline constexpr int kMaxStoredPopulation = 100000;
+inline constexpr int kMaxStoredSamples = 100000;
+inline constexpr int kMaxStoredPoints = 1000;
+
 /// Checkpoint file: the settings, the population, the history and the images, in the sealed
 /// envelope (magic `CSLEARN` CR LF ^Z). Deliberately no timings, so an interrupted and an
 /// uninterrupted run leave identical checkpoints. InputError when the state is too large for

@@ -23,3 +23,6 @@ calligraphy_add_test(NAME learn_checkpoint_test LABELS unit
 
 calligraphy_add_test(NAME learn_memory_test LABELS unit
   SOURCES learn_memory_test.cpp LIBS calligraphy_engine)
+
+calligraphy_add_test(NAME studio_project_test LABELS unit
+  SOURCES studio_project_test.cpp LIBS calligraphy_engine)

@@ -13,9 +13,9 @@
 #include "evaluation/model_file.h"
 #include "export/gallery_samples.h"
 #include "io/image_file.h"
+#include "learning/studio_project.h"
 #include "pipeline/style_variants.h"
 #include "robot/stroke_writer.h"
-#include "session/project_file.h"
 #include "session/worker_threads.h"
 #include "strokes/image_import.h"
 #include "strokes/training_sets.h"
@@ -566,7 +566,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     if (!claimProjectFolder(folder, what)) {
         return;
     }
-    auto contents = std::make_shared<ProjectContents>();
+    auto contents = std::make_shared<StudioProject>();
     for (const auto& [stroke, entry] : evaluators_) {
         contents->evaluators[stroke] = entry.file;
     }
@@ -578,7 +578,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     projectFolder_ = folder;
     if (wait) {
         try {
-            writeProject(folder, *contents);
+            writeStudioProject(folder.toStdString(), *contents);
             emit projectSaved(folder);
         } catch (const std::exception& error) {
             fail(what, reasonOf(error));
@@ -587,7 +587,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     }
     workers_->start([this, what, folder, contents] {
         try {
-            writeProject(folder, *contents);
+            writeStudioProject(folder.toStdString(), *contents);
             post(this, [this, folder] { emit projectSaved(folder); });
         } catch (const std::exception& error) {
             post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
@@ -601,13 +601,14 @@ void StudioSession::openProject(const QString& folder) {
         fail(what, tr("Stop the training or learning first."));
         return;
     }
-    // A folder that is not there is for readProject to name; an existing one is claimed.
+    // A folder that is not there is for readStudioProject to name; an existing one is claimed.
     if (std::filesystem::is_directory(folder.toStdString()) && !claimProjectFolder(folder, what)) {
         return;
     }
     workers_->start([this, what, folder] {
         try {
-            auto contents = std::make_shared<ProjectContents>(readProject(folder));
+            auto contents =
+                std::make_shared<StudioProject>(readStudioProject(folder.toStdString()));
             // Training records are read here, off the GUI thread (decoding validates too).
             auto records = std::make_shared<std::map<StrokeClass, TrainingRecord>>();
             for (const auto& [stroke, file] : contents->evaluators) {

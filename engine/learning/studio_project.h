@@ -1,0 +1,73 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "evaluation/evaluator_training.h"
+#include "learning/stroke_learner.h"
+
+namespace calligraphy {
+
+/// A studio project is a folder (our choice: plain files a user can also feed to `--batch`):
+///
+///   FOLDER/project.json           {"format": "calligraphy-studio-project", "version": 1,
+///                                  "dataset": "embedded", "learn": {settings…},
+///                                  "training": {"maxEpochs", "patience", "seed"},
+///                                  "evaluators": [{"class", "file"}…],
+///                                  "runs": [{"class", "file"}…]}
+///   FOLDER/models/<class>.cae     the evaluators, as `--batch train-evaluator` writes them
+///   FOLDER/runs/NN-<class>.checkpoint   each run's state, as `--batch learn` checkpoints it
+///
+/// No Qt: the studio (ui/session) calls these, and the fuzzer (tests/fuzz/fuzz_project_file)
+/// reads project.json through the very same parser.
+
+/// One file project.json names: a path relative to the project folder.
+struct StudioProjectEntry {
+    StrokeClass stroke = StrokeClass::Heng;
+    std::string file;
+};
+
+/// What project.json itself holds.
+struct StudioProjectManifest {
+    LearnSettings learnSettings;      ///< the Evolution panel's settings (fitness: Paper)
+    TrainingOptions trainingOptions;  ///< the Evaluator panel's (maxEpochs, patience, seed)
+    std::vector<StudioProjectEntry> evaluators;  ///< at most one per class
+    std::vector<StudioProjectEntry> runs;
+};
+
+/// project.json's text (two-space indented, keys sorted). 64-bit seeds travel as decimal text,
+/// since JSON numbers are doubles.
+std::string studioProjectJson(const StudioProjectManifest& manifest);
+
+/// Parses project.json (core/json_reading.h's limits: 16 MiB, 64 levels). InputError naming
+/// `where` and the key for: not JSON, another "format" or "version", a missing key or one of
+/// the wrong type, an integer that is not whole or out of range, learning settings outside
+/// what `learn` accepts (checkLearnSettings and the checkpoint's bounds), a seed that is not a
+/// 64-bit whole number in decimal, training epochs or patience below 1, an unknown class, a
+/// second evaluator of one class, or a file that is not a plain relative path inside the
+/// project folder (empty, absolute, containing ".." or a NUL).
+StudioProjectManifest parseStudioProjectJson(const std::string& text, const std::string& where);
+
+/// Everything a studio project holds: the manifest's settings with the files' contents.
+struct StudioProject {
+    std::map<StrokeClass, std::shared_ptr<const std::vector<std::uint8_t>>> evaluators;  ///< .cae
+    std::vector<LearnState> runs;
+    LearnSettings learnSettings;
+    TrainingOptions trainingOptions;
+};
+
+/// Writes the project into `folder` (created when missing): every file atomically and
+/// project.json last, so an interrupted save leaves the previous project.json pointing at
+/// complete files. Call from a worker thread (it encodes checkpoints and writes megabytes).
+void writeStudioProject(const std::filesystem::path& folder, const StudioProject& project);
+
+/// Reads and validates a project: parseStudioProjectJson, then every model and checkpoint it
+/// names is read and decoded (their own validation), and each must hold the class its entry
+/// names. InputError naming the file and the reason for anything missing or malformed.
+StudioProject readStudioProject(const std::filesystem::path& folder);
+
+}  // namespace calligraphy

@@ -1,0 +1,253 @@
+// The studio's project folder (learning/studio_project.h): project.json's parser and printer,
+// the folder written and read back with its evaluator and runs, and every refusal naming the
+// key and the reason.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "evaluation/model_file.h"
+#include "learning/learn_checkpoint.h"
+#include "learning/studio_project.h"
+#include "support/test_files.h"
+
+using namespace calligraphy;
+using calligraphy::testing::contains;
+using calligraphy::testing::errorMessage;
+using calligraphy::testing::freshFolder;
+
+namespace {
+
+// A real run's state: a short run with an untrained evaluator (enough for the files).
+const LearnState& realState() {
+    static const LearnState state = [] {
+        static StrokeEvaluator evaluator(StrokeClass::Na);
+        static const auto writer = makeStrokeWriter(WriterKind::Kinematic);
+        LearnSettings s;
+        s.stroke = StrokeClass::Na;
+        s.generations = 4;
+        s.populationSize = 4;
+        s.samples = 1;
+        s.fitness = FitnessKind::Paper;  // the studio's
+        StrokeLearner learner(s, *writer, evaluator);
+        learner.start();
+        learner.step();
+        return learner.state();
+    }();
+    return state;
+}
+
+StudioProjectManifest someManifest() {
+    StudioProjectManifest manifest;
+    LearnSettings& learn = manifest.learnSettings;
+    learn.stroke = StrokeClass::HengZheGou;
+    learn.generations = 150;
+    learn.populationSize = 30;
+    learn.samples = 4;
+    learn.points = 7;
+    learn.F = 0.85;
+    learn.Cr = 0.3;
+    learn.seed = 18446744073709551615u;  // all 64 bits survive (as text)
+    learn.order = PointOrder::SortedXY;
+    learn.writer = WriterKind::Simulated;
+    learn.fitness = FitnessKind::Paper;
+    manifest.trainingOptions.maxEpochs = 12;
+    manifest.trainingOptions.patience = 3;
+    manifest.trainingOptions.seed = 9;
+    manifest.evaluators = {{StrokeClass::Na, "models/na.cae"}};
+    manifest.runs = {{StrokeClass::Na, "runs/01-na.checkpoint"}};
+    return manifest;
+}
+
+std::string refusal(const std::string& text) {
+    return errorMessage<InputError>([&] { parseStudioProjectJson(text, "P/project.json"); });
+}
+
+// `good` with the first `from` replaced by `to` (which must be there).
+std::string edited(const std::string& from, const std::string& to) {
+    std::string text = studioProjectJson(someManifest());
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(StudioProject, ProjectJsonReadsBackWhatItPrints) {
+    const StudioProjectManifest manifest = someManifest();
+    const StudioProjectManifest back = parseStudioProjectJson(studioProjectJson(manifest), "p");
+    const LearnSettings& a = manifest.learnSettings;
+    const LearnSettings& b = back.learnSettings;
+    EXPECT_EQ(b.stroke, a.stroke);
+    EXPECT_EQ(b.generations, a.generations);
+    EXPECT_EQ(b.populationSize, a.populationSize);
+    EXPECT_EQ(b.samples, a.samples);
+    EXPECT_EQ(b.points, a.points);
+    EXPECT_EQ(b.F, a.F);
+    EXPECT_EQ(b.Cr, a.Cr);
+    EXPECT_EQ(b.seed, a.seed);
+    EXPECT_EQ(b.order, a.order);
+    EXPECT_EQ(b.writer, a.writer);
+    EXPECT_EQ(b.fitness, FitnessKind::Paper);
+    EXPECT_EQ(back.trainingOptions.maxEpochs, 12);
+    EXPECT_EQ(back.trainingOptions.patience, 3);
+    EXPECT_EQ(back.trainingOptions.seed, 9u);
+    ASSERT_EQ(back.evaluators.size(), 1u);
+    EXPECT_EQ(back.evaluators[0].file, "models/na.cae");
+    ASSERT_EQ(back.runs.size(), 1u);
+    EXPECT_EQ(back.runs[0].stroke, StrokeClass::Na);
+    EXPECT_EQ(back.runs[0].file, "runs/01-na.checkpoint");
+}
+
+// What the studio wrote before the reader left Qt (QJsonDocument::toJson: four-space indent,
+// sorted keys, integral numbers without a fraction) still opens.
+TEST(StudioProject, ReadsTheProjectJsonQtWrote) {
+    const std::string qtWritten = R"({
+    "dataset": "embedded",
+    "evaluators": [
+        {
+            "class": "heng",
+            "file": "models/heng.cae"
+        }
+    ],
+    "format": "calligraphy-studio-project",
+    "learn": {
+        "Cr": 0.6,
+        "F": 0.9,
+        "class": "heng",
+        "generations": 2000,
+        "order": "as-given",
+        "points": 6,
+        "population": 60,
+        "samples": 8,
+        "seed": "1",
+        "writer": "kinematic"
+    },
+    "runs": [
+    ],
+    "training": {
+        "maxEpochs": 40,
+        "patience": 6,
+        "seed": "1"
+    },
+    "version": 1
+}
+)";
+    const StudioProjectManifest manifest = parseStudioProjectJson(qtWritten, "p");
+    EXPECT_EQ(manifest.learnSettings.generations, 2000);
+    EXPECT_EQ(manifest.learnSettings.F, 0.9);
+    EXPECT_EQ(manifest.trainingOptions.maxEpochs, 40);
+    ASSERT_EQ(manifest.evaluators.size(), 1u);
+    EXPECT_EQ(manifest.evaluators[0].stroke, StrokeClass::Heng);
+    EXPECT_TRUE(manifest.runs.empty());
+}
+
+TEST(StudioProject, BadProjectJsonNamesTheKeyAndTheReason) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"{", "not valid JSON"},
+        {"[1]", "not a calligraphy studio project"},
+        {R"({"format": 1})", "not a calligraphy studio project"},
+        {R"({"format": "calligraphy-studio-project"})", "missing \"version\""},
+        {edited("\"version\": 1", "\"version\": 2"), "project version 2"},
+        {edited("\"version\": 1", "\"version\": \"1\""), "\"version\" must be a whole number"},
+        {edited("\"embedded\"", "\"mine\""), "\"dataset\" must be \"embedded\""},
+        {edited("\"learn\": {", "\"learn\": 1, \"x\": {"), "\"learn\": must be an object"},
+        {edited("\"generations\": 150", "\"generations\": 0"), "\"generations\" is 0, not in [1,"},
+        {edited("\"generations\": 150", "\"generations\": 1e999"), "not valid JSON"},
+        {edited("\"generations\": 150", "\"generations\": 1.5"), "\"generations\" must be a whole"},
+        {edited("\"generations\": 150", "\"generations\": 99999999999999999999"),
+         "\"generations\" is"},
+        {edited("\"population\": 30", "\"population\": -4"), "\"population\" is -4"},
+        {edited("\"samples\": 4", "\"samples\": \"4\""), "\"samples\" must be a whole number"},
+        {edited("\"points\": 7", "\"points\": 1001"), "\"points\" is 1001"},
+        {edited("\"F\": 0.85", "\"F\": 3"), "F"},
+        {edited("\"Cr\": 0.3", "\"Cr\": null"), "\"Cr\" must be a number"},
+        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": 5"), "\"seed\" must be a string"},
+        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": \"18446744073709551616\""),
+         "\"seed\" must be a whole number"},
+        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": \"-1\""),
+         "\"seed\" must be a whole number"},
+        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": \"\""),
+         "\"seed\" must be a whole number"},
+        {edited("\"sorted-xy\"", "\"random\""), "\"order\": unknown point order 'random'"},
+        {edited("\"simulated\"", "\"laser\""), "\"writer\": unknown writer 'laser'"},
+        {edited("\"class\": \"hengzhegou\"", "\"class\": \"dian\""),
+         "\"learn\": unknown stroke class \"dian\""},
+        {edited("\"maxEpochs\": 12", "\"maxEpochs\": 0"), "\"training\": \"maxEpochs\" is 0"},
+        {edited("\"patience\": 3", "\"patience\": true"), "\"patience\" must be a whole number"},
+        {edited("\"seed\": \"9\"", "\"seed\": \"9x\""), "\"training\": \"seed\" must be"},
+        {edited("\"evaluators\": [", "\"evaluators\": {}, \"x\": ["),
+         "\"evaluators\" must be an array"},
+        {edited("\"models/na.cae\"", "\"/etc/passwd\""),
+         "evaluators\" entry 1: \"file\" is an "
+         "absolute path"},
+        {edited("\"models/na.cae\"", "\"../other/na.cae\""), "climbs out of the project folder"},
+        {edited("\"models/na.cae\"", "\"\""), "\"file\" is empty"},
+        {edited("\"models/na.cae\"", "\"models/na\\u0000.cae\""), "contains a NUL character"},
+        {edited("\"runs/01-na.checkpoint\"", "3"), "\"runs\" entry 1: \"file\" must be a string"},
+        {edited("\"class\": \"na\",\n      \"file\": \"runs", "\"file\": \"runs"),
+         "\"runs\" entry 1: missing \"class\""},
+        {edited("\"models/na.cae\"\n    }",
+                "\"models/na.cae\"\n    }, {\"class\": \"na\", "
+                "\"file\": \"models/b.cae\"}"),
+         "names two evaluators of class \"na\" (entries 1 and 2)"},
+    };
+    for (const auto& [text, expected] : cases) {
+        const std::string message = refusal(text);
+        EXPECT_TRUE(contains(message, "P/project.json")) << text << "\n→ " << message;
+        EXPECT_TRUE(contains(message, expected)) << text << "\n→ " << message;
+    }
+}
+
+TEST(StudioProject, AFolderWrittenReadsBackWithItsEvaluatorAndRuns) {
+    const auto folder = freshFolder("studio-project-round-trip");
+    StudioProject project;
+    StrokeEvaluator evaluator(StrokeClass::Na);
+    project.evaluators[StrokeClass::Na] =
+        std::make_shared<const std::vector<std::uint8_t>>(encodeEvaluator(evaluator));
+    project.runs = {realState(), realState()};
+    project.learnSettings = someManifest().learnSettings;
+    project.trainingOptions.maxEpochs = 7;
+    writeStudioProject(folder / "p", project);
+    EXPECT_TRUE(std::filesystem::is_regular_file(folder / "p" / "runs" / "02-na.checkpoint"));
+
+    const StudioProject back = readStudioProject(folder / "p");
+    ASSERT_EQ(back.evaluators.count(StrokeClass::Na), 1u);
+    EXPECT_EQ(*back.evaluators.at(StrokeClass::Na), *project.evaluators.at(StrokeClass::Na));
+    ASSERT_EQ(back.runs.size(), 2u);
+    EXPECT_EQ(encodeCheckpoint(back.runs[1]), encodeCheckpoint(realState()));
+    EXPECT_EQ(back.learnSettings.seed, project.learnSettings.seed);
+    EXPECT_EQ(back.trainingOptions.maxEpochs, 7);
+
+    // A checkpoint of another class under a run's entry is named, not loaded as that class.
+    const std::vector<std::uint8_t> json = readFileBytes(folder / "p" / "project.json");
+    StudioProjectManifest manifest =
+        parseStudioProjectJson(std::string(json.begin(), json.end()), "p");
+    manifest.runs[0].stroke = StrokeClass::Heng;
+    writeFileAtomically(folder / "p" / "project.json", studioProjectJson(manifest));
+    const std::string message = errorMessage<InputError>([&] { readStudioProject(folder / "p"); });
+    EXPECT_TRUE(contains(message,
+                         "01-na.checkpoint: holds a run of class \"na\", project.json "
+                         "says \"heng\""))
+        << message;
+}
+
+TEST(StudioProject, AFolderWithoutProjectJsonOrWithBrokenFilesIsNamed) {
+    const auto folder = freshFolder("studio-project-missing");
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { readStudioProject(folder); }),
+                         "project.json: no such file (not a studio project folder)"));
+
+    StudioProject project;
+    project.runs = {realState()};
+    writeStudioProject(folder, project);
+    std::filesystem::remove(folder / "runs" / "01-na.checkpoint");
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { readStudioProject(folder); }),
+                         "01-na.checkpoint: no such file"));
+    writeFileAtomically(folder / "runs" / "01-na.checkpoint", std::string("not a checkpoint"));
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([&] { readStudioProject(folder); }), "01-na.checkpoint"));
+}
