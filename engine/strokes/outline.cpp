@@ -97,9 +97,16 @@ OutlinePath parseSvgPath(std::string_view text) {
 namespace {
 
 // Subdivision count for a curve whose control polygon deviates `deviation` from its chord:
-// the error of n uniform segments falls as 1/n², so n = sqrt(deviation / tolerance).
+// the error of n uniform segments falls as 1/n², so n = sqrt(deviation / tolerance), 1…64.
+// The triangle inequality makes the deviation ≥ 0, but rounding leaves it a hair below zero
+// for collinear control points: its square root was NaN, cast to int (undefined behaviour;
+// fuzz_dataset_file found it). Such a curve is straight: one segment.
 int segmentCount(float deviation, float tolerance) {
-    return std::clamp(static_cast<int>(std::ceil(std::sqrt(deviation / tolerance))), 1, 64);
+    if (!(deviation > 0) || !(tolerance > 0)) {
+        return 1;
+    }
+    const float n = std::ceil(std::sqrt(deviation / tolerance));
+    return n < 64 ? std::max(1, static_cast<int>(n)) : 64;
 }
 
 float distance(Point2 a, Point2 b) {

@@ -45,3 +45,13 @@ TEST(Outline, FlattenedQuadraticStaysOnTheCurve) {
     // Length of the parabola y = x(100-x)/50 over [0, 100] is about 147.9.
     EXPECT_NEAR(polylineLength(line), 147.9, 0.5);
 }
+
+TEST(Outline, ACurveWithCollinearControlPointsIsOneStraightSegment) {
+    // In float, |c p0| + |p0 p1| - |c p1| is -9.5e-7 here, not 0: its square root was NaN and
+    // the segment count undefined behaviour (fuzz_dataset_file, tests/fuzz/regressions/).
+    const auto polygons = flattenOutline(parseSvgPath("M 0 0 Q 2.25 4.5 6.75 13.5 Z"));
+    ASSERT_EQ(polygons.size(), 1u);
+    ASSERT_EQ(polygons[0].size(), 2u);
+    EXPECT_FLOAT_EQ(polygons[0].back().x, 6.75f);
+    EXPECT_FLOAT_EQ(polygons[0].back().y, 13.5f);
+}
