@@ -14,12 +14,18 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 shift || true
 all=(dataset_file model_file checkpoint run_config trajectory_json learned_model brush_profile
-     image_import calibration_photo)
+     project_file image_import calibration_photo)
 harnesses=("${all[@]}")
 [[ $# -eq 0 ]] || harnesses=("$@")
 
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
+# The preset builds the harnesses and the seed maker with the engine modules they link
+# (target calligraphy_fuzzers); naming harnesses builds just those.
+if [[ $# -eq 0 ]]; then
+  cmake --build --preset fuzz
+else
+  cmake --build --preset fuzz --target fuzz_seeds "${harnesses[@]/#/fuzz_}"
+fi
 
 build=build/fuzz
 bin=$build/tests/fuzz

@@ -12,18 +12,37 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/nn/gemm.cpp
 set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/pipeline/run_report.cpp
   DIRECTORY ${PROJECT_SOURCE_DIR}/engine/pipeline PROPERTIES COMPILE_OPTIONS -Wno-error)
 
-set(_harnesses
-  dataset_file model_file checkpoint run_config trajectory_json learned_model brush_profile
-  image_import calibration_photo)
-foreach(name IN LISTS _harnesses)
+# Each harness links the engine modules its reader lives in (and what they use), not the whole
+# engine: the fuzz build then compiles only what some harness runs (export/, the gallery and
+# machine-program writers, reads nothing from outside and is left out).
+set(_harness_modules
+  "dataset_file=strokes" "model_file=evaluation" "checkpoint=learning" "run_config=pipeline"
+  "trajectory_json=trajectory" "learned_model=learning" "brush_profile=calibration"
+  "project_file=learning" "image_import=strokes" "calibration_photo=calibration,io,robot")
+set(_harnesses)
+foreach(entry IN LISTS _harness_modules)
+  string(REGEX REPLACE "[=,]" ";" entry "${entry}")
+  list(POP_FRONT entry name)
+  list(TRANSFORM entry PREPEND calligraphy::)
+  list(APPEND _harnesses ${name})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   calligraphy_target(fuzz_${name})
-  target_link_libraries(fuzz_${name} PRIVATE calligraphy_engine ZLIB::ZLIB)
+  # core: fuzz_support.h's InputError.
+  target_link_libraries(fuzz_${name} PRIVATE calligraphy::core ${entry} ZLIB::ZLIB)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
 # The seed maker is an ordinary program (a main of its own), instrumented like the engine.
 add_executable(fuzz_seeds fuzz_seeds.cpp)
 calligraphy_target(fuzz_seeds)
-target_link_libraries(fuzz_seeds PRIVATE calligraphy_engine opencv_imgcodecs opencv_imgproc)
+target_link_libraries(fuzz_seeds PRIVATE calligraphy::calibration calligraphy::learning
+                                         opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(fuzz_seeds PRIVATE CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# What the fuzz preset builds (CMakePresets.json, buildPresets "fuzz": "targets"): the
+# harnesses and the seed maker, and the engine modules they link, nothing else.
+add_custom_target(calligraphy_fuzzers)
+foreach(name IN LISTS _harnesses)
+  add_dependencies(calligraphy_fuzzers fuzz_${name})
+endforeach()
+add_dependencies(calligraphy_fuzzers fuzz_seeds)

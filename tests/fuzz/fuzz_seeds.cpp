@@ -1,8 +1,8 @@
 // Writes the fuzzers' seed corpora that the repository holds no real file of, made by the
 // engine's own writers from real data: a small dataset file (the first characters of the
 // shipped one), an evaluator model, learning checkpoints and a model.json of a short real run,
-// and a brush profile. The repository's own files (configs, trajectories, golden photos, the
-// full dataset) are copied beside them by tools/fuzz.sh.
+// studio projects' project.json, and a brush profile. The repository's own files (configs,
+// trajectories, golden photos, the full dataset) are copied beside them by tools/fuzz.sh.
 //   fuzz_seeds OUT_DIR
 
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/studio_project.h"
 #include "robot/stroke_writer.h"
 #include "strokes/dataset_file.h"
 
@@ -55,6 +56,28 @@ int main(int argc, char** argv) {
     learner.step();
     writeFileAtomically(out / "checkpoint" / "finished", encodeCheckpoint(learner.state()));
     writeFileAtomically(out / "learned_model" / "model.json", trajectoryModelJson(learner.state()));
+
+    // Studio projects, saved by the studio's own writer (what Save Project runs): one holding
+    // the evaluator and two runs, one empty with other settings. Only their project.json is a
+    // seed; the folders stay outside the corpus (libFuzzer reads a corpus folder recursively).
+    StudioProject project;
+    project.evaluators[StrokeClass::Heng] =
+        std::make_shared<const std::vector<std::uint8_t>>(encodeEvaluator(evaluator));
+    project.runs = {learner.state(), learner.state()};
+    project.learnSettings = settings;
+    project.trainingOptions.maxEpochs = 12;
+    writeStudioProject(out / "projects" / "full", project);
+    StudioProject empty;
+    empty.learnSettings.stroke = StrokeClass::HengZheGou;
+    empty.learnSettings.order = PointOrder::SortedXY;
+    empty.learnSettings.writer = WriterKind::Simulated;
+    empty.learnSettings.seed = 18446744073709551615u;
+    writeStudioProject(out / "projects" / "empty", empty);
+    for (const char* name : {"full", "empty"}) {
+        fs::create_directories(out / "project_file");
+        fs::copy_file(out / "projects" / name / "project.json",
+                      out / "project_file" / (std::string(name) + ".json"));
+    }
 
     BrushProfileRecord brush;
     brush.profile = {0.6, 0.8};
