@@ -17,10 +17,10 @@
 #include "io/image_file.h"
 #include "learning/model_gallery.h"
 #include "learning/stroke_fitness.h"
+#include "learning/studio_project.h"
 #include "pipeline/run_folder_contents.h"
 #include "pipeline/style_variants.h"
 #include "robot/stroke_writer.h"
-#include "session/project_file.h"
 #include "session/worker_threads.h"
 #include "strokes/image_import.h"
 #include "strokes/training_sets.h"
@@ -552,7 +552,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     if (!claimProjectFolder(folder, what)) {
         return;
     }
-    auto contents = std::make_shared<ProjectContents>();
+    auto contents = std::make_shared<StudioProject>();
     for (const auto& [stroke, entry] : evaluators_) {
         contents->evaluators[stroke] = entry.file;
     }
@@ -564,7 +564,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     projectFolder_ = folder;
     if (wait) {
         try {
-            writeProject(folder, *contents);
+            writeStudioProject(folder.toStdString(), *contents);
             emit projectSaved(folder);
         } catch (const std::exception& error) {
             fail(what, reasonOf(error));
@@ -573,7 +573,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     }
     workers_->start([this, what, folder, contents] {
         try {
-            writeProject(folder, *contents);
+            writeStudioProject(folder.toStdString(), *contents);
             post(this, [this, folder] { emit projectSaved(folder); });
         } catch (const std::exception& error) {
             post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
@@ -587,13 +587,13 @@ void StudioSession::openProject(const QString& folder) {
         fail(what, tr("Stop the training or learning first."));
         return;
     }
-    // A folder that is not there is for readProject to name; an existing one is claimed.
+    // A folder that is not there is for readStudioProject to name; an existing one is claimed.
     if (std::filesystem::is_directory(folder.toStdString()) && !claimProjectFolder(folder, what)) {
         return;
     }
     workers_->start([this, what, folder] {
         try {
-            adoptContents(what, folder, readProject(folder), true);
+            adoptContents(what, folder, readStudioProject(folder.toStdString()), true);
         } catch (const std::exception& error) {
             post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
         }
@@ -609,7 +609,7 @@ void StudioSession::openRunFolder(const QString& folder) {
     workers_->start([this, what, folder] {
         try {
             const RunFolderContents run = readRunFolder(folder.toStdString());
-            ProjectContents contents;
+            StudioProject contents;
             for (const auto& [stroke, file] : run.evaluators) {
                 contents.evaluators[stroke] =
                     std::make_shared<const std::vector<std::uint8_t>>(readFileBytes(file));
@@ -624,9 +624,9 @@ void StudioSession::openRunFolder(const QString& folder) {
     });
 }
 
-void StudioSession::adoptContents(const QString& what, const QString& folder, ProjectContents read,
+void StudioSession::adoptContents(const QString& what, const QString& folder, StudioProject read,
                                   bool isProject) {
-    auto contents = std::make_shared<ProjectContents>(std::move(read));
+    auto contents = std::make_shared<StudioProject>(std::move(read));
     // Training records are read here, off the GUI thread (decoding validates too).
     auto records = std::make_shared<std::map<StrokeClass, TrainingRecord>>();
     for (const auto& [stroke, file] : contents->evaluators) {

@@ -16,8 +16,8 @@
 #include "evaluation/evaluator_training.h"
 #include "evaluation/verification.h"
 #include "learning/stroke_learner.h"
+#include "learning/studio_project.h"
 #include "session/gallery_export.h"
-#include "session/project_file.h"
 #include "session/session_results.h"
 #include "strokes/stroke_dataset.h"
 
@@ -179,7 +179,7 @@ class StudioSession : public QObject {
     /// On a worker: decodes `contents`' evaluators, then on the GUI thread replaces the
     /// session's evaluators, runs and settings with them (a project's folder becomes the
     /// project folder).
-    void adoptContents(const QString& what, const QString& folder, ProjectContents contents,
+    void adoptContents(const QString& what, const QString& folder, StudioProject contents,
                        bool isProject);
     /// Runs `job` on a worker with its own decoded copy of the class's evaluator; a missing
     /// evaluator, or an exception from the job, reaches the user as `what` failing.
