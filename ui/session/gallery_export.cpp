@@ -20,8 +20,7 @@ void writeGalleryExport(GalleryExportKind kind, const LearnState& state,
     const std::filesystem::path out(path.toStdString());
     const StrokeClass stroke = state.settings.stroke;
     if (kind == GalleryExportKind::WritingVideo) {
-        const StrokeTrajectory mean{bestModel(state).mean,
-                                    state.settings.order};
+        const StrokeTrajectory mean{bestModel(state).mean, state.settings.order};
         render::writeWritingVideo(defaultWritingSetup(), mean, out);
         return;
     }
