@@ -14,8 +14,10 @@ namespace {
 
 constexpr double kBoardMarginMm = 10;
 
-// The pen-up move between two hover points, appended to `motion` (endpoints excluded).
-void appendTravel(const WritingSetup& setup, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+// The pen-up move between two hover points, appended to `motion` (endpoints excluded). The
+// points are taken by value: `from` is usually motion.boardTip.back(), which the first
+// push_back may move (a reference to it would dangle: found by AddressSanitizer).
+void appendTravel(const WritingSetup& setup, const Eigen::Vector3d from, const Eigen::Vector3d to,
                   WritingMotion& motion) {
     const double distance = (to - from).norm();
     const double duration =
