@@ -32,12 +32,25 @@ std::size_t pathGenomeDimension(int points) {
     return 6u * static_cast<std::size_t>(points);
 }
 
-DeBounds pathGenomeBounds(int points, double box) {
+DeBounds pathGenomeBounds(int points, double box, const std::vector<HeadingRange>& headings) {
     if (!(box > 0 && box <= 1)) {
         throw std::invalid_argument("the trajectory box must be in (0, 1] (got " +
                                     std::to_string(box) + ")");
     }
     const PathGenomeLayout layout = layoutFor(points);
+    if (!headings.empty() && headings.size() + 1 != layout.points) {
+        throw std::invalid_argument("a path model of " + std::to_string(points) + " points has " +
+                                    std::to_string(points - 1) + " heading ranges (got " +
+                                    std::to_string(headings.size()) + ")");
+    }
+    for (const HeadingRange& range : headings) {
+        if (!(range.low <= range.high && range.high - range.low <= 2 * kPi + 1e-9 &&
+              range.low >= -2 * kPi - 1e-9 && range.high <= 2 * kPi + 1e-9)) {
+            throw std::invalid_argument(
+                "a heading range must be an interval of at most one "
+                "turn within [−2π, 2π]");
+        }
+    }
     const std::size_t half = layout.half();
     DeBounds bounds{std::vector<double>(2 * half, 0.0), std::vector<double>(2 * half, 0.0)};
     const auto set = [&](std::size_t i, double lower, double upper, double spread) {
@@ -48,11 +61,13 @@ DeBounds pathGenomeBounds(int points, double box) {
     set(layout.startX(), 0, box, kMaxPathSpread * box);
     set(layout.startY(), 0, box, kMaxPathSpread * box);
     for (std::size_t s = 0; s + 1 < layout.points; ++s) {
-        set(layout.heading(s), -kPi, kPi, kMaxAngleSpread);
+        const HeadingRange range = headings.empty() ? HeadingRange{-2 * kPi, 2 * kPi} : headings[s];
+        set(layout.heading(s), range.low, range.high, kMaxAngleSpread);
         set(layout.length(s), 0, box, kMaxPathSpread * box);
     }
     for (std::size_t t = 0; t < layout.points; ++t) {
-        set(layout.pressure(t), pathPressureFloor(t, layout.points), kMaxPressure, 1.0);
+        set(layout.pressure(t), pathPressureFloor(t, layout.points), kMaxPressure,
+            kMaxPathPressureSpread);
     }
     return bounds;
 }
@@ -127,9 +142,18 @@ std::vector<TrajectoryPoint> pathGenomePointSpread(const std::vector<double>& om
 }
 
 std::vector<double> randomPathGenome(int points, double box, double lowLength, Random& random) {
+    return randomPathGenome(points, pathGenomeBounds(points, box), lowLength, random);
+}
+
+std::vector<double> randomPathGenome(int points, const DeBounds& bounds, double lowLength,
+                                     Random& random) {
     const PathGenomeLayout layout = layoutFor(points);
-    const DeBounds bounds = pathGenomeBounds(points, box);
     const std::size_t half = layout.half();
+    if (bounds.lower.size() != 2 * half) {
+        throw std::invalid_argument("the bounds are not those of a path model of " +
+                                    std::to_string(points) + " points");
+    }
+    const double box = bounds.upper[layout.startX()];
     std::vector<double> omega(2 * half, 0.0);
     const double length = random.uniform(std::min(lowLength, box), box);
     std::vector<double> shares;
@@ -141,10 +165,15 @@ std::vector<double> randomPathGenome(int points, double box, double lowLength, R
     for (std::size_t s = 0; s + 1 < layout.points; ++s) {
         omega[layout.length(s)] = length * shares[s] / shareSum;
     }
-    // A walk: a random first heading, then gentle bends and now and then a sharp one (a fold
-    // or a hook), each heading kept in [−π, π].
+    // Within a class's ranges, anywhere in each; else a walk: a random first heading, then
+    // gentle bends and now and then a sharp one (a fold or a hook), each kept in [−π, π].
     double heading = random.uniform(-kPi, kPi);
     for (std::size_t s = 0; s + 1 < layout.points; ++s) {
+        const double low = bounds.lower[layout.heading(s)], high = bounds.upper[layout.heading(s)];
+        if (high - low <= 2 * kPi + 1e-9) {
+            omega[layout.heading(s)] = random.uniform(low, high);
+            continue;
+        }
         if (s > 0) {
             const double sharp = (random.uniform() < 0.5 ? -1 : 1) * random.uniform(1.2, 2.6);
             heading = std::remainder(
@@ -153,7 +182,9 @@ std::vector<double> randomPathGenome(int points, double box, double lowLength, R
         omega[layout.heading(s)] = heading;
     }
     for (std::size_t t = 0; t < layout.points; ++t) {
-        omega[layout.pressure(t)] = random.uniform(0.4, 2.5);
+        const std::size_t j = layout.pressure(t);
+        const double high = std::min(2.5, bounds.upper[j]);
+        omega[j] = random.uniform(std::min(std::max(0.4, bounds.lower[j]), high), high);
     }
     // Place the walk in the box: shrink it if it is larger, then start it where it fits.
     const std::vector<TrajectoryPoint> walk = pathGenomePoints(omega, 0, points);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +13,7 @@
 #include "core/random.h"
 #include "learning/path_genome.h"
 #include "learning/stroke_type_check.h"
+#include "robot/brush.h"
 
 namespace calligraphy {
 
@@ -79,20 +82,37 @@ StrokeFitness::StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evalua
     }
 }
 
-std::vector<double> strokeShapedMember(int points, const StrokePriors& priors, double gammaMm,
-                                       Random& random) {
-    return randomPathGenome(points, strokeBoxScale(priors, gammaMm), priors.lengthLowMm / gammaMm,
-                            random);
+DeBounds classPathBounds(int points, const StrokePriors& priors, const WritingSetup& setup) {
+    DeBounds bounds = pathGenomeBounds(points, strokeBoxScale(priors, setup.mapping.gamma),
+                                       segmentHeadingRanges(priors, points));
+    // No mean pressure deeper than makes the brush as wide as the class's widest real place:
+    // a short stroke pressed harder ends in a blob, which the auto-encoder's normalised image
+    // forgives. Never below the inner floor, so that the range stays an interval.
+    if (priors.peakWidthHighMm > 0 && setup.mapping.depthPerPressure > 0) {
+        const double widest = depthForRadius(setup.brush, 0.5 * priors.peakWidthHighMm) /
+                              setup.mapping.depthPerPressure;
+        const PathGenomeLayout layout{static_cast<std::size_t>(points)};
+        for (std::size_t t = 0; t < layout.points; ++t) {
+            double& upper = bounds.upper[layout.pressure(t)];
+            upper = std::clamp(widest, kMinInnerPressure + 0.2, upper);
+        }
+    }
+    return bounds;
+}
+
+std::vector<double> strokeShapedMember(int points, const StrokePriors& priors,
+                                       const WritingSetup& setup, Random& random) {
+    return randomPathGenome(points, classPathBounds(points, priors, setup),
+                            priors.lengthLowMm / setup.mapping.gamma, random);
 }
 
 std::vector<double> StrokeFitness::initialMember(Random& random) const {
-    return strokeShapedMember(points_, *guide_.priors, writer_.setup().mapping.gamma, random);
+    return strokeShapedMember(points_, *guide_.priors, writer_.setup(), random);
 }
 
 DeBounds StrokeFitness::bounds() const {
     if (kind_ == FitnessKind::Class && guide_.priors != nullptr) {
-        return trajectoryModelBounds(
-            points_, strokeBoxScale(*guide_.priors, writer_.setup().mapping.gamma), encoding());
+        return classPathBounds(points_, *guide_.priors, writer_.setup());
     }
     return trajectoryModelBounds(points_, 1.0, encoding());
 }

@@ -73,11 +73,17 @@ double classSampleQuality(const SampleMeasure& sample, const StrokePriors& prior
 double classModelFitness(const std::vector<double>& qualities, double diversity,
                          const StrokePriors& priors);
 
-/// A random path model (randomPathGenome) of the class's size: its length drawn from the class's
-/// real 5–95 % range up to the class's box. Only a prior of "a stroke of this size", never a
-/// real stroke's median: it knows nothing of the class's shape, which the learner must find.
-std::vector<double> strokeShapedMember(int points, const StrokePriors& priors, double gammaMm,
-                                       Random& random);
+/// The class fitness's search space: the path genome in the class's box (strokeBoxScale), each
+/// segment's heading within the range real strokes of the class take there
+/// (segmentHeadingRanges), each mean pressure no deeper than makes the set-up's brush as wide
+/// as the class's widest real place (peakWidthHighMm).
+DeBounds classPathBounds(int points, const StrokePriors& priors, const WritingSetup& setup);
+/// A random path model (randomPathGenome) within classPathBounds, of the class's size: its length
+/// drawn from the class's real 5–95 % range up to the class's box. Only a prior of "a stroke of
+/// this size", never a real stroke's median: it knows nothing of the class's shape, which the
+/// learner must find.
+std::vector<double> strokeShapedMember(int points, const StrokePriors& priors,
+                                       const WritingSetup& setup, Random& random);
 
 /// Eq. 14 as a DE problem: the fitness of a trajectory model ω is the mean score of l strokes
 /// sampled from it (Eq. 13), written by the robot W(·) and scored by the class's evaluator.

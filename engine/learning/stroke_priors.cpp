@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/statistics.h"
 #include "learning/stroke_type_check.h"
@@ -148,6 +149,47 @@ double strokeBoxScale(const StrokePriors& priors, double gammaMm) {
     // The ink reaches past the points by the brush's radius: a box of 85 % of the longest real
     // strokes keeps the written length within them.
     return std::clamp(0.85 * priors.lengthHighMm / gammaMm, 0.1, 1.0);
+}
+
+std::vector<HeadingRange> segmentHeadingRanges(const StrokePriors& priors, int points,
+                                               double margin) {
+    constexpr double kPi = 3.14159265358979323846;
+    if (priors.medians.empty() || points < 2) {
+        return {};
+    }
+    // A shape's points are evenly spaced along it: the place at a fraction of its length.
+    const auto at = [](const PathShape& shape, double fraction) {
+        const double index = fraction * (kShapePoints - 1);
+        const auto i = static_cast<std::size_t>(std::min(index, kShapePoints - 1.0 - 1e-9));
+        const double t = index - static_cast<double>(i);
+        return std::pair<double, double>{shape.x[i] + t * (shape.x[i + 1] - shape.x[i]),
+                                         shape.y[i] + t * (shape.y[i + 1] - shape.y[i])};
+    };
+    const int segments = points - 1;
+    std::vector<HeadingRange> ranges;
+    for (int s = 0; s < segments; ++s) {
+        std::vector<double> headings;
+        double sumSin = 0, sumCos = 0;
+        for (const PathShape& median : priors.medians) {
+            const auto [ax, ay] = at(median, static_cast<double>(s) / segments);
+            const auto [bx, by] = at(median, static_cast<double>(s + 1) / segments);
+            const double heading = std::atan2(by - ay, bx - ax);
+            headings.push_back(heading);
+            sumSin += std::sin(heading);
+            sumCos += std::cos(heading);
+        }
+        const double centre = std::atan2(sumSin, sumCos);
+        for (double& heading : headings) {
+            heading = std::remainder(heading - centre, 2 * kPi);
+        }
+        double low = quantile(headings, 0.1) - margin, high = quantile(headings, 0.9) + margin;
+        if (high - low > 2 * kPi) {
+            low = -kPi;
+            high = kPi;
+        }
+        ranges.push_back({centre + low, centre + high});
+    }
+    return ranges;
 }
 
 double directionAgreement(const PathShape& shape, const StrokePriors& priors) {

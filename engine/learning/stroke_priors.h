@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "learning/path_genome.h"
 #include "robot/writing_setup.h"
 #include "strokes/stroke_class.h"
 #include "strokes/stroke_dataset.h"
@@ -49,6 +50,15 @@ double strokeBoxScale(const StrokePriors& priors, double gammaMm);
 
 /// The shape of a polyline given as parallel x, y arrays (at least one point).
 PathShape pathShape(const std::vector<double>& x, const std::vector<double>& y);
+
+/// The range each of the T − 1 equal-length segments of the class's real medians heads in
+/// (HeadingRange): the 10 % and 90 % quantiles of the medians' headings there, about their circular
+/// mean, widened by `margin` radians at each end (at most one turn wide). Empty when the priors
+/// have no medians. Statistics of where the class's strokes run — 横 rightwards, 竖 down, a hook
+/// at the end — never one stroke's path.
+inline constexpr double kHeadingMargin = 0.25;  ///< rad (14°) beyond the real strokes' range
+std::vector<HeadingRange> segmentHeadingRanges(const StrokePriors& priors, int points,
+                                               double margin = kHeadingMargin);
 
 /// The fraction of the class's real medians that `shape` follows better forwards than
 /// backwards (mean point distance), in [0, 1]: 1 = written in the class's direction.

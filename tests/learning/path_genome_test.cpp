@@ -97,6 +97,21 @@ TEST(PathGenome, RandomMembersLieInTheirBoundsAndTheirPathsInTheBox) {
     }
 }
 
+TEST(PathGenome, RandomMembersHeadWithinTheirSegmentsRanges) {
+    const std::vector<HeadingRange> ranges = {
+        {-0.2, 0.2}, {-0.3, 0.1}, {-1.8, -1.3}, {-1.9, -1.2}, {2.8, 3.6}};
+    const DeBounds bounds = pathGenomeBounds(6, 0.8, ranges);
+    const PathGenomeLayout layout{6};
+    Random random(4);
+    for (int n = 0; n < 50; ++n) {
+        const std::vector<double> omega = randomPathGenome(6, bounds, 0.3, random);
+        for (std::size_t s = 0; s < ranges.size(); ++s) {
+            EXPECT_GE(omega[layout.heading(s)], ranges[s].low) << "member " << n;
+            EXPECT_LE(omega[layout.heading(s)], ranges[s].high) << "member " << n;
+        }
+    }
+}
+
 TEST(PathGenome, TheDimensionIsThePapersSixT) {
     EXPECT_EQ(pathGenomeDimension(6), trajectoryModelDimension(6));
     EXPECT_EQ(trajectoryModelDimension(6, TrajectoryEncoding::Path), 36u);

@@ -14,6 +14,7 @@
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
 #include "learning/stroke_type_training.h"
+#include "robot/brush.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
 
@@ -126,6 +127,63 @@ TEST(StrokePriors, RealStrokesSayHowWideAndHowCurvedTheClassIs) {
     EXPECT_GT(turningExcess(totalTurning(zigzag), heng), 1.0);
 }
 
+// Where the class's real strokes run, segment by segment, bounds where DE may search: 横
+// rightwards all along, 横折钩 rightwards first and down at its fold, its hook last.
+TEST(StrokePriors, EachSegmentHeadsWhereTheClassRealStrokesRun) {
+    constexpr double kPi = 3.14159265358979323846;
+    const auto contains = [](const HeadingRange& range, double heading) {
+        const double h = range.low + std::fmod(std::fmod(heading - range.low, 2 * kPi) + 2 * kPi,
+                                               2 * kPi);  // the turn of `heading` ≥ low
+        return h <= range.high;
+    };
+    const std::vector<HeadingRange> heng = segmentHeadingRanges(hengPriors(), 6);
+    ASSERT_EQ(heng.size(), 5u);
+    for (const HeadingRange& range : heng) {
+        EXPECT_TRUE(contains(range, 0.0));       // left to right
+        EXPECT_FALSE(contains(range, kPi));      // never right to left
+        EXPECT_LT(range.high - range.low, 2.0);  // a range, not "anywhere"
+    }
+    const StrokePriors hengzhegou = measureStrokePriors(defaultDataset(), StrokeClass::HengZheGou);
+    const std::vector<HeadingRange> fold = segmentHeadingRanges(hengzhegou, 6);
+    EXPECT_TRUE(contains(fold.front(), 0.0));
+    EXPECT_FALSE(contains(fold.front(), -kPi / 2));
+    EXPECT_TRUE(contains(fold[3], -kPi / 2));  // the fold runs down
+    EXPECT_FALSE(contains(fold[3], 0.0));
+    // The bounds DE searches are those ranges (ω's heading entries), inside the generic ones
+    // that model.json and checkpoints are validated against.
+    const DeBounds bounds = classPathBounds(6, hengzhegou, defaultWritingSetup());
+    const DeBounds generic = pathGenomeBounds(6);
+    const PathGenomeLayout layout{6};
+    for (std::size_t s = 0; s < 5; ++s) {
+        EXPECT_DOUBLE_EQ(bounds.lower[layout.heading(s)], fold[s].low);
+        EXPECT_DOUBLE_EQ(bounds.upper[layout.heading(s)], fold[s].high);
+        EXPECT_GE(fold[s].low, generic.lower[layout.heading(s)]);
+        EXPECT_LE(fold[s].high, generic.upper[layout.heading(s)]);
+    }
+    EXPECT_TRUE(segmentHeadingRanges(StrokePriors{}, 6).empty());
+    EXPECT_THROW(pathGenomeBounds(6, 1.0, std::vector<HeadingRange>(4)), std::invalid_argument);
+    EXPECT_THROW(pathGenomeBounds(5, 1.0, std::vector<HeadingRange>(4, HeadingRange{1, 0})),
+                 std::invalid_argument);
+}
+
+// A short stroke pressed hard is a blob the normalised image forgives: 短撇's mean pressure is
+// bounded where the brush grows as wide as the widest real 短撇, and no deeper.
+TEST(ClassFitness, NoMeanPressureMakesTheBrushWiderThanTheClassWidestRealPlace) {
+    const StrokePriors duanpie = measureStrokePriors(defaultDataset(), StrokeClass::DuanPie);
+    const WritingSetup setup = defaultWritingSetup();
+    const DeBounds bounds = classPathBounds(6, duanpie, setup);
+    const PathGenomeLayout layout{6};
+    for (std::size_t t = 0; t < 6; ++t) {
+        const double upper = bounds.upper[layout.pressure(t)];
+        EXPECT_LT(upper, kMaxPressure);
+        EXPECT_GT(upper, bounds.lower[layout.pressure(t)]);
+        const double diameter =
+            2 * footprintRadius(setup.brush, setup.mapping.depthPerPressure * upper);
+        EXPECT_LE(diameter, duanpie.peakWidthHighMm + 1e-6) << "point " << t;
+        EXPECT_GT(diameter, 0.8 * duanpie.peakWidthHighMm) << "point " << t;
+    }
+}
+
 TEST(ClassFitness, EachIngredientLowersAPoorSample) {
     const StrokePriors& priors = hengPriors();
     SampleMeasure good;
@@ -163,10 +221,11 @@ TEST(ClassFitness, EachIngredientLowersAPoorSample) {
 TEST(ClassFitness, InitialModelsAreStrokesOfTheClassSizeInsideTheBox) {
     const StrokePriors& priors = hengPriors();
     const double box = strokeBoxScale(priors, 60);
-    const DeBounds bounds = trajectoryModelBounds(6, box, TrajectoryEncoding::Path);
+    const DeBounds bounds = classPathBounds(6, priors, defaultWritingSetup());
     Random random(5);
     for (int k = 0; k < 20; ++k) {
-        const std::vector<double> omega = strokeShapedMember(6, priors, 60, random);
+        const std::vector<double> omega =
+            strokeShapedMember(6, priors, defaultWritingSetup(), random);
         ASSERT_EQ(omega.size(), bounds.lower.size());
         for (std::size_t j = 0; j < omega.size(); ++j) {
             EXPECT_GE(omega[j], bounds.lower[j] - 1e-12);
