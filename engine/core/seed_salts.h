@@ -16,6 +16,10 @@ inline constexpr std::uint64_t kGallery = 0x67616c6c657279ull;
 /// The studio's "best so far" stroke, written afresh for the eye: "BE57".
 inline constexpr std::uint64_t kBestSoFar = 0xBE57u;
 
+/// The class fitness's final selection (StrokeLearner): every last member re-scored with fresh
+/// samples: "final".
+inline constexpr std::uint64_t kFinalSelection = 0x66696e616cull;
+
 /// The seed of a run's gallery: its samples are drawn from modelSamples(…, gallerySeed(seed)).
 inline std::uint64_t gallerySeed(std::uint64_t runSeed) {
     return mix64(runSeed ^ kGallery);

@@ -197,9 +197,15 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
 
 std::vector<double> StrokeFitness::fitness(const std::vector<std::vector<double>>& candidates,
                                            std::uint64_t seed) {
+    return fitnessFrom(candidates, samples_, seed);
+}
+
+std::vector<double> StrokeFitness::fitnessFrom(const std::vector<std::vector<double>>& candidates,
+                                               int perCandidate, std::uint64_t seed) {
     std::vector<SampleMeasure> measures;
-    lastImages_ = writeBatch(candidates, samples_, seed, measures);
-    const std::size_t l = static_cast<std::size_t>(samples_);
+    lastImages_ = writeBatch(candidates, perCandidate, seed, measures);
+    lastPerCandidate_ = perCandidate;
+    const std::size_t l = static_cast<std::size_t>(perCandidate);
     std::vector<double> fitness(candidates.size(), 0.0);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
         std::vector<double> qualities;
@@ -222,10 +228,14 @@ std::vector<double> StrokeFitness::fitness(const std::vector<std::vector<double>
     return fitness;
 }
 
+std::vector<GrayImage> StrokeFitness::lastSamplesOf(std::size_t index) const {
+    const std::size_t l = static_cast<std::size_t>(lastPerCandidate_);
+    return {lastImages_.begin() + static_cast<std::ptrdiff_t>(index * l),
+            lastImages_.begin() + static_cast<std::ptrdiff_t>((index + 1) * l)};
+}
+
 void StrokeFitness::onNewBest(std::size_t index) {
-    const std::size_t l = static_cast<std::size_t>(samples_);
-    bestSamples_.assign(lastImages_.begin() + static_cast<std::ptrdiff_t>(index * l),
-                        lastImages_.begin() + static_cast<std::ptrdiff_t>((index + 1) * l));
+    bestSamples_ = lastSamplesOf(index);
 }
 
 std::vector<GrayImage> StrokeFitness::writeSamples(const std::vector<double>& omega, int count,

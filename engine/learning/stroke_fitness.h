@@ -119,6 +119,12 @@ class StrokeFitness : public DeProblem {
     std::vector<double> initialMember(Random& random) const override;
     std::vector<double> fitness(const std::vector<std::vector<double>>& candidates,
                                 std::uint64_t seed) override;
+    /// The same fitness from `perCandidate` samples of each model instead of l (the learner's
+    /// final selection); afterwards onNewBest's images are those samples.
+    std::vector<double> fitnessFrom(const std::vector<std::vector<double>>& candidates,
+                                    int perCandidate, std::uint64_t seed);
+    /// The images of candidate `index` in the last batch scored.
+    std::vector<GrayImage> lastSamplesOf(std::size_t index) const;
     /// Keeps the l images of the new best model (Algorithm 1, line 18).
     void onNewBest(std::size_t index) override;
 
@@ -152,6 +158,7 @@ class StrokeFitness : public DeProblem {
     FitnessKind kind_;
     FitnessGuide guide_;
     std::vector<GrayImage> lastImages_;
+    int lastPerCandidate_ = 0;
     std::vector<GrayImage> bestSamples_;
     double writingSeconds_ = 0, scoringSeconds_ = 0;
     const std::atomic<bool>* interrupt_ = nullptr;

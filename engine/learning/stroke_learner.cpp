@@ -1,11 +1,13 @@
 #include "learning/stroke_learner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/seed_salts.h"
 #include "learning/model_gallery.h"
 
 namespace calligraphy {
@@ -123,12 +125,41 @@ DeLogLine StrokeLearner::step() {
         throw;
     }
     fitness_.setInterrupt(nullptr);
+    if (state_.settings.fitness == FitnessKind::Class &&
+        state_.population.generation == state_.settings.generations) {
+        selectFinalModel(line);
+    }
     state_.history.push_back(line);
     state_.bestSamples = fitness_.bestSamples();
     recordStages();
     totalSeconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return line;
+}
+
+// Algorithm 1 keeps the best model ever evaluated. From l noisy samples that record favours a
+// lucky draw: at the quick preset 长撇's was found at generation 11 of 200 and stood, above every
+// later member though the population had since improved. The class fitness therefore ends by
+// re-scoring the last members and the record from gallery-sized draws, and keeps the best.
+void StrokeLearner::selectFinalModel(DeLogLine& line) {
+    DePopulation& p = state_.population;
+    std::vector<std::vector<double>> candidates = p.members;
+    candidates.push_back(p.bestEver);
+    const std::vector<double> fitness =
+        fitness_.fitnessFrom(candidates, kFinalSelectionSamples,
+                             mix64(state_.settings.seed ^ seed_salts::kFinalSelection));
+    const std::size_t best = static_cast<std::size_t>(
+        std::max_element(fitness.begin(), fitness.end()) - fitness.begin());
+    if (best + 1 < candidates.size()) {
+        p.bestEver = candidates[best];
+        p.bestEverGeneration = p.generation;
+    }
+    p.bestEverFitness = fitness[best];
+    p.evaluations += candidates.size();
+    line.best = p.bestEverFitness;
+    line.evaluations = p.evaluations;
+    const std::vector<GrayImage> samples = fitness_.lastSamplesOf(best);
+    fitness_.setBestSamples({samples.begin(), samples.begin() + state_.settings.samples});
 }
 
 void StrokeLearner::recordStages() {

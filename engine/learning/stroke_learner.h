@@ -71,6 +71,10 @@ struct LearnState {
 /// The checkpoint codec (encodeCheckpoint, decodeCheckpoint) is in learning/learn_checkpoint.h.
 
 /// Runs Algorithm 1 one generation at a time (so a caller can checkpoint, report, stop).
+/// Samples per model in the class fitness's final selection (StrokeLearner::step): the
+/// gallery's count, so that the model kept is the one whose gallery-sized draws score best.
+inline constexpr int kFinalSelectionSamples = 25;
+
 class StrokeLearner {
   public:
     /// Checks the settings; the writer and the evaluator must outlive the learner.
@@ -82,7 +86,9 @@ class StrokeLearner {
     /// Continues from a checkpoint; InputError when its settings (G included) differ from this
     /// learner's.
     void resume(LearnState state);
-    /// One generation (lines 3–21); returns its log line.
+    /// One generation (lines 3–21); returns its log line. With the class fitness the last
+    /// generation (G) ends with the final selection: every member and ω_Δ re-scored from
+    /// kFinalSelectionSamples fresh samples each, the best of them becoming ω_Δ.
     DeLogLine step();
     /// Lets step() be abandoned part-way (the studio's pause and stop, which must answer within
     /// a second even with the simulated writer's slow generations): while *flag is true, step()
@@ -108,6 +114,7 @@ class StrokeLearner {
 
   private:
     void recordStages();
+    void selectFinalModel(DeLogLine& line);
 
     LearnState state_;
     StrokeFitness fitness_;

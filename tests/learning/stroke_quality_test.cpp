@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/seed_salts.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_type_classifier.h"
 #include "learning/learn_checkpoint.h"
@@ -330,6 +331,29 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     EXPECT_EQ(second.state().population.bestEver, whole.state().population.bestEver);
     EXPECT_EQ(decodeCheckpoint(encodeCheckpoint(whole.state()), "c").settings.fitness,
               FitnessKind::Class);
+
+    // The model kept is the final selection's: of the last members and the best-ever record,
+    // the one whose 25 fresh samples score best, with that score as its fitness.
+    {
+        StrokeLearner shorter(s, *writer, hengEvaluator());
+        shorter.setGuide({&tinyClassifier(), &priors});
+        shorter.start();
+        for (int g = 0; g + 1 < s.generations; ++g) {
+            shorter.step();
+        }
+        const DeLogLine last = shorter.step();  // generation G: evolves, then selects
+        const DePopulation& p = shorter.state().population;
+        StrokeFitness rescore(*writer, hengEvaluator(), s.points, s.samples, s.order,
+                              FitnessKind::Class);
+        rescore.setGuide({&tinyClassifier(), &priors});
+        const std::vector<double> fitness = rescore.fitnessFrom(
+            p.members, kFinalSelectionSamples, mix64(s.seed ^ seed_salts::kFinalSelection));
+        for (const double f : fitness) {
+            EXPECT_LE(f, p.bestEverFitness + 1e-12);  // no final member beats the one kept
+        }
+        EXPECT_DOUBLE_EQ(last.best, p.bestEverFitness);
+        EXPECT_EQ(p.bestEver, whole.state().population.bestEver);
+    }
 
     // The gallery's judgement: every figure of quality.json is measured.
     std::vector<SampleMeasure> measures;
