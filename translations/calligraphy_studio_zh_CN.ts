@@ -582,7 +582,7 @@
         <translation>尚无学习运行——先在“评估器”面板训练评估器，再点击“开始学习”；或用“文件 ▸ 打开运行文件夹…”查看并继续 --batch run 的运行。</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+74"/>
         <source>Settings</source>
         <translation>设置</translation>
     </message>
@@ -657,7 +657,22 @@
         <translation>机械臂经过各点的顺序</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
+        <source>class (classifier, true size, motion)</source>
+        <translation>类别适应度（分类器、真实尺寸、运笔）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the paper&apos;s Eq. 14</source>
+        <translation>论文的公式 14</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>What a model is rewarded for: the class fitness also asks the stroke-type classifier whether each sample is this class, and checks its true size and that it is written once, in the class&apos;s direction (it trains the classifier once, about 20 s); the paper&apos;s is the evaluator&apos;s score alone</source>
+        <translation>模型因何得分：类别适应度还会请笔画类型分类器判断每个样本是否属于该类，并检查其真实尺寸，以及是否按该类的方向一笔写成（首次会训练分类器，约 20 秒）；论文的适应度只看评估器的分数</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Class</source>
         <translation>类别</translation>
     </message>
@@ -707,14 +722,19 @@
         <translation>点的顺序</translation>
     </message>
     <message>
-        <location line="-70"/>
-        <location line="+125"/>
-        <location line="+24"/>
+        <location line="-86"/>
+        <location line="+143"/>
+        <location line="+27"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-83"/>
+        <source>Fitness</source>
+        <translation>适应度</translation>
+    </message>
+    <message>
+        <location line="+70"/>
         <source>best</source>
         <translation>最好</translation>
     </message>
@@ -729,18 +749,24 @@
         <translation>最差</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+30"/>
         <source>Run %1 · %2: starting</source>
         <translation>第 %1 次学习 · %2：正在开始</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Run %1 · %2 · generation %3 of %4 · mean %5 · best %6</source>
         <extracomment>%1 run number, %2 class, %3/%4 generation of G, %5 mean fitness, %6 best so far.</extracomment>
         <translation>第 %1 次学习 · %2 · 第 %3/%4 代 · 平均 %5 · 最好 %6</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
+        <source> · recognised %1/%2 · diversity %3 (real %4)</source>
+        <extracomment>The classifier&apos;s reading of the best model&apos;s samples: %1 of %2 read as the class, their diversity %3 beside real strokes&apos; %4.</extracomment>
+        <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source> · paused</source>
         <translation> · 已暂停</translation>
     </message>
@@ -768,9 +794,9 @@
         <translation>代</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>fitness (Eq. 14)</source>
-        <translation>适应度（式 14）</translation>
+        <location line="+3"/>
+        <source>fitness</source>
+        <translation>适应度</translation>
     </message>
 </context>
 <context>
@@ -914,7 +940,7 @@
         <translation>模型的平均路径（线宽表示压力）、每个点的 2σ 分布范围，以及各样本的路径</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>25 samples of the best model</source>
         <translation>最好模型的 25 个样本</translation>
     </message>
@@ -957,7 +983,13 @@
         <translation>%1 · 平均评分 %2</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+4"/>
+        <source> · recognised %1/%2 · diversity %3 (real %4)</source>
+        <extracomment>The stroke-type classifier&apos;s reading of the gallery: %1 of %2 samples read as the class, their diversity %3 beside real strokes&apos; %4.</extracomment>
+        <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>%1 · %2 samples</source>
         <extracomment>A style variant: %1 its letter (A, B), %2 how many of the samples are in it.</extracomment>
         <translation>%1 · %2 个样本</translation>
@@ -1238,7 +1270,7 @@
 <context>
     <name>calligraphy::ui::StudioSession</name>
     <message>
-        <location filename="../ui/session/studio_session.cpp" line="+132"/>
+        <location filename="../ui/session/studio_session.cpp" line="+150"/>
         <source>Training the evaluators</source>
         <translation>训练评估器</translation>
     </message>
@@ -1268,7 +1300,7 @@
         <translation>为 %1 打分</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+66"/>
         <source>Starting the learning run</source>
         <translation>开始学习</translation>
     </message>
@@ -1285,12 +1317,12 @@
     </message>
     <message>
         <location line="+6"/>
-        <location line="+219"/>
+        <location line="+242"/>
         <source>There is no run %1.</source>
         <translation>没有第 %1 次学习。</translation>
     </message>
     <message>
-        <location line="-214"/>
+        <location line="-237"/>
         <source>This run has already run all its generations.</source>
         <translation>这次学习已经跑完了全部代数。</translation>
     </message>
@@ -1300,7 +1332,7 @@
         <translation>学习</translation>
     </message>
     <message>
-        <location line="+154"/>
+        <location line="+167"/>
         <source>Sampling the gallery</source>
         <translation>采样作品集</translation>
     </message>
@@ -1310,7 +1342,7 @@
         <translation>这次学习还没有学到的模型。</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+50"/>
         <source>Exporting %1</source>
         <translation>正在导出 %1</translation>
     </message>

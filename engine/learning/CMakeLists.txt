@@ -9,6 +9,7 @@ calligraphy_engine_module(SOURCES
   stroke_fitness.cpp
   stroke_learner.cpp
   stroke_priors.cpp
+  stroke_type_cache.cpp
   stroke_type_check.cpp
   stroke_type_training.cpp
   studio_project.cpp

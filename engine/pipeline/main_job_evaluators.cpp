@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "evaluation/model_file.h"
+#include "learning/stroke_type_cache.h"
 #include "learning/stroke_type_training.h"
 #include "pipeline/main_job_steps.h"
 #include "strokes/dataset_file.h"
@@ -144,38 +145,9 @@ bool trainClassifierStep(MainJobContext& job) {
     options.epochs = job.config.classifier.epochs;
     options.perLabel = static_cast<std::size_t>(job.config.classifier.perType);
     options.fakes = static_cast<std::size_t>(job.config.classifier.fakes);
-    const fs::path path = strokeTypeClassifierPath(job.cache->folder());
-    const fs::path keyPath = job.cache->folder() / "stroke-types.key";
-    const std::string key = "epochs=" + std::to_string(options.epochs) +
-                            "\nper_type=" + std::to_string(options.perLabel) +
-                            "\nfakes=" + std::to_string(options.fakes) + "\n";
-    const auto readKey = [&] {
-        const std::vector<std::uint8_t> bytes = readFileBytes(keyPath);
-        return std::string(bytes.begin(), bytes.end());
-    };
-    if (fs::exists(path) && fs::exists(keyPath) && readKey() == key) {
-        try {
-            job.classifier = loadStrokeTypeClassifier(path);
-        } catch (const InputError& error) {
-            job.progress.note(std::string("stroke-type classifier: ") + error.what() +
-                              "; training it again");
-        }
-    }
-    if (!job.classifier) {
-        job.progress.note(
-            "stroke-type classifier: training on every stroke type and generated fakes");
-        job.classifier = trainStrokeTypeClassifier(
-            *job.dataset, options,
-            [&](int epoch, int epochs, double accuracy) {
-                job.progress.note("stroke-type classifier: epoch " + std::to_string(epoch) + "/" +
-                                  std::to_string(epochs) + ", held-out accuracy " +
-                                  fixedDigits(accuracy, 3));
-            },
-            job.options.stop);
-        fs::create_directories(job.cache->folder());
-        saveStrokeTypeClassifier(*job.classifier, path);
-        writeFileAtomically(keyPath, key);
-    }
+    job.classifier = cachedStrokeTypeClassifier(
+        job.cache->folder(), *job.dataset, options,
+        [&](const std::string& text) { job.progress.note(text); }, job.options.stop);
     return !job.stopRequested();
 }
 

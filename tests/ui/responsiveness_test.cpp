@@ -32,7 +32,7 @@ TEST(ResponsivenessTest, TheGuiThreadKeepsTickingWhileLearningRunsAtFullSpeed) {
     StrokeEvaluator evaluator = test::tinyEvaluator();
     window.session().addEvaluator(evaluator);
     LearnSettings settings;                 // the paper's Np = 60, l = 8, T = 6
-    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
+    settings.fitness = FitnessKind::Paper;  // no stroke-type classifier to train: quick
     settings.generations = 100000;
     window.evolutionPanel()->setSettings(settings);
     window.evolutionPanel()->startAction()->trigger();

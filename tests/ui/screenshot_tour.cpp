@@ -100,8 +100,8 @@ int main(int argc, char** argv) {
     shoot(window, QStringLiteral("evaluatorDock"), out + QStringLiteral("/evaluator.png"));
 
     EvolutionPanel& evolution = *window.evolutionPanel();
-    LearnSettings settings;
-    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
+    LearnSettings settings;  // the class fitness, as a user starts it (trains the classifier)
+    window.session().setClassifierFolder((out + QStringLiteral("/classifier")).toStdString());
     settings.stroke = StrokeClass::Heng;
     settings.generations = 40;
     settings.populationSize = 20;

@@ -57,7 +57,7 @@ std::unique_ptr<MainWindow> openWindow() {
 
 LearnSettings smallRun(int generations) {
     LearnSettings settings;
-    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
+    settings.fitness = FitnessKind::Paper;  // no stroke-type classifier to train: quick
     settings.stroke = StrokeClass::Heng;
     settings.generations = generations;
     settings.populationSize = 8;
@@ -117,8 +117,10 @@ TEST(StudioPanelsTest, EvolutionPanelChartsEveryGenerationAndAnswersPauseAndStop
     EXPECT_EQ(defaults.generations, 2000);
     EXPECT_DOUBLE_EQ(defaults.F, 0.9);
     EXPECT_DOUBLE_EQ(defaults.Cr, 0.6);
+    EXPECT_EQ(defaults.fitness, FitnessKind::Class);  // the project's default, as `--batch learn`
 
     panel.setSettings(smallRun(100000));
+    EXPECT_EQ(panel.settings().fitness, FitnessKind::Paper);
     panel.startAction()->trigger();
     ASSERT_TRUE(QTest::qWaitFor([&] { return panel.chart()->pointCount() >= 10; }, kWait));
     EXPECT_EQ(panel.individuals()->filledCells(), 3);  // best, median, worst written

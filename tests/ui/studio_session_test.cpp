@@ -8,7 +8,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <chrono>
+#include <filesystem>
 
+#include "evaluation/stroke_type_classifier.h"
 #include "export/gallery_samples.h"
 #include "learning/learned_model.h"
 #include "learning/stroke_learner.h"
@@ -25,7 +27,7 @@ using Clock = std::chrono::steady_clock;
 
 LearnSettings smallRun(int generations) {
     LearnSettings settings;
-    settings.fitness = FitnessKind::Paper;  // as the studio learns (evolution_panel.cpp)
+    settings.fitness = FitnessKind::Paper;  // no stroke-type classifier to train: quick
     settings.stroke = StrokeClass::Heng;
     settings.generations = generations;
     settings.populationSize = 8;
@@ -156,6 +158,64 @@ TEST(StudioSessionTest, AFinishedRunIsSampledIntoAGalleryWithVariants) {
         EXPECT_GE(score, 0.0);
         EXPECT_LE(score, 1.0);
     }
+}
+
+// The class fitness in the studio (issue 13): the first run trains the stroke-type classifier
+// once and caches it, the run learns the path model with it, and the Evolution panel's live
+// reading and the gallery's say how many strokes the classifier takes for the class. A second
+// session finds the cached classifier instead of training it again.
+TEST(StudioSessionTest, AClassFitnessRunTrainsTheClassifierOnceAndReadsItsStrokes) {
+    QTemporaryDir cache;
+    ASSERT_TRUE(cache.isValid());
+    LearnSettings settings = smallRun(3);
+    settings.fitness = FitnessKind::Class;
+    const auto learnOnce = [&](QStringList& notes, StrokeReadout& live) {
+        const auto session = sessionWithEvaluator();
+        session->setClassifierFolder(cache.path().toStdString());
+        QObject::connect(session.get(), &StudioSession::learningNote,
+                         [&](int, const QString& text) { notes << text; });
+        QObject::connect(session.get(), &StudioSession::learningProgress,
+                         [&](const LearningSnapshot& snapshot) {
+                             if (snapshot.bestReadout.count > 0) {
+                                 live = snapshot.bestReadout;
+                             }
+                         });
+        QSignalSpy ended(session.get(), &StudioSession::learningEnded);
+        QSignalSpy failed(session.get(), &StudioSession::workFailed);
+        const int run = session->startLearning(settings);
+        EXPECT_TRUE(ended.wait(240000));
+        EXPECT_TRUE(failed.isEmpty())
+            << (failed.isEmpty() ? "" : failed.front().at(1).toString().toStdString());
+        const LearnState& state = session->runs()[0].state;
+        EXPECT_TRUE(state.finished());
+        EXPECT_EQ(bestModel(state).encoding, TrajectoryEncoding::Path);
+        std::optional<GallerySample> gallery;
+        QObject::connect(session.get(), &StudioSession::galleryReady,
+                         [&](const GallerySample& sample) { gallery = sample; });
+        session->sampleGallery(run, 11);
+        EXPECT_TRUE(QTest::qWaitFor([&] { return gallery.has_value(); }, 60000));
+        return gallery;
+    };
+    QStringList notes;
+    StrokeReadout live;
+    const std::optional<GallerySample> gallery = learnOnce(notes, live);
+    EXPECT_TRUE(notes.join('\n').contains("training")) << notes.join('\n').toStdString();
+    EXPECT_TRUE(std::filesystem::exists(
+        strokeTypeClassifierPath(std::filesystem::path(cache.path().toStdString()))));
+    EXPECT_EQ(live.count, settings.samples);  // the best model's l samples, read live
+    EXPECT_GE(live.recognised, 0);
+    EXPECT_LE(live.recognised, live.count);
+    EXPECT_GT(live.realDiversity, 0.0);
+    ASSERT_TRUE(gallery.has_value());
+    EXPECT_EQ(gallery->readout.count, 25);
+    EXPECT_GT(gallery->readout.realDiversity, 0.0);
+    EXPECT_GE(gallery->readout.diversity, 0.0);
+
+    QStringList again;
+    StrokeReadout liveAgain;
+    learnOnce(again, liveAgain);
+    EXPECT_FALSE(again.join('\n').contains("training")) << again.join('\n').toStdString();
+    EXPECT_EQ(liveAgain.count, settings.samples);
 }
 
 // The studio's gallery is the one `--batch learn` and `run` write (StrokeLearner::gallery, the

@@ -154,6 +154,12 @@ EvolutionPanel::EvolutionPanel(StudioSession& session, QWidget* parent)
         sinceResample_.start();
         resampleTimer_->start();
     });
+    connect(&session_, &StudioSession::learningNote, this, [this](int run, const QString& text) {
+        if (run == shownRun_) {
+            note_ = text;
+            updateStatus(session_.runs()[static_cast<std::size_t>(run)].state);
+        }
+    });
     connect(&session_, &StudioSession::learningEnded, this, [this] {
         resampleTimer_->stop();
         pause_->setChecked(false);
@@ -206,6 +212,16 @@ QWidget* EvolutionPanel::createSettingsForm() {
     order_->addItem(tr("as given"), static_cast<int>(PointOrder::AsGiven));
     order_->addItem(tr("sorted by x, y (the paper's)"), static_cast<int>(PointOrder::SortedXY));
     order_->setToolTip(tr("The order the arm visits the points in"));
+    fitness_ = new QComboBox;
+    fitness_->setObjectName(QStringLiteral("learnFitness"));
+    fitness_->addItem(tr("class (classifier, true size, motion)"),
+                      static_cast<int>(FitnessKind::Class));
+    fitness_->addItem(tr("the paper's Eq. 14"), static_cast<int>(FitnessKind::Paper));
+    fitness_->setToolTip(
+        tr("What a model is rewarded for: the class fitness also asks the stroke-type classifier "
+           "whether each sample is this class, and checks its true size and that it is written "
+           "once, in the class's direction (it trains the classifier once, about 20 s); the "
+           "paper's is the evaluator's score alone"));
     form->addRow(tr("Class"), stroke_);
     form->addRow(tr("Points T"), points_);
     form->addRow(tr("Population Np"), population_);
@@ -216,14 +232,13 @@ QWidget* EvolutionPanel::createSettingsForm() {
     form->addRow(tr("Seed"), seed_);
     form->addRow(tr("Writer"), writer_);
     form->addRow(tr("Point order"), order_);
+    form->addRow(tr("Fitness"), fitness_);
     return box;
 }
 
 LearnSettings EvolutionPanel::settings() const {
     LearnSettings settings;
-    // The studio has no stroke-type classifier yet (issue 13's class fitness needs one, which
-    // `--batch train-classifier` and `--batch run` train): it learns with the paper's Eq. 14.
-    settings.fitness = FitnessKind::Paper;
+    settings.fitness = static_cast<FitnessKind>(fitness_->currentData().toInt());
     settings.stroke = static_cast<StrokeClass>(stroke_->currentData().toInt());
     settings.points = points_->value();
     settings.populationSize = population_->value();
@@ -248,6 +263,7 @@ void EvolutionPanel::setSettings(const LearnSettings& settings) {
     seed_->setValue(static_cast<int>(settings.seed));
     writer_->setCurrentIndex(writer_->findData(static_cast<int>(settings.writer)));
     order_->setCurrentIndex(order_->findData(static_cast<int>(settings.order)));
+    fitness_->setCurrentIndex(fitness_->findData(static_cast<int>(settings.fitness)));
 }
 
 void EvolutionPanel::startRun() {
@@ -257,6 +273,8 @@ void EvolutionPanel::startRun() {
 
 void EvolutionPanel::showRun(int run) {
     shownRun_ = run;
+    readout_ = StrokeReadout{};
+    note_.clear();
     individuals_->clear();
     currentBest_->clear();
     if (run < 0) {
@@ -291,6 +309,9 @@ void EvolutionPanel::onProgress(const LearningSnapshot& snapshot) {
     individuals_->setCell(2,
                           snapshot.worst.image.empty() ? QImage() : toQImage(snapshot.worst.image),
                           fitnessCaption(tr("worst"), snapshot.worst));
+    if (snapshot.bestReadout.count > 0) {
+        readout_ = snapshot.bestReadout;
+    }
     if (!snapshot.bestResample.empty()) {
         sinceResample_.restart();
         currentBest_->setCell(0, toQImage(snapshot.bestResample),
@@ -320,6 +341,9 @@ void EvolutionPanel::updateStatus(const LearnState& state) {
         text = tr("Run %1 · %2: starting")
                    .arg(shownRun_ + 1)
                    .arg(strokeClassHanzi(state.settings.stroke));
+        if (!note_.isEmpty()) {
+            text += QStringLiteral(" · ") + note_;
+        }
     } else {
         const DeLogLine& last = state.history.back();
         //: %1 run number, %2 class, %3/%4 generation of G, %5 mean fitness, %6 best so far.
@@ -330,6 +354,15 @@ void EvolutionPanel::updateStatus(const LearnState& state) {
                    .arg(state.settings.generations)
                    .arg(last.mean, 0, 'f', 3)
                    .arg(last.best, 0, 'f', 3);
+    }
+    if (readout_.count > 0) {
+        //: The classifier's reading of the best model's samples: %1 of %2 read as the class,
+        //: their diversity %3 beside real strokes' %4.
+        text += tr(" · recognised %1/%2 · diversity %3 (real %4)")
+                    .arg(readout_.recognised)
+                    .arg(readout_.count)
+                    .arg(readout_.diversity, 0, 'f', 3)
+                    .arg(readout_.realDiversity, 0, 'f', 3);
     }
     if (session_.isLearning() && session_.activeRun() == shownRun_ && session_.isPaused()) {
         text += tr(" · paused");

@@ -66,6 +66,9 @@ class EvolutionPanel : public QWidget {
     QSpinBox* seed_ = nullptr;
     QComboBox* writer_ = nullptr;
     QComboBox* order_ = nullptr;
+    QComboBox* fitness_ = nullptr;
+    StrokeReadout readout_;  ///< the classifier's latest reading of the shown run's best model
+    QString note_;           ///< what the shown run does before its first generation
     QAction* start_ = nullptr;
     QAction* pause_ = nullptr;
     QAction* stop_ = nullptr;

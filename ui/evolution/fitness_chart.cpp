@@ -32,7 +32,8 @@ FitnessChart::FitnessChart(QWidget* parent)
     chart->addSeries(best_);
     generationAxis_->setTitleText(tr("generation"));
     generationAxis_->setLabelFormat(QStringLiteral("%d"));
-    fitnessAxis_->setTitleText(tr("fitness (Eq. 14)"));
+    // The class fitness or the paper's Eq. 14, whichever the run learns with.
+    fitnessAxis_->setTitleText(tr("fitness"));
     fitnessAxis_->setRange(0, 1);
     chart->addAxis(generationAxis_, Qt::AlignBottom);
     chart->addAxis(fitnessAxis_, Qt::AlignLeft);

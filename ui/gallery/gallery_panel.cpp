@@ -144,8 +144,10 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
         tr("The model's mean path (width: pressure), the 2σ spread of each "
            "point, and the paths of the samples"));
     summary_ = new QLabel;
+    summary_->setWordWrap(true);
     summary_->setObjectName(QStringLiteral("gallerySummary"));
     compareSummary_ = new QLabel;
+    compareSummary_->setWordWrap(true);
 
     auto* galleryBox = new QGroupBox(tr("25 samples of the best model"));
     auto* galleryLayout = new QVBoxLayout(galleryBox);
@@ -284,7 +286,16 @@ void GalleryPanel::onSample(const GallerySample& sample) {
                             : std::accumulate(sample.scores.begin(), sample.scores.end(), 0.0) /
                                   sample.scores.size();
     //: %1 run label, %2 mean score of the samples.
-    const QString summary = tr("%1 · mean score %2").arg(runLabel(sample.run)).arg(mean, 0, 'f', 3);
+    QString summary = tr("%1 · mean score %2").arg(runLabel(sample.run)).arg(mean, 0, 'f', 3);
+    if (sample.readout.count > 0) {
+        //: The stroke-type classifier's reading of the gallery: %1 of %2 samples read as the
+        //: class, their diversity %3 beside real strokes' %4.
+        summary += tr(" · recognised %1/%2 · diversity %3 (real %4)")
+                       .arg(sample.readout.recognised)
+                       .arg(sample.readout.count)
+                       .arg(sample.readout.diversity, 0, 'f', 3)
+                       .arg(sample.readout.realDiversity, 0, 'f', 3);
+    }
     if (compared) {
         compare_->setImages(images, captions);
         compareSummary_->setText(summary);

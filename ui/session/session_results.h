@@ -26,12 +26,21 @@ struct IndividualStroke {
 
 /// What a learning worker reports, at most ~25 times a second (the screen's pace, not the
 /// learner's): the generations finished since the last report and pictures of where it is.
+/// What the stroke-type classifier read a set of a run's strokes as (issue 13), shown beside
+/// them: how many of `count` it recognised as the run's class, and their diversity (mean pairwise
+/// difference) beside 25 real test strokes' of the class. count 0: not read (no classifier).
+struct StrokeReadout {
+    int recognised = 0, count = 0;
+    double diversity = 0, realDiversity = 0;
+};
+
 struct LearningSnapshot {
     int run = -1;
     LearnState state;                      ///< the whole run so far (history, stages, best samples)
     std::vector<DeLogLine> newLines;       ///< generations since the previous snapshot, in order
     IndividualStroke best, median, worst;  ///< of the current generation, by their fitness
-    GrayImage bestResample;  ///< a fresh sample of ω_Δ (empty: not refreshed this time)
+    GrayImage bestResample;     ///< a fresh sample of ω_Δ (empty: not refreshed this time)
+    StrokeReadout bestReadout;  ///< the classifier's reading of ω_Δ's l samples (state.bestSamples)
     bool paused = false;
 };
 
@@ -63,6 +72,7 @@ struct GallerySample {
     std::vector<int> variant;  ///< cluster of each image, 0 … variants − 1
     int variants = 0;
     TrajectoryModel model;  ///< ω_Δ, for the envelope
+    StrokeReadout readout;  ///< the classifier's reading of the images
 };
 
 }  // namespace calligraphy::ui

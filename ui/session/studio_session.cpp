@@ -1,6 +1,7 @@
 #include "session/studio_session.h"
 
 #include <QCoreApplication>
+#include <QStandardPaths>
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -17,6 +18,9 @@
 #include "io/image_file.h"
 #include "learning/model_gallery.h"
 #include "learning/stroke_fitness.h"
+#include "learning/stroke_priors.h"
+#include "learning/stroke_type_cache.h"
+#include "learning/stroke_type_check.h"
 #include "learning/studio_project.h"
 #include "pipeline/run_folder_contents.h"
 #include "pipeline/style_variants.h"
@@ -74,6 +78,19 @@ void pictureGeneration(const StrokeWriter& writer, const LearnState& state,
     snapshot.best = individual(writer, state, order.front(), seed);
     snapshot.median = individual(writer, state, order[order.size() / 2], seed + 1);
     snapshot.worst = individual(writer, state, order.back(), seed + 2);
+}
+
+// The classifier's reading of a run's strokes, beside real strokes' diversity.
+StrokeReadout readStrokes(StrokeTypeClassifier& classifier, const std::vector<GrayImage>& images,
+                          const StrokePriors& priors) {
+    StrokeReadout readout;
+    for (const StrokeTypeReading& reading : classifier.read(images)) {
+        readout.recognised += reading.stroke == priors.stroke ? 1 : 0;
+    }
+    readout.count = static_cast<int>(images.size());
+    readout.diversity = meanPairwiseDifference(images);
+    readout.realDiversity = priors.realDiversity;
+    return readout;
 }
 
 }  // namespace
@@ -265,6 +282,57 @@ void StudioSession::scoreImageFile(const QString& path, StrokeClass stroke) {
     });
 }
 
+// ----- The stroke-type classifier -----
+
+std::filesystem::path StudioSession::classifierFolder() const {
+    const std::lock_guard<std::mutex> lock(classifierMutex_);
+    if (!classifierFolder_.empty()) {
+        return classifierFolder_;
+    }
+    return std::filesystem::path(
+               QStandardPaths::writableLocation(QStandardPaths::CacheLocation).toStdString()) /
+           "stroke-types";
+}
+
+void StudioSession::setClassifierFolder(const std::filesystem::path& folder) {
+    const std::lock_guard<std::mutex> lock(classifierMutex_);
+    classifierFolder_ = folder;
+    classifierFile_.reset();
+}
+
+std::optional<StrokeTypeClassifier> StudioSession::loadedStrokeTypeClassifier() const {
+    std::shared_ptr<const std::vector<std::uint8_t>> file;
+    {
+        const std::lock_guard<std::mutex> lock(classifierMutex_);
+        file = classifierFile_;
+    }
+    if (!file) {
+        return std::nullopt;
+    }
+    return decodeStrokeTypeClassifier(*file, "the studio's stroke-type classifier");
+}
+
+StrokeTypeClassifier StudioSession::strokeTypeClassifier(int run) {
+    const std::filesystem::path folder = classifierFolder();
+    std::unique_lock<std::mutex> lock(classifierMutex_);
+    if (!classifierFile_) {
+        // The main job's settings (StrokeTypeTrainingOptions' defaults, seed 1): the studio
+        // reads strokes as the report does. The lock is held while it trains, so that two jobs
+        // never train it twice.
+        StrokeTypeClassifier trained = cachedStrokeTypeClassifier(
+            folder, dataset_, StrokeTypeTrainingOptions{}, [this, run](const std::string& text) {
+                post(this, [this, run, line = QString::fromStdString(text)] {
+                    emit learningNote(run, line);
+                });
+            });
+        classifierFile_ =
+            std::make_shared<const std::vector<std::uint8_t>>(encodeStrokeTypeClassifier(trained));
+    }
+    const auto file = classifierFile_;
+    lock.unlock();
+    return decodeStrokeTypeClassifier(*file, "the studio's stroke-type classifier");
+}
+
 // ----- Learning -----
 
 int StudioSession::startLearning(const LearnSettings& settings) {
@@ -333,6 +401,15 @@ void StudioSession::launchLearning(int run, std::optional<LearnState> resumeFrom
             const auto writer = makeStrokeWriter(settings.writer);
             StrokeLearner learner(settings, *writer, evaluator);
             learner.setInterrupt(&control->interrupt);
+            // The class fitness learns with the classifier and the class's real-stroke priors;
+            // a paper-fitness run is read by the classifier too once one has been loaded.
+            std::optional<StrokeTypeClassifier> classifier = settings.fitness == FitnessKind::Class
+                                                                 ? strokeTypeClassifier(run)
+                                                                 : loadedStrokeTypeClassifier();
+            const StrokePriors priors = measureStrokePriors(dataset_, settings.stroke);
+            if (classifier) {
+                learner.setGuide({&*classifier, &priors});
+            }
             if (resumeFrom) {
                 learner.resume(std::move(*resumeFrom));
             } else {
@@ -353,6 +430,10 @@ void StudioSession::launchLearning(int run, std::optional<LearnState> resumeFrom
                 snapshot->newLines.swap(pending);
                 snapshot->paused = paused;
                 pictureGeneration(*writer, snapshot->state, *snapshot);
+                if (classifier && !snapshot->state.bestSamples.empty()) {
+                    snapshot->bestReadout =
+                        readStrokes(*classifier, snapshot->state.bestSamples, priors);
+                }
                 if (now - lastResample >= std::chrono::milliseconds(kResampleIntervalMs) || force) {
                     lastResample = now;
                     snapshot->bestResample =
@@ -479,6 +560,10 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
     const LearnState state = runs_[static_cast<std::size_t>(run)].state;
     withEvaluator(
         what, state.settings.stroke, [this, run, seed, count, state](StrokeEvaluator& evaluator) {
+            std::optional<StrokeTypeClassifier> classifier =
+                state.settings.fitness == FitnessKind::Class ? strokeTypeClassifier(run)
+                                                             : loadedStrokeTypeClassifier();
+            const StrokePriors priors = measureStrokePriors(dataset_, state.settings.stroke);
             const auto writer = makeStrokeWriter(state.settings.writer);
             auto sample = std::make_shared<GallerySample>();
             sample->run = run;
@@ -495,9 +580,15 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
             // Written and scored by the engine's one gallery function, as `--batch learn` and
             // `run` write RUN/<class>/gallery: the same strokes with either writer.
             StrokeFitness fitness(*writer, evaluator, static_cast<int>(sample->model.mean.size()),
-                                  1, state.settings.order, FitnessKind::Paper);
+                                  1, state.settings.order, state.settings.fitness);
+            if (classifier) {
+                fitness.setGuide({&*classifier, &priors});
+            }
             sample->images =
                 writeModelGallery(fitness, state.population.bestEver, count, seed, &sample->scores);
+            if (classifier) {
+                sample->readout = readStrokes(*classifier, sample->images, priors);
+            }
             // Fig. 11: the same k-means split the main job's report shows (largest style first).
             const std::vector<StyleVariant> styles = findStyleVariants(sample->images, 2);
             sample->variant.assign(sample->images.size(), 0);

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -14,6 +15,7 @@
 
 #include "core/folder_lock.h"
 #include "evaluation/evaluator_training.h"
+#include "evaluation/stroke_type_classifier.h"
 #include "evaluation/verification.h"
 #include "learning/stroke_learner.h"
 #include "learning/studio_project.h"
@@ -98,6 +100,18 @@ class StudioSession : public QObject {
     void resumeLearning();
     void stopLearning();
     bool isLearning() const { return activeRun_ >= 0; }
+
+    /// The stroke-type classifier (issue 13) the class fitness learns with and the panels read
+    /// strokes by. Worker threads only: the first call loads it from `classifierFolder()` or
+    /// trains it there (≈ 17 s on two cores, told through learningNote); each caller decodes
+    /// its own copy, for the classifier is not thread-safe.
+    StrokeTypeClassifier strokeTypeClassifier(int run);
+    /// The classifier if one was loaded or trained already, else nothing (never trains).
+    std::optional<StrokeTypeClassifier> loadedStrokeTypeClassifier() const;
+    /// Where the classifier is cached between sessions: the user's cache folder
+    /// (QStandardPaths::CacheLocation)/stroke-types; setClassifierFolder changes it (tests).
+    std::filesystem::path classifierFolder() const;
+    void setClassifierFolder(const std::filesystem::path& folder);
     bool isPaused() const;
     int activeRun() const { return activeRun_; }
     const std::vector<LearningRun>& runs() const { return runs_; }
@@ -158,6 +172,8 @@ class StudioSession : public QObject {
     void learningPausedChanged(bool paused);
     /// `finished`: all G generations ran; otherwise it was stopped (and can be continued).
     void learningEnded(int run, bool finished);
+    /// A line of what a run is doing besides generations (training the stroke-type classifier).
+    void learningNote(int run, const QString& text);
     void galleryReady(const calligraphy::ui::GallerySample& sample);
     void bestResampled(int run, const calligraphy::GrayImage& image);
     void exportStarted(const QString& path);
@@ -190,6 +206,10 @@ class StudioSession : public QObject {
     std::map<StrokeClass, EvaluatorEntry> evaluators_;
     std::vector<LearningRun> runs_;
     LearnSettings learnSettings_;
+    mutable std::mutex classifierMutex_;
+    /// The classifier as its encoded file, decoded afresh by each job (as the evaluators are).
+    std::shared_ptr<const std::vector<std::uint8_t>> classifierFile_;  ///< guarded by the mutex
+    std::filesystem::path classifierFolder_;                           ///< guarded by the mutex
     TrainingOptions trainingOptions_;
     QString projectFolder_;
     /// The lock on the project folder this studio has open or saved (core/folder_lock.h): a

@@ -1,0 +1,76 @@
+#include "learning/stroke_type_cache.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+
+namespace calligraphy {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Everything that makes two trainings differ (the dataset is the embedded one or the run's own,
+// which the caller's folder already names).
+std::string keyOf(const StrokeTypeTrainingOptions& options) {
+    return "epochs=" + std::to_string(options.epochs) +
+           "\nper_type=" + std::to_string(options.perLabel) +
+           "\nfakes=" + std::to_string(options.fakes) + "\nseed=" + std::to_string(options.seed) +
+           "\n";
+}
+
+std::string threeDigits(double value) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(3) << value;
+    return text.str();
+}
+
+}  // namespace
+
+StrokeTypeClassifier cachedStrokeTypeClassifier(const fs::path& folder,
+                                                const StrokeDataset& dataset,
+                                                const StrokeTypeTrainingOptions& options,
+                                                const StrokeTypeCacheNote& note,
+                                                const std::atomic<bool>* stop) {
+    const auto tell = [&note](const std::string& text) {
+        if (note) {
+            note(text);
+        }
+    };
+    const fs::path path = strokeTypeClassifierPath(folder);
+    const fs::path keyPath = folder / "stroke-types.key";
+    const std::string key = keyOf(options);
+    if (fs::exists(path) && fs::exists(keyPath)) {
+        const std::vector<std::uint8_t> bytes = readFileBytes(keyPath);
+        if (std::string(bytes.begin(), bytes.end()) == key) {
+            try {
+                return loadStrokeTypeClassifier(path);
+            } catch (const InputError& error) {
+                tell(std::string("stroke-type classifier: ") + error.what() +
+                     "; training it again");
+            }
+        } else {
+            tell(
+                "stroke-type classifier: the cached one was trained with other settings; "
+                "training it again");
+        }
+    }
+    tell("stroke-type classifier: training on every stroke type and generated fakes");
+    StrokeTypeClassifier classifier = trainStrokeTypeClassifier(
+        dataset, options,
+        [&](int epoch, int epochs, double accuracy) {
+            tell("stroke-type classifier: epoch " + std::to_string(epoch) + "/" +
+                 std::to_string(epochs) + ", held-out accuracy " + threeDigits(accuracy));
+        },
+        stop);
+    if (stop == nullptr || !stop->load()) {
+        fs::create_directories(folder);
+        saveStrokeTypeClassifier(classifier, path);
+        writeFileAtomically(keyPath, key);
+    }
+    return classifier;
+}
+
+}  // namespace calligraphy
