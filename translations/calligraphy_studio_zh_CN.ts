@@ -490,7 +490,7 @@
 <context>
     <name>calligraphy::ui::EvolutionPanel</name>
     <message>
-        <location filename="../ui/evolution/evolution_panel.cpp" line="+37"/>
+        <location filename="../ui/evolution/evolution_panel.cpp" line="+38"/>
         <source>%1 · %2</source>
         <extracomment>Under a stroke of the Evolution panel: %1 which individual, %2 its fitness.</extracomment>
         <translation>%1 · %2</translation>
@@ -760,13 +760,7 @@
         <translation>第 %1 次学习 · %2 · 第 %3/%4 代 · 平均 %5 · 最好 %6</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source> · recognised %1/%2 · diversity %3 (real %4)</source>
-        <extracomment>The classifier&apos;s reading of the best model&apos;s samples: %1 of %2 read as the class, their diversity %3 beside real strokes&apos; %4.</extracomment>
-        <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source> · paused</source>
         <translation> · 已暂停</translation>
     </message>
@@ -802,7 +796,7 @@
 <context>
     <name>calligraphy::ui::GalleryPanel</name>
     <message>
-        <location filename="../ui/gallery/gallery_panel.cpp" line="+61"/>
+        <location filename="../ui/gallery/gallery_panel.cpp" line="+62"/>
         <source>&amp;Resample gallery</source>
         <translation>重新采样作品集(&amp;R)</translation>
     </message>
@@ -983,13 +977,7 @@
         <translation>%1 · 平均评分 %2</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source> · recognised %1/%2 · diversity %3 (real %4)</source>
-        <extracomment>The stroke-type classifier&apos;s reading of the gallery: %1 of %2 samples read as the class, their diversity %3 beside real strokes&apos; %4.</extracomment>
-        <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
-    </message>
-    <message>
-        <location line="+24"/>
+        <location line="+20"/>
         <source>%1 · %2 samples</source>
         <extracomment>A style variant: %1 its letter (A, B), %2 how many of the samples are in it.</extracomment>
         <translation>%1 · %2 个样本</translation>
@@ -1265,6 +1253,15 @@
         <translation>%1
 %2（%3）
 %4</translation>
+    </message>
+</context>
+<context>
+    <name>calligraphy::ui::StrokeReadout</name>
+    <message>
+        <location filename="../ui/widgets/stroke_readout_text.cpp" line="+13"/>
+        <source> · recognised %1/%2 · diversity %3 (real %4)</source>
+        <extracomment>The stroke-type classifier&apos;s reading of a run&apos;s strokes: %1 of %2 read as the run&apos;s class, their diversity %3 beside real strokes&apos; %4.</extracomment>
+        <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
     </message>
 </context>
 <context>

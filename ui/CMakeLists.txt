@@ -33,6 +33,7 @@ add_library(calligraphy_ui STATIC
   widgets/empty_state.cpp
   widgets/run_selector.cpp
   widgets/setting_spin_box.cpp
+  widgets/stroke_readout_text.cpp
 )
 calligraphy_target(calligraphy_ui)
 target_include_directories(calligraphy_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "learning/learn_checkpoint.h"
+#include "support/short_run.h"
 #include "support/test_files.h"
 
 using namespace calligraphy;
@@ -20,22 +21,7 @@ namespace {
 
 // A real state: a short run (an untrained evaluator is enough for the codec).
 const LearnState& realState() {
-    static const LearnState state = [] {
-        static StrokeEvaluator evaluator(StrokeClass::Na);
-        static const auto writer = makeStrokeWriter(WriterKind::Kinematic);
-        LearnSettings s;
-        s.stroke = StrokeClass::Na;
-        s.generations = 6;
-        s.populationSize = 5;
-        s.samples = 2;
-        s.fitness = FitnessKind::Paper;  // the codec needs no classifier
-        StrokeLearner learner(s, *writer, evaluator);
-        learner.start();
-        for (int g = 0; g < 4; ++g) {
-            learner.step();
-        }
-        return learner.state();
-    }();
+    static const LearnState state = calligraphy::testing::shortPaperRun(6, 5, 2, 4);
     return state;
 }
 

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "learning/stroke_type_cache.h"
 #include "strokes/dataset_file.h"
+#include "support/test_files.h"
 
 using namespace calligraphy;
 namespace fs = std::filesystem;
@@ -40,9 +39,7 @@ bool mentions(const std::vector<std::string>& notes, const std::string& text) {
 }  // namespace
 
 TEST(StrokeTypeCache, TrainsOnceThenLoadsAndRetrainsWhenStaleOrDamaged) {
-    const fs::path folder =
-        fs::temp_directory_path() / ("stroke-type-cache-" + std::to_string(::getpid()));
-    fs::remove_all(folder);
+    const fs::path folder = calligraphy::testing::freshFolder("stroke-type-cache");
     std::vector<std::string> notes;
     const auto note = [&notes](const std::string& text) { notes.push_back(text); };
 
@@ -71,5 +68,4 @@ TEST(StrokeTypeCache, TrainsOnceThenLoadsAndRetrainsWhenStaleOrDamaged) {
     EXPECT_TRUE(mentions(notes, "training it again"));
     EXPECT_GT(again.labelCount(), 2);
     EXPECT_GT(readFileBytes(strokeTypeClassifierPath(folder)).size(), 4u);  // replaced
-    fs::remove_all(folder);
 }

@@ -13,6 +13,7 @@
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
 #include "learning/studio_project.h"
+#include "support/short_run.h"
 #include "support/test_files.h"
 
 using namespace calligraphy;
@@ -24,20 +25,7 @@ namespace {
 
 // A real run's state: a short run with an untrained evaluator (enough for the files).
 const LearnState& realState() {
-    static const LearnState state = [] {
-        static StrokeEvaluator evaluator(StrokeClass::Na);
-        static const auto writer = makeStrokeWriter(WriterKind::Kinematic);
-        LearnSettings s;
-        s.stroke = StrokeClass::Na;
-        s.generations = 4;
-        s.populationSize = 4;
-        s.samples = 1;
-        s.fitness = FitnessKind::Paper;  // the studio's
-        StrokeLearner learner(s, *writer, evaluator);
-        learner.start();
-        learner.step();
-        return learner.state();
-    }();
+    static const LearnState state = calligraphy::testing::shortPaperRun(4, 4, 1, 1);
     return state;
 }
 

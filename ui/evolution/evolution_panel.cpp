@@ -20,6 +20,7 @@
 #include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
 #include "widgets/setting_spin_box.h"
+#include "widgets/stroke_readout_text.h"
 
 namespace calligraphy::ui {
 
@@ -355,15 +356,7 @@ void EvolutionPanel::updateStatus(const LearnState& state) {
                    .arg(last.mean, 0, 'f', 3)
                    .arg(last.best, 0, 'f', 3);
     }
-    if (readout_.count > 0) {
-        //: The classifier's reading of the best model's samples: %1 of %2 read as the class,
-        //: their diversity %3 beside real strokes' %4.
-        text += tr(" · recognised %1/%2 · diversity %3 (real %4)")
-                    .arg(readout_.recognised)
-                    .arg(readout_.count)
-                    .arg(readout_.diversity, 0, 'f', 3)
-                    .arg(readout_.realDiversity, 0, 'f', 3);
-    }
+    text += strokeReadoutText(readout_);
     if (session_.isLearning() && session_.activeRun() == shownRun_ && session_.isPaused()) {
         text += tr(" · paused");
     }

@@ -20,6 +20,7 @@
 #include "session/studio_session.h"
 #include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
+#include "widgets/stroke_readout_text.h"
 
 namespace calligraphy::ui {
 
@@ -287,15 +288,7 @@ void GalleryPanel::onSample(const GallerySample& sample) {
                                   sample.scores.size();
     //: %1 run label, %2 mean score of the samples.
     QString summary = tr("%1 · mean score %2").arg(runLabel(sample.run)).arg(mean, 0, 'f', 3);
-    if (sample.readout.count > 0) {
-        //: The stroke-type classifier's reading of the gallery: %1 of %2 samples read as the
-        //: class, their diversity %3 beside real strokes' %4.
-        summary += tr(" · recognised %1/%2 · diversity %3 (real %4)")
-                       .arg(sample.readout.recognised)
-                       .arg(sample.readout.count)
-                       .arg(sample.readout.diversity, 0, 'f', 3)
-                       .arg(sample.readout.realDiversity, 0, 'f', 3);
-    }
+    summary += strokeReadoutText(sample.readout);
     if (compared) {
         compare_->setImages(images, captions);
         compareSummary_->setText(summary);

@@ -1,0 +1,21 @@
+#include "widgets/stroke_readout_text.h"
+
+#include <QCoreApplication>
+
+namespace calligraphy::ui {
+
+QString strokeReadoutText(const StrokeReadout& readout) {
+    if (readout.count <= 0) {
+        return {};
+    }
+    //: The stroke-type classifier's reading of a run's strokes: %1 of %2 read as the run's
+    //: class, their diversity %3 beside real strokes' %4.
+    return QCoreApplication::translate("calligraphy::ui::StrokeReadout",
+                                       " · recognised %1/%2 · diversity %3 (real %4)")
+        .arg(readout.recognised)
+        .arg(readout.count)
+        .arg(readout.diversity, 0, 'f', 3)
+        .arg(readout.realDiversity, 0, 'f', 3);
+}
+
+}  // namespace calligraphy::ui
