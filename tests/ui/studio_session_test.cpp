@@ -13,6 +13,7 @@
 #include "evaluation/stroke_type_classifier.h"
 #include "export/gallery_samples.h"
 #include "learning/learned_model.h"
+#include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "robot/stroke_writer.h"
 #include "session/studio_session.h"
@@ -216,6 +217,52 @@ TEST(StudioSessionTest, AClassFitnessRunTrainsTheClassifierOnceAndReadsItsStroke
     learnOnce(again, liveAgain);
     EXPECT_FALSE(again.join('\n').contains("training")) << again.join('\n').toStdString();
     EXPECT_EQ(liveAgain.count, settings.samples);
+}
+
+// File ▸ Open run folder… (issue 14): what `--batch learn --stop-after 3` leaves — a class's
+// checkpoint in RUN/<class>/ — comes into the session with its whole history, keeps the
+// session's evaluators (a learn folder has none of its own), and continues to the end.
+TEST(StudioSessionTest, ARunFolderOpensWithItsRunAndContinuesIt) {
+    const auto session = sessionWithEvaluator();
+    QTemporaryDir run;
+    ASSERT_TRUE(run.isValid());
+    const LearnSettings settings = smallRun(6);
+    {
+        StrokeEvaluator evaluator = test::tinyEvaluator();
+        const auto writer = makeStrokeWriter(settings.writer);
+        StrokeLearner learner(settings, *writer, evaluator);
+        learner.start();
+        for (int g = 0; g < 3; ++g) {
+            learner.step();
+        }
+        const std::filesystem::path folder =
+            learningClassFolder(run.path().toStdString(), StrokeClass::Heng);
+        std::filesystem::create_directories(folder);
+        writeLearningCheckpoint(folder, learner.state());
+    }
+    QSignalSpy opened(session.get(), &StudioSession::projectOpened);
+    QSignalSpy failed(session.get(), &StudioSession::workFailed);
+    session->openRunFolder(run.path());
+    ASSERT_TRUE(opened.wait(20000));
+    EXPECT_TRUE(failed.isEmpty());
+    ASSERT_EQ(session->runs().size(), 1u);
+    const LearnState& state = session->runs()[0].state;
+    EXPECT_EQ(state.settings, settings);
+    EXPECT_EQ(state.population.generation, 3);
+    EXPECT_EQ(state.history.size(), 3u);
+    EXPECT_TRUE(session->hasEvaluator(StrokeClass::Heng));
+
+    QSignalSpy ended(session.get(), &StudioSession::learningEnded);
+    session->continueLearning(0);
+    ASSERT_TRUE(ended.wait(30000));
+    EXPECT_TRUE(ended.front().at(1).toBool());  // finished
+    EXPECT_EQ(session->runs()[0].state.history.size(), 6u);
+
+    // A folder that is neither: a clear refusal, the session as it was.
+    QTemporaryDir empty;
+    session->openRunFolder(empty.path());
+    ASSERT_TRUE(failed.wait(20000));
+    EXPECT_EQ(session->runs().size(), 1u);
 }
 
 // The studio's gallery is the one `--batch learn` and `run` write (StrokeLearner::gallery, the

@@ -697,13 +697,22 @@ void StudioSession::openRunFolder(const QString& folder) {
         fail(what, tr("Stop the training or learning first."));
         return;
     }
-    workers_->start([this, what, folder] {
+    // A `learn` folder holds no evaluators (they were --models): the session's own stay, so
+    // that its runs can be continued.
+    std::map<StrokeClass, std::shared_ptr<const std::vector<std::uint8_t>>> current;
+    for (const auto& [stroke, entry] : evaluators_) {
+        current[stroke] = entry.file;
+    }
+    workers_->start([this, what, folder, current] {
         try {
             const RunFolderContents run = readRunFolder(folder.toStdString());
             StudioProject contents;
             for (const auto& [stroke, file] : run.evaluators) {
                 contents.evaluators[stroke] =
                     std::make_shared<const std::vector<std::uint8_t>>(readFileBytes(file));
+            }
+            if (run.evaluators.empty()) {
+                contents.evaluators = current;
             }
             contents.runs = run.runs;
             contents.learnSettings = run.runs.empty() ? learnSettings_ : run.runs.back().settings;
