@@ -115,20 +115,24 @@ void StrokeLearner::resume(LearnState state) {
 DeLogLine StrokeLearner::step() {
     const auto begin = std::chrono::steady_clock::now();
     // The population changes only after the whole batch is scored, so an interruption
-    // (GenerationInterrupted from the fitness) leaves the state untouched.
+    // (GenerationInterrupted from the fitness) leaves it untouched; one during the final
+    // selection, after the last generation evolved, puts the generation back, to be redone.
+    const DePopulation before = state_.population;
     fitness_.setInterrupt(interrupt_);
     DeLogLine line;
     try {
         line = evolveDeGeneration(fitness_, learnerDeSettings(state_.settings), state_.population);
+        if (state_.settings.fitness == FitnessKind::Class &&
+            state_.population.generation == state_.settings.generations) {
+            selectFinalModel(line);
+        }
     } catch (...) {
         fitness_.setInterrupt(nullptr);
+        state_.population = before;
+        fitness_.setBestSamples(state_.bestSamples);
         throw;
     }
     fitness_.setInterrupt(nullptr);
-    if (state_.settings.fitness == FitnessKind::Class &&
-        state_.population.generation == state_.settings.generations) {
-        selectFinalModel(line);
-    }
     state_.history.push_back(line);
     state_.bestSamples = fitness_.bestSamples();
     recordStages();

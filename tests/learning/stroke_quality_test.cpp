@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "core/errors.h"
@@ -341,6 +342,16 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
         for (int g = 0; g + 1 < s.generations; ++g) {
             shorter.step();
         }
+        // Interrupted in its last generation (the studio's pause), nothing changes; redone,
+        // it ends as the uninterrupted run.
+        const DePopulation atPause = shorter.state().population;
+        std::atomic<bool> interrupt{true};
+        shorter.setInterrupt(&interrupt);
+        EXPECT_THROW(shorter.step(), GenerationInterrupted);
+        EXPECT_EQ(shorter.state().population.members, atPause.members);
+        EXPECT_EQ(shorter.state().population.bestEver, atPause.bestEver);
+        EXPECT_EQ(shorter.state().population.generation, atPause.generation);
+        interrupt = false;
         const DeLogLine last = shorter.step();  // generation G: evolves, then selects
         const DePopulation& p = shorter.state().population;
         StrokeFitness rescore(*writer, hengEvaluator(), s.points, s.samples, s.order,
