@@ -422,10 +422,17 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
 
     html << "<h2>Summary</h2>\n" << summaryTable(results);
     html << "<p class=\"facts\">Evaluator AUC: how often a good test stroke outscores a poor one "
-            "(1 = always). Fitness: the mean score of the strokes a model writes. Recognised: "
-            "the share of the final gallery that an independent nearest-neighbour check over "
-            "real strokes takes for this stroke. Diversity: the mean difference between two "
-            "gallery strokes, beside the same for real strokes.</p>\n";
+            "(1 = always). Fitness: what the learner maximised — with the class fitness each "
+            "sample's evaluator score times the stroke-type classifier's probability of the "
+            "class, its true size against real strokes and a pen path written once in the "
+            "class's direction, and the samples' variety; with the paper's, the mean score of "
+            "the strokes a model writes. Recognised: the share of the final gallery that the "
+            "stroke-type classifier takes for this stroke (in brackets, the second opinion of a "
+            "nearest-neighbour check over real strokes). Mean path: how many of the class's "
+            "real strokes run in its direction, and its length over the ink's centre line "
+            "(1 = the ink laid once). True size: the gallery samples within the 5–95 % length "
+            "and aspect of real strokes at the 60 mm stroke box. Diversity: the mean difference "
+            "between two gallery strokes, beside the same for real strokes.</p>\n";
 
     std::string failures;
     for (const ClassRunResult& r : results.classes) {
