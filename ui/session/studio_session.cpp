@@ -406,7 +406,9 @@ void StudioSession::launchLearning(int run, std::optional<LearnState> resumeFrom
             std::optional<StrokeTypeClassifier> classifier = settings.fitness == FitnessKind::Class
                                                                  ? strokeTypeClassifier(run)
                                                                  : loadedStrokeTypeClassifier();
-            const StrokePriors priors = measureStrokePriors(dataset_, settings.stroke);
+            // Measured only where a classifier reads (a second or so of the class's real strokes).
+            const StrokePriors priors =
+                classifier ? measureStrokePriors(dataset_, settings.stroke) : StrokePriors{};
             if (classifier) {
                 learner.setGuide({&*classifier, &priors});
             }
@@ -563,7 +565,8 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
             std::optional<StrokeTypeClassifier> classifier =
                 state.settings.fitness == FitnessKind::Class ? strokeTypeClassifier(run)
                                                              : loadedStrokeTypeClassifier();
-            const StrokePriors priors = measureStrokePriors(dataset_, state.settings.stroke);
+            const StrokePriors priors =
+                classifier ? measureStrokePriors(dataset_, state.settings.stroke) : StrokePriors{};
             const auto writer = makeStrokeWriter(state.settings.writer);
             auto sample = std::make_shared<GallerySample>();
             sample->run = run;
