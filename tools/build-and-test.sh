@@ -15,9 +15,11 @@ ctest --preset release
 # The Debian package: built, installed with apt-get, run from /usr/bin, removed (needs root).
 RUN=tiny bash tools/test-deb.sh
 
+# clang at -O1 with line tables: a third of GCC's -O2 -g build time under the sanitizers, the
+# same checks. The exhaustive all-characters test runs in the release build only.
 cmake --preset asan
 cmake --build --preset asan
-ctest --preset asan --label-regex 'unit|e2e'
+ctest --preset asan --label-regex 'unit|e2e' --label-exclude exhaustive
 
 # Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
 # replaying the saved regression inputs (README.md, "Reliability").

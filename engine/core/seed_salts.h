@@ -20,6 +20,10 @@ inline constexpr std::uint64_t kBestSoFar = 0xBE57u;
 /// samples: "final".
 inline constexpr std::uint64_t kFinalSelection = 0x66696e616cull;
 
+/// The class fitness's style variants: the archive's candidates re-scored, and each chosen
+/// variant's gallery: "styles".
+inline constexpr std::uint64_t kStyles = 0x7374796c6573ull;
+
 /// The seed of a run's gallery: its samples are drawn from modelSamples(…, gallerySeed(seed)).
 inline std::uint64_t gallerySeed(std::uint64_t runSeed) {
     return mix64(runSeed ^ kGallery);

@@ -3,12 +3,15 @@ calligraphy_engine_module(SOURCES
   learn_checkpoint.cpp
   learn_memory.cpp
   learned_model.cpp
+  learned_styles.cpp
   path_genome.cpp
   learning_run_folder.cpp
   model_gallery.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
   stroke_priors.cpp
+  stroke_style.cpp
+  style_archive.cpp
   stroke_type_cache.cpp
   stroke_type_check.cpp
   stroke_type_training.cpp

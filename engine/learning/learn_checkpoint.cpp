@@ -18,6 +18,8 @@ const SealedFormat kCheckpointFormat{{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}
                                      kCheckpointFormatVersion,
                                      "learning checkpoint",
                                      "checkpoint"};
+// Version 2 (before the style archive) is still read.
+constexpr std::uint32_t kVersionWithoutStyles = 2;
 // Version 1's bare magic, recognised to say what it is.
 constexpr char kVersion1Magic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
 
@@ -105,6 +107,44 @@ std::vector<GrayImage> getImages(ByteReader& in, std::size_t limit, const char* 
     return images;
 }
 
+void putElites(ByteWriter& out, const std::vector<StyleElite>& elites) {
+    out.varint(elites.size());
+    for (const StyleElite& elite : elites) {
+        out.varint(static_cast<std::uint64_t>(elite.cell));
+        for (const double v :
+             {elite.fitness, elite.style.lengthMm, elite.style.widthMm, elite.style.slant}) {
+            putDouble(out, v);
+        }
+        putVector(out, elite.model);
+    }
+}
+// At most `limit` elites of models in `bounds`; the archive's (ascending = true) with distinct
+// cells in order.
+std::vector<StyleElite> getElites(ByteReader& in, std::size_t limit, const DeBounds& bounds,
+                                  bool ascending, const char* what) {
+    const std::size_t count = in.bounded(limit, what);
+    const std::size_t d = bounds.lower.size();
+    if (count > in.remaining() / (d * sizeof(double) + 4 * sizeof(double) + 2)) {
+        in.fail(std::string("is truncated (") + what + ")");
+    }
+    std::vector<StyleElite> elites(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        StyleElite& elite = elites[i];
+        elite.cell = static_cast<int>(in.bounded(kStyleCells - 1, "style cell"));
+        if (ascending && i > 0 && elite.cell <= elites[i - 1].cell) {
+            in.fail(std::string("has ") + what + " out of order (cell " +
+                    std::to_string(elite.cell) + ")");
+        }
+        elite.fitness = getFinite(in, "style fitness");
+        elite.style.lengthMm = getFinite(in, "style length");
+        elite.style.widthMm = getFinite(in, "style width");
+        elite.style.slant = getFinite(in, "style slant");
+        elite.model = getVector(in, d, "style model");
+        checkInBounds(in, elite.model, bounds, std::string(what) + " " + std::to_string(i + 1));
+    }
+    return elites;
+}
+
 int stagesPassed(int generation, int generations) {
     int count = 0;
     while (count < kLearningStages && stageGeneration(count + 1, generations) <= generation) {
@@ -152,6 +192,8 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
     }
     putImages(out, state.bestSamples);
     putImages(out, state.stages);
+    putElites(out, state.styleElites);
+    putElites(out, state.styleVariants);
     if (out.bytes().size() > std::numeric_limits<std::uint32_t>::max()) {
         throw InputError("the learning state (" + std::to_string(out.bytes().size()) +
                          " bytes) is too large for a checkpoint");
@@ -166,7 +208,16 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
                          ": is a checkpoint of format version 1 (before checksums), which this "
                          "build no longer reads; start the run afresh without --resume");
     }
-    const PayloadView payload = openSealedPayload(bytes, kCheckpointFormat, source);
+    SealedFormat format = kCheckpointFormat;
+    std::uint32_t version = 0;
+    if (bytes.size() >= 12) {
+        std::memcpy(&version, bytes.data() + 8, sizeof version);  // little-endian, as written
+    }
+    const bool withStyles = version != kVersionWithoutStyles;
+    if (!withStyles) {
+        format.version = kVersionWithoutStyles;
+    }
+    const PayloadView payload = openSealedPayload(bytes, format, source);
     ByteReader in(payload.data, payload.size, source);
 
     LearnState state;
@@ -245,6 +296,10 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
     }
     state.bestSamples = getImages(in, static_cast<std::size_t>(s.samples), "best samples");
     state.stages = getImages(in, kLearningStages, "stages");
+    if (withStyles) {
+        state.styleElites = getElites(in, kStyleCells, bounds, true, "style elites");
+        state.styleVariants = getElites(in, kMaxStyleVariants, bounds, false, "style variants");
+    }
     if (in.remaining() != 0) {
         in.fail("has " + std::to_string(in.remaining()) + " unexpected bytes at its end");
     }

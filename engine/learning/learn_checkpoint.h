@@ -10,8 +10,9 @@ namespace calligraphy {
 
 /// Version of the checkpoint format. 1 (magic `CSLEARN\n`) had no envelope; 2 is sealed like
 /// the model and dataset files (core/sealed_file.h: magic, version, size, CRC-32) and records
-/// the fitness kind (issue 13).
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+/// the fitness kind (issue 13); 3 adds the style archive and the chosen style variants (read
+/// from a version 2 checkpoint as empty).
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 /// The largest settings a stored run may hold (a checkpoint, a studio project's settings): the
 /// limits `learn` accepts on its command line (app/batch/learn_command.cpp).
@@ -31,7 +32,8 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state);
 /// and any value a run cannot have made — settings outside what `learn` accepts, a member or
 /// ω_Δ outside the trajectory model's bounds, a non-finite fitness, a generation beyond G, a
 /// history that is not 1…generation, images that are not the evaluator's 28×28, stages that do
-/// not match the generation. Every count is bounded by the settings and the bytes left before
+/// not match the generation, a style archive whose cells are not distinct and in order or whose
+/// models lie outside the bounds. Every count is bounded by the settings and the bytes left before
 /// anything is allocated.
 LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::string& source);
 

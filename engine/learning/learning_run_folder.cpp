@@ -13,6 +13,7 @@
 #include "io/image_file.h"
 #include "learning/learn_checkpoint.h"
 #include "learning/learned_model.h"
+#include "learning/learned_styles.h"
 #include "strokes/training_sets.h"
 
 namespace calligraphy {
@@ -31,11 +32,15 @@ std::string historyCsv(const LearnState& state) {
     return csv.str();
 }
 
-std::string numbered(int value, int width) {
+}  // namespace
+
+std::string numberedPng(int value, int width) {
     std::ostringstream name;
     name << std::setw(width) << std::setfill('0') << value << ".png";
     return name.str();
 }
+
+namespace {
 
 std::string qualityJson(StrokeClass stroke, const LearningQuality& quality) {
     nlohmann::ordered_json json = {
@@ -125,10 +130,10 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     std::vector<SampleMeasure> measures;
     const std::vector<GrayImage> gallery = learner.gallery(galleryCount, nullptr, &measures);
     for (std::size_t i = 0; i < gallery.size(); ++i) {
-        writePngFile(gallery[i], folder / "gallery" / numbered(static_cast<int>(i), 3));
+        writePngFile(gallery[i], folder / "gallery" / numberedPng(static_cast<int>(i), 3));
     }
     for (std::size_t k = 0; k < state.stages.size(); ++k) {
-        writePngFile(state.stages[k], folder / "stages" / numbered(static_cast<int>(k + 1), 2));
+        writePngFile(state.stages[k], folder / "stages" / numberedPng(static_cast<int>(k + 1), 2));
     }
     writePngFile(tileImages(gallery, 5, 3), folder / "gallery.png");
     writePngFile(tileImages(state.stages, 15, 3), folder / "stages.png");
@@ -137,6 +142,9 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     meanPath.order = state.settings.order;
     const LearningQuality quality = judgeGallery(
         gallery, measures, meanPath, learner.writingSetup(), state.settings.stroke, judge);
+    if (state.settings.fitness == FitnessKind::Class) {
+        writeLearnedStyles(folder, judgeLearnedStyles(learner, *judge.classifier, gallery, measures));
+    }
     // Last: its presence marks the folder as a finished run.
     writeFileAtomically(folder / "quality.json", qualityJson(state.settings.stroke, quality));
     if (galleryOut != nullptr) {
@@ -205,8 +213,8 @@ LearningQuality readLearningQuality(const fs::path& folder) {
 
 std::vector<GrayImage> readLearningGallery(const fs::path& folder) {
     std::vector<GrayImage> gallery;
-    for (int i = 0; fs::exists(folder / "gallery" / numbered(i, 3)); ++i) {
-        gallery.push_back(readGrayImageFile(folder / "gallery" / numbered(i, 3)));
+    for (int i = 0; fs::exists(folder / "gallery" / numberedPng(i, 3)); ++i) {
+        gallery.push_back(readGrayImageFile(folder / "gallery" / numberedPng(i, 3)));
     }
     return gallery;
 }

@@ -11,4 +11,8 @@ std::vector<GrayImage> writeModelGallery(StrokeFitness& fitness, const std::vect
     return fitness.writeSamples(omega, count, seed_salts::gallerySeed(runSeed), scores, measures);
 }
 
+std::uint64_t styleGallerySeed(std::uint64_t runSeed, std::size_t variant) {
+    return runSeed ^ mix64(seed_salts::kStyles + variant);
+}
+
 }  // namespace calligraphy

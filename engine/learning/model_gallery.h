@@ -19,4 +19,9 @@ std::vector<GrayImage> writeModelGallery(StrokeFitness& fitness, const std::vect
                                          std::vector<double>* scores = nullptr,
                                          std::vector<SampleMeasure>* measures = nullptr);
 
+/// The run seed a style variant's gallery is drawn with (number `variant` of
+/// LearnState::styleVariants): another stream than the model's gallery, the same for the same
+/// run.
+std::uint64_t styleGallerySeed(std::uint64_t runSeed, std::size_t variant);
+
 }  // namespace calligraphy

@@ -10,6 +10,7 @@
 #include "core/parallel.h"
 #include "core/random.h"
 #include "learning/path_genome.h"
+#include "learning/stroke_style.h"
 #include "learning/stroke_type_check.h"
 #include "robot/brush.h"
 
@@ -158,6 +159,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
                 measures[s].retrace = motion.retrace();
                 measures[s].direction = directionAgreement(motion.shape, *guide_.priors);
                 measures[s].turning = totalTurning(motion.shape);
+                measures[s].slant = chordHeading(motion.shape);
             }
         } catch (const InputError&) {
             written[s] = 0;  // unwritable sample (e.g. collapsed to one point): scores 0
@@ -195,12 +197,18 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
 
 std::vector<double> StrokeFitness::fitness(const std::vector<std::vector<double>>& candidates,
                                            std::uint64_t seed) {
-    return fitnessFrom(candidates, samples_, seed);
+    std::vector<double> values = fitnessFrom(candidates, samples_, seed);
+    if (styleArchive_ != nullptr) {
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            styleArchive_->offer(candidates[i], values[i], styleOfSamples(lastMeasuresOf(i)));
+        }
+    }
+    return values;
 }
 
 std::vector<double> StrokeFitness::fitnessFrom(const std::vector<std::vector<double>>& candidates,
                                                int perCandidate, std::uint64_t seed) {
-    std::vector<SampleMeasure> measures;
+    std::vector<SampleMeasure>& measures = lastMeasures_;
     lastImages_ = writeBatch(candidates, perCandidate, seed, measures);
     lastPerCandidate_ = perCandidate;
     const std::size_t l = static_cast<std::size_t>(perCandidate);
@@ -230,6 +238,12 @@ std::vector<GrayImage> StrokeFitness::lastSamplesOf(std::size_t index) const {
     const std::size_t l = static_cast<std::size_t>(lastPerCandidate_);
     return {lastImages_.begin() + static_cast<std::ptrdiff_t>(index * l),
             lastImages_.begin() + static_cast<std::ptrdiff_t>((index + 1) * l)};
+}
+
+std::vector<SampleMeasure> StrokeFitness::lastMeasuresOf(std::size_t index) const {
+    const std::size_t l = static_cast<std::size_t>(lastPerCandidate_);
+    return {lastMeasures_.begin() + static_cast<std::ptrdiff_t>(index * l),
+            lastMeasures_.begin() + static_cast<std::ptrdiff_t>((index + 1) * l)};
 }
 
 void StrokeFitness::onNewBest(std::size_t index) {

@@ -10,6 +10,7 @@
 #include "evaluation/stroke_type_classifier.h"
 #include "learning/de_problem.h"
 #include "learning/stroke_priors.h"
+#include "learning/style_archive.h"
 #include "learning/trajectory_model.h"
 #include "robot/stroke_writer.h"
 
@@ -59,6 +60,7 @@ struct SampleMeasure {
     double retrace = 1;        ///< path / centre line (StrokeMotion)
     double direction = 1;      ///< directionAgreement of its path
     double turning = 0;        ///< totalTurning of its path's shape
+    double slant = 0;          ///< chordHeading of its path's shape (StrokeStyle)
     double quality = 0;        ///< the class fitness of this one sample (classSampleQuality)
 };
 
@@ -125,6 +127,11 @@ class StrokeFitness : public DeProblem {
                                     int perCandidate, std::uint64_t seed);
     /// The images of candidate `index` in the last batch scored.
     std::vector<GrayImage> lastSamplesOf(std::size_t index) const;
+    /// Their measures.
+    std::vector<SampleMeasure> lastMeasuresOf(std::size_t index) const;
+    /// Every model fitness() scores from now on is offered to `archive` with its samples' style
+    /// (the run's style variants); nullptr: none. fitnessFrom() offers nothing.
+    void setStyleArchive(StyleArchive* archive) { styleArchive_ = archive; }
     /// Keeps the l images of the new best model (Algorithm 1, line 18).
     void onNewBest(std::size_t index) override;
 
@@ -158,7 +165,9 @@ class StrokeFitness : public DeProblem {
     FitnessKind kind_;
     FitnessGuide guide_;
     std::vector<GrayImage> lastImages_;
+    std::vector<SampleMeasure> lastMeasures_;
     int lastPerCandidate_ = 0;
+    StyleArchive* styleArchive_ = nullptr;
     std::vector<GrayImage> bestSamples_;
     double writingSeconds_ = 0, scoringSeconds_ = 0;
     const std::atomic<bool>* interrupt_ = nullptr;

@@ -91,9 +91,20 @@ StrokeLearner::StrokeLearner(const LearnSettings& settings, const StrokeWriter& 
     state_.settings = settings;
 }
 
+void StrokeLearner::setGuide(const FitnessGuide& guide) {
+    fitness_.setGuide(guide);
+    if (state_.settings.fitness == FitnessKind::Class && guide.priors != nullptr) {
+        styleArchive_ = StyleArchive(styleSpread(*guide.priors));
+        fitness_.setStyleArchive(&styleArchive_);
+    }
+}
+
 void StrokeLearner::start() {
     const auto begin = std::chrono::steady_clock::now();
+    styleArchive_.restore({});
     state_.population = initialiseDe(fitness_, learnerDeSettings(state_.settings));
+    state_.styleElites = styleArchive_.elites();
+    state_.styleVariants.clear();
     state_.history.clear();
     state_.stages.clear();
     state_.bestSamples = fitness_.bestSamples();
@@ -110,6 +121,7 @@ void StrokeLearner::resume(LearnState state) {
     }
     state_ = std::move(state);
     fitness_.setBestSamples(state_.bestSamples);
+    styleArchive_.restore(state_.styleElites);
 }
 
 DeLogLine StrokeLearner::step() {
@@ -130,9 +142,11 @@ DeLogLine StrokeLearner::step() {
         fitness_.setInterrupt(nullptr);
         state_.population = before;
         fitness_.setBestSamples(state_.bestSamples);
+        styleArchive_.restore(state_.styleElites);
         throw;
     }
     fitness_.setInterrupt(nullptr);
+    state_.styleElites = styleArchive_.elites();
     state_.history.push_back(line);
     state_.bestSamples = fitness_.bestSamples();
     recordStages();
@@ -164,6 +178,45 @@ void StrokeLearner::selectFinalModel(DeLogLine& line) {
     line.evaluations = p.evaluations;
     const std::vector<GrayImage> samples = fitness_.lastSamplesOf(best);
     fitness_.setBestSamples({samples.begin(), samples.begin() + state_.settings.samples});
+    selectStyleVariants(styleOfSamples(fitness_.lastMeasuresOf(best)), fitness[best]);
+}
+
+// The archive's elites are scored from l noisy samples at whatever generation met them, the
+// model from 25: the candidates (other styles, their recorded fitness within reach of the
+// model's) are re-scored from 25 fresh samples before any is chosen.
+void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness) {
+    constexpr std::size_t kCandidates = 16;
+    constexpr double kRecordedShare = 0.7;
+    const StyleSpread& spread = styleArchive_.spread();
+    std::vector<StyleElite> pool;
+    for (const StyleElite& elite : styleArchive_.elites()) {
+        if (elite.fitness >= kRecordedShare * modelFitness &&
+            styleDistance(elite.style, modelStyle, spread) >= kMinStyleDistance) {
+            pool.push_back(elite);
+        }
+    }
+    std::stable_sort(pool.begin(), pool.end(), [](const StyleElite& a, const StyleElite& b) {
+        return a.fitness > b.fitness;
+    });
+    pool.resize(std::min(pool.size(), kCandidates));
+    std::vector<StyleElite> variants;
+    if (!pool.empty()) {
+        std::vector<std::vector<double>> models;
+        for (const StyleElite& elite : pool) {
+            models.push_back(elite.model);
+        }
+        const std::vector<double> fitness = fitness_.fitnessFrom(
+            models, kFinalSelectionSamples, mix64(state_.settings.seed ^ seed_salts::kStyles));
+        for (std::size_t i = 0; i < pool.size(); ++i) {
+            pool[i].fitness = fitness[i];
+            pool[i].style = styleOfSamples(fitness_.lastMeasuresOf(i));
+        }
+        state_.population.evaluations += pool.size();
+        for (const std::size_t i : pickStyleVariants(pool, modelStyle, modelFitness, spread)) {
+            variants.push_back(pool[i]);
+        }
+    }
+    state_.styleVariants = std::move(variants);
 }
 
 void StrokeLearner::recordStages() {
@@ -179,6 +232,12 @@ std::vector<GrayImage> StrokeLearner::gallery(int count, std::vector<double>* sc
                                               std::vector<SampleMeasure>* measures) {
     return writeModelGallery(fitness_, state_.population.bestEver, count, state_.settings.seed,
                              scores, measures);
+}
+
+std::vector<GrayImage> StrokeLearner::styleGallery(std::size_t variant, int count,
+                                                   std::vector<SampleMeasure>* measures) {
+    return writeModelGallery(fitness_, state_.styleVariants.at(variant).model, count,
+                             styleGallerySeed(state_.settings.seed, variant), nullptr, measures);
 }
 
 TrajectoryModel bestModel(const LearnState& state) {

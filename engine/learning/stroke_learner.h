@@ -65,6 +65,13 @@ struct LearnState {
     std::vector<DeLogLine> history;      ///< one line per generation, 1…population.generation
     std::vector<GrayImage> bestSamples;  ///< the l strokes of ω_Δ (Algorithm 1, line 18)
     std::vector<GrayImage> stages;       ///< first best sample at each stage passed so far
+    /// The class fitness's style archive (learning/style_archive.h): the best model of each
+    /// style cell scored so far, by cell. Empty for the paper's fitness.
+    std::vector<StyleElite> styleElites;
+    /// The style variants chosen at the end (StrokeLearner::step), re-scored: fitness and style
+    /// from kFinalSelectionSamples samples each. Empty before the end, for the paper's fitness,
+    /// or when DE met no second style as good as the model (pickStyleVariants).
+    std::vector<StyleElite> styleVariants;
     bool finished() const { return population.generation >= settings.generations; }
 };
 
@@ -88,7 +95,9 @@ class StrokeLearner {
     void resume(LearnState state);
     /// One generation (lines 3–21); returns its log line. With the class fitness the last
     /// generation (G) ends with the final selection: every member and ω_Δ re-scored from
-    /// kFinalSelectionSamples fresh samples each, the best of them becoming ω_Δ.
+    /// kFinalSelectionSamples fresh samples each, the best of them becoming ω_Δ; then the style
+    /// archive's elites of other styles are re-scored the same way and the style variants
+    /// chosen among them (pickStyleVariants).
     DeLogLine step();
     /// Lets step() be abandoned part-way (the studio's pause and stop, which must answer within
     /// a second even with the simulated writer's slow generations): while *flag is true, step()
@@ -98,14 +107,19 @@ class StrokeLearner {
     /// never interrupted. start(), resume() and gallery() are not interrupted.
     void setInterrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
     /// The classifier and priors the class fitness needs (before start() or resume()); they must
-    /// outlive the learner.
-    void setGuide(const FitnessGuide& guide) { fitness_.setGuide(guide); }
+    /// outlive the learner. With them the class fitness also keeps a style archive.
+    void setGuide(const FitnessGuide& guide);
 
     const LearnState& state() const { return state_; }
     /// `count` fresh samples of ω_Δ, written and scored (the final gallery; seeded by the run's
     /// seed, so identical for a resumed run).
     std::vector<GrayImage> gallery(int count, std::vector<double>* scores = nullptr,
                                    std::vector<SampleMeasure>* measures = nullptr);
+
+    /// `count` fresh samples of style variant `variant` (LearnState::styleVariants), written and
+    /// scored (seeded by the run's seed and the variant's number).
+    std::vector<GrayImage> styleGallery(std::size_t variant, int count,
+                                        std::vector<SampleMeasure>* measures = nullptr);
 
     const WritingSetup& writingSetup() const { return fitness_.writer().setup(); }
     double writingSeconds() const { return fitness_.writingSeconds(); }
@@ -115,9 +129,11 @@ class StrokeLearner {
   private:
     void recordStages();
     void selectFinalModel(DeLogLine& line);
+    void selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness);
 
     LearnState state_;
     StrokeFitness fitness_;
+    StyleArchive styleArchive_;
     double totalSeconds_ = 0;
     const std::atomic<bool>* interrupt_ = nullptr;
 };

@@ -27,8 +27,9 @@ if(CALLIGRAPHY_GEMM STREQUAL "openblas")
   if(NOT OPENBLAS_INCLUDE_DIR OR NOT OPENBLAS_LIBRARY)
     message(FATAL_ERROR "CALLIGRAPHY_GEMM=openblas needs libopenblas-dev (tools/setup.sh installs it)")
   endif()
+  # A system include: its cblas.h uses C99 _Complex, which clang warns about in C++.
   set_source_files_properties(gemm.cpp PROPERTIES
-    COMPILE_DEFINITIONS CALLIGRAPHY_GEMM_OPENBLAS INCLUDE_DIRECTORIES "${OPENBLAS_INCLUDE_DIR}")
+    COMPILE_DEFINITIONS CALLIGRAPHY_GEMM_OPENBLAS COMPILE_OPTIONS "-isystem;${OPENBLAS_INCLUDE_DIR}")
   target_link_libraries(calligraphy_nn PRIVATE ${OPENBLAS_LIBRARY})
 else()
   target_link_libraries(calligraphy_nn PRIVATE Eigen3::Eigen)

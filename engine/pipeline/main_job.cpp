@@ -63,6 +63,7 @@ void MainJobContext::fail(ClassRunResult& result, const std::string& step,
     result.stages.clear();
     result.gallery.clear();
     result.styles.clear();
+    result.learnedStyles.clear();
     result.render.reset();
     result.meanPath.points.clear();
     progress.note(strokeClassId(result.stroke) + " failed in " + result.failure +

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/json_reading.h"
 #include "evaluation/model_file.h"
+#include "learning/learned_styles.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
@@ -117,6 +118,7 @@ void keepFinished(MainJobContext& job, ClassRunResult& result, const fs::path& f
     takeLearnState(*state, result);
     result.quality = readLearningQuality(folder);
     result.gallery = readLearningGallery(folder);
+    result.learnedStyles = readLearnedStyles(folder);
     result.learningSeconds = timings.get(strokeClassId(result.stroke));
     job.progress.note("learning " + strokeClassId(result.stroke) + ": already finished, kept");
 }
@@ -183,6 +185,7 @@ Learnt learnOne(MainJobContext& job, LearningSession& session, ClassRunResult& r
     result.quality =
         writeLearningResults(folder, learner, {&*job.classifier, session.typeCheck.get(), &priors},
                              config.gallery.count, &result.gallery);
+    result.learnedStyles = readLearnedStyles(folder);
     session.timings.add(id, seconds);
     takeLearnState(learner.state(), result);
     result.learningSeconds = session.timings.get(id);

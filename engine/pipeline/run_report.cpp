@@ -154,6 +154,27 @@ GrayImage styleSheet(const ClassRunResult& result, bool inkOnPaper) {
                       inkOnPaper);
 }
 
+// The learnt styles shown: the model and its variants, at most gallery.styles.
+std::size_t learnedStylesShown(const RunResults& results, const ClassRunResult& result) {
+    const std::size_t shown =
+        std::min(result.learnedStyles.size(), static_cast<std::size_t>(results.config.gallery.styles));
+    return shown >= 2 ? shown : 0;
+}
+
+// One row per learnt style: its first samples.
+constexpr std::size_t kLearnedStyleColumns = 6;
+GrayImage learnedStyleSheet(const ClassRunResult& result, std::size_t shown, bool inkOnPaper) {
+    std::vector<GrayImage> cells;
+    for (std::size_t s = 0; s < shown; ++s) {
+        const std::vector<GrayImage>& samples = result.learnedStyles[s].samples;
+        for (std::size_t k = 0; k < kLearnedStyleColumns; ++k) {
+            cells.push_back(k < samples.size() ? samples[k] : blankLike(result.gallery.front()));
+        }
+    }
+    return forDisplay(tileImages(cells, static_cast<int>(kLearnedStyleColumns), 3, 3, 0.0f),
+                      inkOnPaper);
+}
+
 void makeFigures(const RunResults& results, Figures& figures) {
     const bool ink = results.config.report.inkOnPaper;
     std::vector<BoxPlotPanel> boxes;
@@ -185,7 +206,9 @@ void makeFigures(const RunResults& results, Figures& figures) {
             figures.add("fig10_" + id(result) + ".png",
                         forDisplay(tileImages(result.gallery, 5, 3, 3, 0.0f), ink));
         }
-        if (!result.styles.empty()) {
+        if (const std::size_t shown = learnedStylesShown(results, result); shown > 0) {
+            figures.add("fig11_" + id(result) + ".png", learnedStyleSheet(result, shown, ink));
+        } else if (!result.styles.empty()) {
             figures.add("fig11_" + id(result) + ".png", styleSheet(result, ink));
         }
         if (result.meanPath.points.size() >= 2) {
@@ -344,14 +367,40 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << " (1 = the ink laid once, no scrubbing).</figcaption></figure>";
     }
     if (figures.has("fig11_" + name + ".png")) {
-        html << "<figure>" << figures.img("fig11_" + name + ".png", name + " styles", "strokes")
-             << "<figcaption><b>Style variants (cf. Fig. 11).</b> The gallery split into "
-             << r.styles.size() << " styles by k-means on the images; each row starts with the "
-             << "style's average, then its most typical strokes. Sizes: ";
-        for (std::size_t s = 0; s < r.styles.size(); ++s) {
-            html << (s > 0 ? ", " : "") << r.styles[s].members.size();
+        html << "<figure>" << figures.img("fig11_" + name + ".png", name + " styles", "strokes");
+        if (const std::size_t shown = learnedStylesShown(results, r); shown > 0) {
+            html << "<figcaption><b>Style variants (cf. Fig. 11).</b> One row per style, each its "
+                    "own trajectory model: the first is the learnt model, the others the best "
+                    "models of other styles that differential evolution met on its way (a "
+                    "MAP-Elites archive over length, width and slant), each re-scored from "
+                 << kFinalSelectionSamples << " fresh samples, within "
+                 << fixed((1 - kStyleVariantQuality) * 100, 0)
+                 << " % of the model's fitness and a third of the real strokes' range from the "
+                    "styles before it. ";
+            for (std::size_t s = 0; s < shown; ++s) {
+                const LearnedStyle& style = r.learnedStyles[s];
+                html << (s > 0 ? "; " : "") << (s + 1) << ": " << escape(describeStyle(style.style))
+                     << ", fitness " << fixed(style.fitness, 3) << ", recognised "
+                     << fixed(style.recognised * 100, 0) << " %";
+            }
+            html << ".</figcaption></figure>";
+        } else {
+            html << "<figcaption><b>Style variants (cf. Fig. 11).</b> ";
+            if (!r.learnedStyles.empty()) {
+                html << "Differential evolution met no second style within "
+                     << fixed((1 - kStyleVariantQuality) * 100, 0)
+                     << " % of the learnt model's fitness, so, as in the paper, the gallery is "
+                        "split instead: ";
+            } else {
+                html << "The gallery split into ";
+            }
+            html << r.styles.size() << " styles by k-means on the images; each row starts with the "
+                 << "style's average, then its most typical strokes. Sizes: ";
+            for (std::size_t s = 0; s < r.styles.size(); ++s) {
+                html << (s > 0 ? ", " : "") << r.styles[s].members.size();
+            }
+            html << " strokes.</figcaption></figure>";
         }
-        html << " strokes.</figcaption></figure>";
     }
     html << "</div>\n<div class=\"row\">";
     if (figures.has("fig8_" + name + ".png")) {
@@ -391,11 +440,6 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
 
 std::string reportHtml(const RunResults& results, const Figures& figures) {
     const RunConfig& c = results.config;
-    double evaluatorSeconds = 0, learningSeconds = 0;
-    for (const ClassRunResult& r : results.classes) {
-        evaluatorSeconds += r.evaluatorTrainingSeconds;
-        learningSeconds += r.learningSeconds;
-    }
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>"
          << escape(c.report.title) << "</title>\n<style>" << kStyle
@@ -479,7 +523,11 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
             "distorted, truncated or broken strokes, blobs, scribbles and other classes' strokes "
             "(engine/evaluation/graded_strokes.h); "
          << c.verification.strokesPerGrade
-         << " per grade. Styles: k-means (k = " << c.gallery.styles
+         << " per grade. Styles: with the class fitness, the learnt model and up to "
+         << c.gallery.styles - 1
+         << " style variants from the learner's style archive (RUN/&lt;class&gt;/styles.json); "
+            "otherwise k-means (k = "
+         << c.gallery.styles
          << ") on the gallery's 28×28 pixels, started from the farthest points, so the split is "
             "the same for the same gallery. Stroke images are the 28×28 images the evaluator "
             "scores"
@@ -533,6 +581,15 @@ std::string runSummaryJson(const RunResults& results) {
                                {"mean_pairwise_difference", r.quality.galleryPairwiseDifference},
                                {"real_mean_pairwise_difference", r.quality.realPairwiseDifference},
                                {"style_sizes", styles}};
+            Json learned = Json::array();
+            for (const LearnedStyle& style : r.learnedStyles) {
+                learned.push_back({{"length_mm", style.style.lengthMm},
+                                   {"width_mm", style.style.widthMm},
+                                   {"slant_deg", style.style.slant * 180 / 3.14159265358979323846},
+                                   {"fitness", style.fitness},
+                                   {"recognised_as_class", style.recognised}});
+            }
+            item["styles"] = learned;
             item["gallery"]["knn_recognised_as_class"] = r.quality.knnRecognised;
             item["gallery"]["true_scale_in_range"] = r.quality.extentInRange;
             item["gallery"]["mean_length_mm"] = r.quality.meanLengthMm;

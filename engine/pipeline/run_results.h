@@ -8,6 +8,7 @@
 
 #include "core/gray_image.h"
 #include "learning/differential_evolution.h"
+#include "learning/learned_styles.h"
 #include "learning/learning_run_folder.h"
 #include "pipeline/evaluator_cache.h"
 #include "pipeline/run_config.h"
@@ -42,6 +43,10 @@ struct ClassRunResult {
     StrokeTrajectory meanPath;       ///< the best model's means, in its writing order
     std::vector<GrayImage> gallery;  ///< as scored (white ink on black)
     std::vector<GrayImage> stages;   ///< the 15 stages (Fig. 7)
+    /// The learnt styles (class fitness): the model, then the style variants the learner chose
+    /// (RUN/<class>/styles.json); the report's Fig. 11 when there are at least two.
+    std::vector<LearnedStyle> learnedStyles;
+    /// Otherwise the gallery split by k-means on its images, as the paper's Fig. 11 does.
     std::vector<StyleVariant> styles;
 
     std::optional<std::filesystem::path> render;  ///< the arm-writing PNG, when rendered

@@ -1,4 +1,8 @@
-foreach(test stroke_types placement orientation all_characters character_text)
+foreach(test stroke_types placement orientation character_text)
   calligraphy_add_test(NAME characters_${test}_test LABELS unit SOURCES ${test}_test.cpp
     LIBS calligraphy_engine)
 endforeach()
+# All 6,807 characters, twice: the same code as the tests above, 6,807 times, so the sanitizer
+# build leaves it out (label `exhaustive`; tools/build-and-test.sh).
+calligraphy_add_test(NAME characters_all_characters_test LABELS unit exhaustive
+  SOURCES all_characters_test.cpp LIBS calligraphy_engine)

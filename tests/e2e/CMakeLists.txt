@@ -22,15 +22,9 @@ target_include_directories(batch_learn_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 calligraphy_add_test(NAME batch_run_test LABELS e2e SOURCES batch_run_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_include_directories(batch_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-# The main job renders through OSMesa too (see batch_render_test below).
-set_tests_properties(batch_run_test PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/osmesa_leaks.supp")
 
 calligraphy_add_test(NAME batch_render_test LABELS e2e SOURCES batch_render_test.cpp
   LIBS calligraphy_engine opencv_videoio)
-# Mesa's OSMesa leaks a small record per context; LeakSanitizer must not count it (ASan build).
-set_tests_properties(batch_render_test PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/osmesa_leaks.supp")
 
 find_package(EXPAT REQUIRED)
 calligraphy_add_test(NAME batch_export_test LABELS e2e SOURCES batch_export_test.cpp

@@ -33,6 +33,14 @@ std::string contents(const fs::path& file) {
     return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
 }
 
+int count(const std::string& text, const std::string& part) {
+    int n = 0;
+    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) {
+        ++n;
+    }
+    return n;
+}
+
 // Tiny but the whole pipeline: one training epoch per evaluator, 5 graded strokes per grade,
 // six generations of six models with two samples each.
 const fs::path& tinyConfig() {
@@ -119,6 +127,7 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
     }
     const nlohmann::json json = summary(out);
     ASSERT_EQ(json["classes"].size(), 9u);
+    int classesWithVariants = 0;
     for (std::size_t i = 0; i < 9; ++i) {
         const std::string id = kClasses[i];
         const nlohmann::json& c = json["classes"][i];
@@ -150,7 +159,26 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
             EXPECT_TRUE(fs::exists(folder / file)) << id << "/" << file;
         }
         EXPECT_FALSE(fs::exists(folder / "gallery" / "025.png"));
+        // The learnt styles (class fitness): the model first, then the variants the learner
+        // chose, each with its samples; summary.json says what styles.json says.
+        ASSERT_TRUE(fs::exists(folder / "styles.json")) << id;
+        const nlohmann::json styles = nlohmann::json::parse(contents(folder / "styles.json"));
+        ASSERT_GE(styles["styles"].size(), 1u) << id;
+        EXPECT_EQ(styles["styles"][0]["source"], "model");
+        EXPECT_EQ(c["styles"].size(), styles["styles"].size()) << id;
+        for (std::size_t k = 0; k < styles["styles"].size(); ++k) {
+            EXPECT_TRUE(fs::exists(folder / "styles" / std::to_string(k + 1) / "09.png"))
+                << id << " style " << k + 1;
+            EXPECT_GT(styles["styles"][k]["length_mm"].get<double>(), 0.0) << id;
+        }
+        if (styles["styles"].size() >= 2) {
+            ++classesWithVariants;
+        }
     }
+    // Fig. 11 shows the learnt styles where the learner found a variant, the k-means split of
+    // the gallery elsewhere, and says which.
+    EXPECT_EQ(count(html, "One row per style, each its own trajectory model"),
+              classesWithVariants);
     EXPECT_EQ(json["classes"][0]["hanzi"], "横");
     EXPECT_EQ(json["config"]["learning"]["population"], 6);
     EXPECT_TRUE(json["renders"]["available"].get<bool>()) << json["renders"]["note"];

@@ -2,15 +2,6 @@
 # the `fuzz` preset (clang-14; the engine with -fsanitize=fuzzer-no-link,address,undefined, the
 # harnesses with -fsanitize=fuzzer), beside the engine and nothing else: no Qt, no tests.
 # tools/fuzz.sh builds them, makes the seed corpora and runs each for a fixed time.
-# OpenBLAS's cblas.h (not a system include there) uses C99 _Complex, which clang warns about in
-# C++; the warning is about a third-party header, not our code.
-# (Source properties live in the directory that makes the target: each engine module's own.)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/nn/gemm.cpp
-  DIRECTORY ${PROJECT_SOURCE_DIR}/engine/nn PROPERTIES COMPILE_OPTIONS -Wno-c99-extensions)
-# Warnings only clang gives, in files no harness is about: shown, not fatal here (the GCC builds
-# keep -Werror). run_report.cpp: totals computed and never printed (-Wunused-but-set-variable).
-set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/pipeline/run_report.cpp
-  DIRECTORY ${PROJECT_SOURCE_DIR}/engine/pipeline PROPERTIES COMPILE_OPTIONS -Wno-error)
 
 # Each harness links the engine modules its reader lives in (and what they use), not the whole
 # engine: the fuzz build then compiles only what some harness runs (export/, the gallery and

@@ -31,3 +31,5 @@ calligraphy_add_test(NAME studio_project_test LABELS unit
   SOURCES studio_project_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME stroke_type_cache_test LABELS unit
   SOURCES stroke_type_cache_test.cpp LIBS calligraphy_engine)
+calligraphy_add_test(NAME style_archive_test LABELS unit
+  SOURCES style_archive_test.cpp LIBS calligraphy_engine)

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/sealed_file.h"
 #include "learning/learn_checkpoint.h"
 #include "support/short_run.h"
 #include "support/test_files.h"
@@ -143,4 +144,42 @@ TEST(LearnCheckpoint, AHugeHistoryIsRefusedBeforeAllocating) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     EXPECT_TRUE(contains(message, "history of")) << message;
     EXPECT_LT(seconds, 1.0);
+}
+
+// The style archive (learning/style_archive.h) travels in the checkpoint: its elites in cell
+// order, each model inside the bounds; a version 2 checkpoint, made before it, still reads.
+TEST(LearnCheckpoint, CarriesTheStyleArchiveAndReadsVersionTwo) {
+    LearnState state = realState();
+    const std::vector<double> model = state.population.members[0];
+    state.styleElites = {{3, 0.4, {40, 4, 0.1}, model}, {17, 0.5, {55, 5, -0.2}, model}};
+    state.styleVariants = {{17, 0.45, {54, 5.2, -0.25}, model}};
+    const LearnState back = decodeCheckpoint(encodeCheckpoint(state), "c");
+    ASSERT_EQ(back.styleElites.size(), 2u);
+    EXPECT_EQ(back.styleElites[1].cell, 17);
+    EXPECT_DOUBLE_EQ(back.styleElites[1].style.lengthMm, 55);
+    EXPECT_EQ(back.styleElites[0].model, model);
+    ASSERT_EQ(back.styleVariants.size(), 1u);
+    EXPECT_DOUBLE_EQ(back.styleVariants[0].fitness, 0.45);
+
+    LearnState disordered = state;
+    std::swap(disordered.styleElites[0], disordered.styleElites[1]);
+    EXPECT_TRUE(contains(refusal(disordered), "style elites out of order")) << refusal(disordered);
+    LearnState outside = state;
+    outside.styleVariants[0].model[0] = 1e9;
+    EXPECT_TRUE(contains(refusal(outside), "outside the trajectory model's bounds"));
+    LearnState badCell = state;
+    badCell.styleElites[1].cell = kStyleCells;
+    EXPECT_TRUE(contains(refusal(badCell), "style cell")) << refusal(badCell);
+
+    // Version 2: the same payload without the two archive lists, sealed as version 2.
+    const LearnState plain = realState();
+    std::vector<std::uint8_t> bytes = encodeCheckpoint(plain);
+    ASSERT_EQ(bytes[bytes.size() - 1], 0);  // no variants
+    ASSERT_EQ(bytes[bytes.size() - 2], 0);  // no elites (the paper's fitness)
+    std::vector<std::uint8_t> payload(bytes.begin() + 20, bytes.end() - 2);
+    const SealedFormat version2{{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}, 2, "checkpoint",
+                                "checkpoint"};
+    const LearnState old = decodeCheckpoint(sealPayload(version2, payload), "old");
+    EXPECT_TRUE(old.styleElites.empty());
+    EXPECT_EQ(old.population.members, plain.population.members);
 }

@@ -333,6 +333,32 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     EXPECT_EQ(decodeCheckpoint(encodeCheckpoint(whole.state()), "c").settings.fitness,
               FitnessKind::Class);
 
+    // The style archive rides along (learning/style_archive.h): every model scored was offered,
+    // a resumed run holds the same elites, and the variants chosen at the end are as good as
+    // the issue asks and different from each other.
+    const std::vector<StyleElite>& elites = whole.state().styleElites;
+    ASSERT_FALSE(elites.empty());
+    ASSERT_EQ(second.state().styleElites.size(), elites.size());
+    for (std::size_t i = 0; i < elites.size(); ++i) {
+        EXPECT_EQ(second.state().styleElites[i].model, elites[i].model);
+        EXPECT_EQ(second.state().styleElites[i].fitness, elites[i].fitness);
+        if (i > 0) {
+            EXPECT_LT(elites[i - 1].cell, elites[i].cell);
+        }
+    }
+    const std::vector<StyleElite>& variants = whole.state().styleVariants;
+    ASSERT_EQ(second.state().styleVariants.size(), variants.size());
+    const StyleSpread spread = styleSpread(priors);
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        EXPECT_EQ(second.state().styleVariants[v].model, variants[v].model);
+        EXPECT_GE(variants[v].fitness,
+                  kStyleVariantQuality * whole.state().population.bestEverFitness - 1e-12);
+        for (std::size_t w = 0; w < v; ++w) {
+            EXPECT_GE(styleDistance(variants[v].style, variants[w].style, spread),
+                      kMinStyleDistance);
+        }
+    }
+
     // The model kept is the final selection's: of the last members and the best-ever record,
     // the one whose 25 fresh samples score best, with that score as its fitness.
     {

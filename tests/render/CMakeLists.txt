@@ -6,7 +6,5 @@ calligraphy_add_test(NAME scene_layout_test LABELS unit SOURCES scene_layout_tes
   LIBS calligraphy_engine)
 calligraphy_add_test(NAME render_golden_test LABELS unit gl SOURCES render_golden_test.cpp
   LIBS calligraphy_engine)
-# Under ASan, LeakSanitizer would fail every test that creates an OSMesa context: Mesa itself
-# leaks a small record per context (see the file). Any test that renders needs this property.
-set_tests_properties(gl_functions_test render_golden_test PROPERTIES
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/osmesa_leaks.supp")
+# Under ASan, Mesa's own small leak per OSMesa context is suppressed for every test by the
+# `asan` test preset (tests/support/third_party_leaks.supp).

@@ -195,6 +195,14 @@ TEST(StudioSessionTest, AClassFitnessRunTrainsTheClassifierOnceAndReadsItsStroke
                          [&](const GallerySample& sample) { gallery = sample; });
         session->sampleGallery(run, 11);
         EXPECT_TRUE(QTest::qWaitFor([&] { return gallery.has_value(); }, 60000));
+        // The learnt styles beside the k-means split: the model and the variants the learner
+        // chose (as many as the panel's grid shows), each described.
+        if (gallery) {
+            const std::size_t variants = session->runs()[0].state.styleVariants.size();
+            EXPECT_EQ(gallery->styleImages.size(),
+                      variants == 0 ? 0 : 1 + std::min(variants, kStudioStylesShown - 1));
+            EXPECT_EQ(gallery->styleDescriptions.size(), gallery->styleImages.size());
+        }
         return gallery;
     };
     QStringList notes;

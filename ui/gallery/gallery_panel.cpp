@@ -136,9 +136,7 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
     variants_ = new ImageGrid(2, 2);
     variants_->setObjectName(QStringLiteral("styleVariants"));
     variants_->setMinimumCellSide(84);
-    variants_->setToolTip(
-        tr("The samples split into two style variants (k-means on the "
-           "written images); each shown as the mean of its samples"));
+    variants_->setToolTip(kMeansToolTip());
     envelope_ = new EnvelopeView;
     envelope_->setObjectName(QStringLiteral("envelope"));
     envelope_->setToolTip(
@@ -191,6 +189,11 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
         showRun(static_cast<int>(session_.runs().size()) - 1);
     });
     refreshRuns();
+}
+
+QString GalleryPanel::kMeansToolTip() const {
+    return tr("The samples split into two style variants (k-means on the "
+              "written images); each shown as the mean of its samples");
 }
 
 QString GalleryPanel::runLabel(int run) const {
@@ -300,16 +303,34 @@ void GalleryPanel::onSample(const GallerySample& sample) {
     summary_->setText(summary);
     shown_ = sample;
     export_->setEnabled(true);
-    std::vector<int> counts;
-    const std::vector<GrayImage> means = variantMeans(sample, counts);
-    std::vector<QImage> meanImages;
-    QStringList meanCaptions;
-    for (std::size_t v = 0; v < means.size(); ++v) {
-        meanImages.push_back(toQImage(means[v]));
-        //: A style variant: %1 its letter (A, B), %2 how many of the samples are in it.
-        meanCaptions << tr("%1 · %2 samples").arg(variantName(static_cast<int>(v))).arg(counts[v]);
+    std::vector<QImage> styleImages;
+    QStringList styleCaptions;
+    if (sample.styleImages.size() >= 2) {
+        // The learnt styles: the model and the variants the learner chose, each its own model.
+        for (std::size_t v = 0; v < sample.styleImages.size(); ++v) {
+            styleImages.push_back(toQImage(sample.styleImages[v]));
+            //: A learnt style: %1 its number (1 = the learnt model), %2 its length, width and
+            //: slant in words.
+            styleCaptions << tr("%1 · %2")
+                                 .arg(v + 1)
+                                 .arg(QString::fromStdString(sample.styleDescriptions[v]));
+        }
+        variants_->setToolTip(tr("The learnt model (1) and the style variants the learner found: "
+                                 "the best models of other lengths, widths and slants it met, "
+                                 "within 15 % of the model's fitness; one sample of each"));
+    } else {
+        std::vector<int> counts;
+        const std::vector<GrayImage> means = variantMeans(sample, counts);
+        for (std::size_t v = 0; v < means.size(); ++v) {
+            styleImages.push_back(toQImage(means[v]));
+            //: A style variant: %1 its letter (A, B), %2 how many of the samples are in it.
+            styleCaptions << tr("%1 · %2 samples")
+                                 .arg(variantName(static_cast<int>(v)))
+                                 .arg(counts[v]);
+        }
+        variants_->setToolTip(kMeansToolTip());
     }
-    variants_->setImages(meanImages, meanCaptions);
+    variants_->setImages(styleImages, styleCaptions);
     const LearnState& state = session_.runs()[static_cast<std::size_t>(sample.run)].state;
     envelope_->setModel(sample.model, state.settings.order, sample.trajectories);
 }

@@ -47,6 +47,7 @@ class GalleryPanel : public QWidget {
     void resample();
     void onSample(const GallerySample& sample);
     QString runLabel(int run) const;
+    QString kMeansToolTip() const;
 
     StudioSession& session_;
     QComboBox* run_ = nullptr;

@@ -61,6 +61,9 @@ struct ImageScore {
     double score = 0;
 };
 
+/// Learnt styles the Gallery panel shows at most (its 2 × 2 grid).
+inline constexpr std::size_t kStudioStylesShown = 4;
+
 /// Samples of a run's best model ω_Δ (the Gallery panel): the strokes, their scores, the
 /// trajectories that wrote them, and a k-means split of the images into style variants.
 struct GallerySample {
@@ -71,6 +74,11 @@ struct GallerySample {
     std::vector<StrokeTrajectory> trajectories;
     std::vector<int> variant;  ///< cluster of each image, 0 … variants − 1
     int variants = 0;
+    /// The learnt styles (class fitness, LearnState::styleVariants): a sample of ω_Δ, then one of
+    /// each style variant, with its style in words (describeStyle). Empty for the paper's fitness
+    /// or while the run is not finished; then the panel shows the k-means split.
+    std::vector<GrayImage> styleImages;
+    std::vector<std::string> styleDescriptions;
     TrajectoryModel model;  ///< ω_Δ, for the envelope
     StrokeReadout readout;  ///< the classifier's reading of the images
 };

@@ -16,6 +16,7 @@
 #include "evaluation/model_file.h"
 #include "export/gallery_samples.h"
 #include "io/image_file.h"
+#include "learning/learned_styles.h"
 #include "learning/model_gallery.h"
 #include "learning/stroke_fitness.h"
 #include "learning/stroke_priors.h"
@@ -587,8 +588,9 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
             if (classifier) {
                 fitness.setGuide({&*classifier, &priors});
             }
-            sample->images =
-                writeModelGallery(fitness, state.population.bestEver, count, seed, &sample->scores);
+            std::vector<SampleMeasure> measures;
+            sample->images = writeModelGallery(fitness, state.population.bestEver, count, seed,
+                                               &sample->scores, &measures);
             if (classifier) {
                 sample->readout = readStrokes(*classifier, sample->images, priors);
             }
@@ -601,6 +603,20 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
                 }
             }
             sample->variants = static_cast<int>(styles.size());
+            // The learnt styles: ω_Δ's first sample, then one of each variant (as many as the
+            // panel shows), drawn as RUN/<class>/styles/ draws them.
+            if (!state.styleVariants.empty() && !sample->images.empty()) {
+                sample->styleImages.push_back(sample->images.front());
+                sample->styleDescriptions.push_back(describeStyle(styleOfSamples({measures[0]})));
+                for (std::size_t v = 0;
+                     v < state.styleVariants.size() && v + 1 < kStudioStylesShown; ++v) {
+                    const std::vector<GrayImage> one =
+                        writeModelGallery(fitness, state.styleVariants[v].model, 1,
+                                          styleGallerySeed(seed, v), nullptr, &measures);
+                    sample->styleImages.push_back(one.front());
+                    sample->styleDescriptions.push_back(describeStyle(styleOfSamples(measures)));
+                }
+            }
             post(this, [this, sample] { emit galleryReady(*sample); });
         });
 }

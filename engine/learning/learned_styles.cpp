@@ -1,0 +1,140 @@
+#include "learning/learned_styles.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/json_reading.h"
+#include "io/image_file.h"
+#include "learning/learning_run_folder.h"
+
+namespace calligraphy {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+double recognisedShare(StrokeTypeClassifier& classifier, const std::vector<GrayImage>& images,
+                       StrokeClass stroke) {
+    if (images.empty()) {
+        return 0;
+    }
+    const int own = classifier.labelOf(stroke);
+    int recognised = 0;
+    for (const StrokeTypeReading& reading : classifier.read(images)) {
+        recognised += reading.accepted && reading.label == own ? 1 : 0;
+    }
+    return static_cast<double>(recognised) / static_cast<double>(images.size());
+}
+
+fs::path styleFolder(const fs::path& folder, std::size_t index) {
+    return folder / "styles" / std::to_string(index + 1);
+}
+
+}  // namespace
+
+std::vector<LearnedStyle> judgeLearnedStyles(StrokeLearner& learner,
+                                             StrokeTypeClassifier& classifier,
+                                             const std::vector<GrayImage>& gallery,
+                                             const std::vector<SampleMeasure>& measures) {
+    const LearnState& state = learner.state();
+    const StrokeClass stroke = state.settings.stroke;
+    const auto first = [](const auto& all) {
+        return std::vector(all.begin(),
+                           all.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(
+                                             all.size(), static_cast<std::size_t>(kStyleSamples))));
+    };
+    std::vector<LearnedStyle> styles(1);
+    styles[0].samples = first(gallery);
+    styles[0].style = styleOfSamples(first(measures));
+    styles[0].fitness = state.population.bestEverFitness;
+    styles[0].recognised = recognisedShare(classifier, styles[0].samples, stroke);
+    for (std::size_t v = 0; v < state.styleVariants.size(); ++v) {
+        LearnedStyle style;
+        std::vector<SampleMeasure> variantMeasures;
+        style.samples = learner.styleGallery(v, kStyleSamples, &variantMeasures);
+        style.style = styleOfSamples(variantMeasures);
+        style.fitness = state.styleVariants[v].fitness;
+        style.recognised = recognisedShare(classifier, style.samples, stroke);
+        styles.push_back(std::move(style));
+    }
+    return styles;
+}
+
+void writeLearnedStyles(const fs::path& folder, const std::vector<LearnedStyle>& styles) {
+    fs::remove_all(folder / "styles");  // an earlier run's, perhaps with more variants
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < styles.size(); ++k) {
+        const LearnedStyle& s = styles[k];
+        for (std::size_t i = 0; i < s.samples.size(); ++i) {
+            writePngFile(s.samples[i], styleFolder(folder, k) / numberedPng(static_cast<int>(i), 2));
+        }
+        list.push_back({{"source", k == 0 ? "model" : "variant"},
+                        {"length_mm", s.style.lengthMm},
+                        {"width_mm", s.style.widthMm},
+                        {"slant_deg", s.style.slant * kDegrees},
+                        {"fitness", s.fitness},
+                        {"recognised_as_class", s.recognised},
+                        {"samples", s.samples.size()}});
+    }
+    const nlohmann::ordered_json json = {{"format", "calligraphy-styles"}, {"styles", list}};
+    writeFileAtomically(folder / "styles.json", json.dump(2) + "\n");
+}
+
+std::vector<LearnedStyle> readLearnedStyles(const fs::path& folder) {
+    const fs::path file = folder / "styles.json";
+    if (!fs::exists(file)) {
+        return {};
+    }
+    const auto json = readOutsideJson(file, file.string());
+    if (!hasStringKey(json, "format", "calligraphy-styles")) {
+        throw InputError(file.string() + ": not a run's styles.json (no \"format\": "
+                                         "\"calligraphy-styles\")");
+    }
+    std::vector<LearnedStyle> styles;
+    try {
+        const auto& list = json.at("styles");
+        if (!list.is_array() || list.size() > kMaxStyleVariants + 1) {
+            throw InputError(file.string() + ": \"styles\" must be a list of at most " +
+                             std::to_string(kMaxStyleVariants + 1) + " styles");
+        }
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            LearnedStyle style;
+            style.style.lengthMm = list[k].at("length_mm").get<double>();
+            style.style.widthMm = list[k].at("width_mm").get<double>();
+            style.style.slant = list[k].at("slant_deg").get<double>() / kDegrees;
+            style.fitness = list[k].at("fitness").get<double>();
+            style.recognised = list[k].at("recognised_as_class").get<double>();
+            const auto count = list[k].at("samples").get<int>();
+            if (count < 0 || count > kStyleSamples) {
+                throw InputError(file.string() + ": style " + std::to_string(k + 1) + " has " +
+                                 std::to_string(count) + " samples (at most " +
+                                 std::to_string(kStyleSamples) + ")");
+            }
+            for (int i = 0; i < count; ++i) {
+                style.samples.push_back(
+                    readGrayImageFile(styleFolder(folder, k) / numberedPng(i, 2)));
+            }
+            styles.push_back(std::move(style));
+        }
+    } catch (const nlohmann::json::exception& error) {
+        throw InputError(file.string() + ": not a run's styles.json (" + error.what() + ")");
+    }
+    return styles;
+}
+
+std::string describeStyle(const StrokeStyle& style) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(0) << style.lengthMm << " mm long, "
+         << std::setprecision(1) << style.widthMm << " mm wide, chord at " << std::setprecision(0)
+         << style.slant * kDegrees << "°";
+    return text.str();
+}
+
+}  // namespace calligraphy
