@@ -40,6 +40,26 @@ FitnessKind fitnessKindFromName(const std::string& name) {
     throw InputError("unknown fitness '" + name + "' (expected class or paper)");
 }
 
+double shareReadAsClass(const std::vector<SampleMeasure>& samples) {
+    if (samples.empty()) {
+        return 0;
+    }
+    const auto ofClass = std::count_if(samples.begin(), samples.end(),
+                                       [](const SampleMeasure& m) { return m.readAsClass; });
+    return static_cast<double>(ofClass) / static_cast<double>(samples.size());
+}
+
+double shareInTrueSize(const std::vector<SampleMeasure>& samples, const StrokePriors& priors) {
+    if (samples.empty()) {
+        return 0;
+    }
+    const auto inRange = std::count_if(samples.begin(), samples.end(), [&](const SampleMeasure& m) {
+        return extentExcess(m.inkWidthMm, m.inkHeightMm, m.strokeWidthMm, priors) == 0.0 &&
+               peakWidthExcess(m.peakWidthMm, priors) == 0.0;
+    });
+    return static_cast<double>(inRange) / static_cast<double>(samples.size());
+}
+
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors) {
     return sample.score * (0.02 + 0.98 * sample.classProbability) *
            std::exp(-6.0 * extentExcess(sample.inkWidthMm, sample.inkHeightMm, sample.strokeWidthMm,
@@ -187,6 +207,8 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
         m.score = written[s] ? scores[s] : 0.0;
         if (guided && label >= 0) {
             m.classProbability = written[s] ? probabilities[s][static_cast<std::size_t>(label)] : 0;
+            const StrokeTypeReading reading = guide_.classifier->reading(probabilities[s]);
+            m.readAsClass = written[s] && reading.accepted && reading.label == label;
             m.quality = classSampleQuality(m, *guide_.priors);
         } else {
             m.quality = m.score;

@@ -54,6 +54,8 @@ struct FitnessGuide {
 struct SampleMeasure {
     double score = 0;             ///< Eq. 10, 0 when blank or unwritable
     double classProbability = 0;  ///< the classifier's probability of the class (class fitness)
+    bool readAsClass = false;  ///< the classifier accepts it as the class (its reading, rejection
+                               ///< threshold included: what "recognised" counts)
     double inkWidthMm = 0, inkHeightMm = 0;
     double strokeWidthMm = 0;  ///< the brush's mean width along the path (StrokeMotion)
     double peakWidthMm = 0;    ///< the brush's largest width (StrokeMotion)
@@ -63,6 +65,15 @@ struct SampleMeasure {
     double slant = 0;          ///< chordHeading of its path's shape (StrokeStyle)
     double quality = 0;        ///< the class fitness of this one sample (classSampleQuality)
 };
+
+/// The share of `samples` the classifier reads as the class (SampleMeasure::readAsClass; 0 for
+/// none).
+double shareReadAsClass(const std::vector<SampleMeasure>& samples);
+
+/// The share of `samples` within the class's real true-scale size: length, aspect and mean
+/// width inside the 5–95 % ranges (extentExcess 0) and no wider anywhere than the widest real
+/// place (peakWidthExcess 0).
+double shareInTrueSize(const std::vector<SampleMeasure>& samples, const StrokePriors& priors);
 
 /// The class fitness of one sample: score · (0.02 + 0.98·P(class)) · e^(−6·extent excess, aimed
 /// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside) · e^(−3·turning excess)

@@ -93,6 +93,7 @@ StrokeLearner::StrokeLearner(const LearnSettings& settings, const StrokeWriter& 
 
 void StrokeLearner::setGuide(const FitnessGuide& guide) {
     fitness_.setGuide(guide);
+    priors_ = guide.priors;
     if (state_.settings.fitness == FitnessKind::Class && guide.priors != nullptr) {
         styleArchive_ = StyleArchive(styleSpread(*guide.priors));
         fitness_.setStyleArchive(&styleArchive_);
@@ -166,8 +167,18 @@ void StrokeLearner::selectFinalModel(DeLogLine& line) {
     const std::vector<double> fitness =
         fitness_.fitnessFrom(candidates, kFinalSelectionSamples,
                              mix64(state_.settings.seed ^ seed_salts::kFinalSelection));
-    const std::size_t best = static_cast<std::size_t>(
-        std::max_element(fitness.begin(), fitness.end()) - fitness.begin());
+    // The most often read as the class first, then the fittest: the class fitness weighs the
+    // classifier's probability with everything else, so a model whose strokes are mostly
+    // excellent and now and then not the class can outscore one that is always the class.
+    std::size_t best = 0;
+    double bestShare = -1;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const double share = shareReadAsClass(fitness_.lastMeasuresOf(i));
+        if (share > bestShare || (share == bestShare && fitness[i] > fitness[best])) {
+            best = i;
+            bestShare = share;
+        }
+    }
     if (best + 1 < candidates.size()) {
         p.bestEver = candidates[best];
         p.bestEverGeneration = p.generation;
@@ -187,6 +198,9 @@ void StrokeLearner::selectFinalModel(DeLogLine& line) {
 void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness) {
     constexpr std::size_t kCandidates = 16;
     constexpr double kRecordedShare = 0.7;
+    if (priors_ == nullptr) {
+        return;  // no archive without the class's priors
+    }
     const StyleSpread& spread = styleArchive_.spread();
     std::vector<StyleElite> pool;
     for (const StyleElite& elite : styleArchive_.elites()) {
@@ -207,13 +221,23 @@ void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double mo
         }
         const std::vector<double> fitness = fitness_.fitnessFrom(
             models, kFinalSelectionSamples, mix64(state_.settings.seed ^ seed_salts::kStyles));
+        // A variant must still be the class sample by sample, not only on average: at least
+        // kStyleVariantRecognised of its samples read as the class by the classifier and as
+        // many inside the real strokes' true-scale size (a short stroke pressed into a blob is
+        // read as 短撇 more often than a reader would).
+        std::vector<StyleElite> recognised;
         for (std::size_t i = 0; i < pool.size(); ++i) {
-            pool[i].fitness = fitness[i];
-            pool[i].style = styleOfSamples(fitness_.lastMeasuresOf(i));
+            const std::vector<SampleMeasure> measures = fitness_.lastMeasuresOf(i);
+            if (shareReadAsClass(measures) >= kStyleVariantRecognised &&
+                shareInTrueSize(measures, *priors_) >= kStyleVariantRecognised) {
+                recognised.push_back({pool[i].cell, fitness[i], styleOfSamples(measures),
+                                      pool[i].model});
+            }
         }
         state_.population.evaluations += pool.size();
-        for (const std::size_t i : pickStyleVariants(pool, modelStyle, modelFitness, spread)) {
-            variants.push_back(pool[i]);
+        for (const std::size_t i :
+             pickStyleVariants(recognised, modelStyle, modelFitness, spread)) {
+            variants.push_back(recognised[i]);
         }
     }
     state_.styleVariants = std::move(variants);

@@ -134,6 +134,7 @@ class StrokeLearner {
     LearnState state_;
     StrokeFitness fitness_;
     StyleArchive styleArchive_;
+    const StrokePriors* priors_ = nullptr;
     double totalSeconds_ = 0;
     const std::atomic<bool>* interrupt_ = nullptr;
 };

@@ -23,8 +23,11 @@ double shapeDistance(const PathShape& a, const PathShape& b, bool reversed) {
     double sum = 0;
     for (int i = 0; i < kShapePoints; ++i) {
         const int j = reversed ? kShapePoints - 1 - i : i;
-        sum += std::hypot(a.x[static_cast<std::size_t>(i)] - b.x[static_cast<std::size_t>(j)],
-                          a.y[static_cast<std::size_t>(i)] - b.y[static_cast<std::size_t>(j)]);
+        // sqrt, not hypot: the shapes are unit-sized, so nothing can overflow, and this runs
+        // 2 × 16 times per real median for every sample the class fitness scores.
+        const double dx = a.x[static_cast<std::size_t>(i)] - b.x[static_cast<std::size_t>(j)];
+        const double dy = a.y[static_cast<std::size_t>(i)] - b.y[static_cast<std::size_t>(j)];
+        sum += std::sqrt(dx * dx + dy * dy);
     }
     return sum;
 }

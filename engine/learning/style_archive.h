@@ -49,6 +49,9 @@ inline constexpr double kStyleVariantQuality = 0.85;
 /// … and lie at least this far (styleDistance) from the model and from every variant chosen
 /// before it: a third of the real strokes' range, say 10 mm longer for a 横.
 inline constexpr double kMinStyleDistance = 0.35;
+/// … and have at least this share of those samples read as the class (shareReadAsClass;
+/// StrokeLearner's final selection).
+inline constexpr double kStyleVariantRecognised = 0.9;
 /// At most this many variants besides the model (the report's gallery.styles ≤ 5).
 inline constexpr std::size_t kMaxStyleVariants = 4;
 

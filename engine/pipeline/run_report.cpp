@@ -375,8 +375,11 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
                     "MAP-Elites archive over length, width and slant), each re-scored from "
                  << kFinalSelectionSamples << " fresh samples, within "
                  << fixed((1 - kStyleVariantQuality) * 100, 0)
-                 << " % of the model's fitness and a third of the real strokes' range from the "
-                    "styles before it. ";
+                 << " % of the model's fitness, at least "
+                 << fixed(kStyleVariantRecognised * 100, 0)
+                 << " % of them read as the class, and a third of the real strokes' range from "
+                    "the styles before it (length, width and slant are at true scale; the images "
+                    "are the evaluator's, normalised in size). ";
             for (std::size_t s = 0; s < shown; ++s) {
                 const LearnedStyle& style = r.learnedStyles[s];
                 html << (s > 0 ? "; " : "") << (s + 1) << ": " << escape(describeStyle(style.style))

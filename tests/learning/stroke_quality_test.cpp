@@ -360,7 +360,8 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     }
 
     // The model kept is the final selection's: of the last members and the best-ever record,
-    // the one whose 25 fresh samples score best, with that score as its fitness.
+    // the one whose 25 fresh samples are most often read as the class, the fittest of those,
+    // with that fitness as its own.
     {
         StrokeLearner shorter(s, *writer, hengEvaluator());
         shorter.setGuide({&tinyClassifier(), &priors});
@@ -383,10 +384,26 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
         StrokeFitness rescore(*writer, hengEvaluator(), s.points, s.samples, s.order,
                               FitnessKind::Class);
         rescore.setGuide({&tinyClassifier(), &priors});
+        std::vector<std::vector<double>> candidates = p.members;
+        candidates.push_back(p.bestEver);
         const std::vector<double> fitness = rescore.fitnessFrom(
-            p.members, kFinalSelectionSamples, mix64(s.seed ^ seed_salts::kFinalSelection));
-        for (const double f : fitness) {
-            EXPECT_LE(f, p.bestEverFitness + 1e-12);  // no final member beats the one kept
+            candidates, kFinalSelectionSamples, mix64(s.seed ^ seed_salts::kFinalSelection));
+        // Each candidate's samples depend on its place in the batch: the one kept is the first
+        // member equal to ω_Δ, or the record at the end when it stood.
+        std::size_t kept = p.members.size();
+        for (std::size_t i = 0; i < p.members.size() && kept == p.members.size(); ++i) {
+            kept = p.members[i] == p.bestEver ? i : kept;
+        }
+        const double keptShare = shareReadAsClass(rescore.lastMeasuresOf(kept));
+        EXPECT_DOUBLE_EQ(fitness[kept], p.bestEverFitness);
+        for (std::size_t i = 0; i < p.members.size(); ++i) {
+            // No final member is read as the class more often than the one kept, nor as often
+            // and fitter.
+            const double share = shareReadAsClass(rescore.lastMeasuresOf(i));
+            EXPECT_LE(share, keptShare) << "member " << i;
+            if (share == keptShare) {
+                EXPECT_LE(fitness[i], p.bestEverFitness + 1e-12) << "member " << i;
+            }
         }
         EXPECT_DOUBLE_EQ(last.best, p.bestEverFitness);
         EXPECT_EQ(p.bestEver, whole.state().population.bestEver);
