@@ -167,16 +167,26 @@ void StrokeLearner::selectFinalModel(DeLogLine& line) {
     const std::vector<double> fitness =
         fitness_.fitnessFrom(candidates, kFinalSelectionSamples,
                              mix64(state_.settings.seed ^ seed_salts::kFinalSelection));
-    // The most often read as the class first, then the fittest: the class fitness weighs the
-    // classifier's probability with everything else, so a model whose strokes are mostly
-    // excellent and now and then not the class can outscore one that is always the class.
-    std::size_t best = 0;
-    double bestShare = -1;
+    // Of the candidates within kFinalFitnessShare of the fittest, the most often read as the
+    // class, then the fittest: the class fitness weighs the classifier's probability with
+    // everything else, so a model whose strokes are mostly excellent and now and then not the
+    // class can outscore one that is always the class. Where no candidate is read as the class
+    // in half its samples (a run far from done), the reading says little: the fittest is kept.
+    const double fittest = *std::max_element(fitness.begin(), fitness.end());
+    std::vector<double> share(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const double share = shareReadAsClass(fitness_.lastMeasuresOf(i));
-        if (share > bestShare || (share == bestShare && fitness[i] > fitness[best])) {
+        share[i] = fitness[i] >= kFinalFitnessShare * fittest
+                       ? shareReadAsClass(fitness_.lastMeasuresOf(i))
+                       : -1.0;  // not eligible
+    }
+    const bool byReading = *std::max_element(share.begin(), share.end()) >= 0.5;
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < candidates.size(); ++i) {
+        const bool better = byReading ? share[i] > share[best] ||
+                                            (share[i] == share[best] && fitness[i] > fitness[best])
+                                      : fitness[i] > fitness[best];
+        if (better) {
             best = i;
-            bestShare = share;
         }
     }
     if (best + 1 < candidates.size()) {

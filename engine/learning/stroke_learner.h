@@ -82,6 +82,10 @@ struct LearnState {
 /// gallery's count, so that the model kept is the one whose gallery-sized draws score best.
 inline constexpr int kFinalSelectionSamples = 25;
 
+/// The final selection reads the classifier only among the candidates whose fitness reaches
+/// this share of the fittest one's.
+inline constexpr double kFinalFitnessShare = 0.85;
+
 class StrokeLearner {
   public:
     /// Checks the settings; the writer and the evaluator must outlive the learner.

@@ -360,8 +360,9 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     }
 
     // The model kept is the final selection's: of the last members and the best-ever record,
-    // the one whose 25 fresh samples are most often read as the class, the fittest of those,
-    // with that fitness as its own.
+    // of those within 85 % of the fittest, the one whose 25 fresh samples are most often read as
+    // the class, the fittest of those, with that fitness as its own (the fittest outright when
+    // none is read as the class in half its samples).
     {
         StrokeLearner shorter(s, *writer, hengEvaluator());
         shorter.setGuide({&tinyClassifier(), &priors});
@@ -394,14 +395,28 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
         for (std::size_t i = 0; i < p.members.size() && kept == p.members.size(); ++i) {
             kept = p.members[i] == p.bestEver ? i : kept;
         }
+        const double fittest = *std::max_element(fitness.begin(), fitness.end());
+        const auto eligible = [&](std::size_t i) {
+            return fitness[i] >= kFinalFitnessShare * fittest;
+        };
+        double mostShare = 0;
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            if (eligible(i)) {
+                mostShare = std::max(mostShare, shareReadAsClass(rescore.lastMeasuresOf(i)));
+            }
+        }
+        const bool byReading = mostShare >= 0.5;  // else the fittest is kept
         const double keptShare = shareReadAsClass(rescore.lastMeasuresOf(kept));
         EXPECT_DOUBLE_EQ(fitness[kept], p.bestEverFitness);
+        EXPECT_TRUE(eligible(kept));
         for (std::size_t i = 0; i < p.members.size(); ++i) {
-            // No final member is read as the class more often than the one kept, nor as often
-            // and fitter.
+            // No eligible final member is read as the class more often than the one kept, nor
+            // as often and fitter.
             const double share = shareReadAsClass(rescore.lastMeasuresOf(i));
-            EXPECT_LE(share, keptShare) << "member " << i;
-            if (share == keptShare) {
+            if (byReading && eligible(i)) {
+                EXPECT_LE(share, keptShare) << "member " << i;
+            }
+            if (!byReading || (eligible(i) && share == keptShare)) {
                 EXPECT_LE(fitness[i], p.bestEverFitness + 1e-12) << "member " << i;
             }
         }
