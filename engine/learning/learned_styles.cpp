@@ -73,7 +73,8 @@ void writeLearnedStyles(const fs::path& folder, const std::vector<LearnedStyle>&
     for (std::size_t k = 0; k < styles.size(); ++k) {
         const LearnedStyle& s = styles[k];
         for (std::size_t i = 0; i < s.samples.size(); ++i) {
-            writePngFile(s.samples[i], styleFolder(folder, k) / numberedPng(static_cast<int>(i), 2));
+            writePngFile(s.samples[i],
+                         styleFolder(folder, k) / numberedPng(static_cast<int>(i), 2));
         }
         list.push_back({{"source", k == 0 ? "model" : "variant"},
                         {"length_mm", s.style.lengthMm},
@@ -94,8 +95,9 @@ std::vector<LearnedStyle> readLearnedStyles(const fs::path& folder) {
     }
     const auto json = readOutsideJson(file, file.string());
     if (!hasStringKey(json, "format", "calligraphy-styles")) {
-        throw InputError(file.string() + ": not a run's styles.json (no \"format\": "
-                                         "\"calligraphy-styles\")");
+        throw InputError(file.string() +
+                         ": not a run's styles.json (no \"format\": "
+                         "\"calligraphy-styles\")");
     }
     std::vector<LearnedStyle> styles;
     try {

@@ -14,9 +14,9 @@ namespace calligraphy {
 /// model itself is style 1, each style variant the class fitness chose (LearnState::
 /// styleVariants) one more.
 struct LearnedStyle {
-    StrokeStyle style;        ///< the mean style of its samples
-    double fitness = 0;       ///< its class fitness from kFinalSelectionSamples samples
-    double recognised = 0;    ///< share of `samples` the stroke-type classifier reads as the class
+    StrokeStyle style;      ///< the mean style of its samples
+    double fitness = 0;     ///< its class fitness from kFinalSelectionSamples samples
+    double recognised = 0;  ///< share of `samples` the stroke-type classifier reads as the class
     std::vector<GrayImage> samples;  ///< kStyleSamples fresh samples, 28×28 as scored
 };
 inline constexpr int kStyleSamples = 10;

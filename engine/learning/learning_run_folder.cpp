@@ -143,7 +143,8 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
     const LearningQuality quality = judgeGallery(
         gallery, measures, meanPath, learner.writingSetup(), state.settings.stroke, judge);
     if (state.settings.fitness == FitnessKind::Class) {
-        writeLearnedStyles(folder, judgeLearnedStyles(learner, *judge.classifier, gallery, measures));
+        writeLearnedStyles(folder,
+                           judgeLearnedStyles(learner, *judge.classifier, gallery, measures));
     }
     // Last: its presence marks the folder as a finished run.
     writeFileAtomically(folder / "quality.json", qualityJson(state.settings.stroke, quality));

@@ -240,8 +240,8 @@ void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double mo
             const std::vector<SampleMeasure> measures = fitness_.lastMeasuresOf(i);
             if (shareReadAsClass(measures) >= kStyleVariantRecognised &&
                 shareInTrueSize(measures, *priors_) >= kStyleVariantRecognised) {
-                recognised.push_back({pool[i].cell, fitness[i], styleOfSamples(measures),
-                                      pool[i].model});
+                recognised.push_back(
+                    {pool[i].cell, fitness[i], styleOfSamples(measures), pool[i].model});
             }
         }
         state_.population.evaluations += pool.size();

@@ -9,10 +9,10 @@ namespace calligraphy {
 
 /// The best model met in one cell of the style grid, or a chosen style variant.
 struct StyleElite {
-    int cell = 0;                 ///< StyleArchive's cell index (variants: the cell it came from)
-    double fitness = 0;           ///< the class fitness it was kept for
-    StrokeStyle style;            ///< the mean style of the samples that fitness came from
-    std::vector<double> model;    ///< ω, in the class fitness's coordinates
+    int cell = 0;               ///< StyleArchive's cell index (variants: the cell it came from)
+    double fitness = 0;         ///< the class fitness it was kept for
+    StrokeStyle style;          ///< the mean style of the samples that fitness came from
+    std::vector<double> model;  ///< ω, in the class fitness's coordinates
 };
 
 /// A passive MAP-Elites archive (Mouret & Clune 2015, "Illuminating search spaces by mapping

@@ -156,8 +156,8 @@ GrayImage styleSheet(const ClassRunResult& result, bool inkOnPaper) {
 
 // The learnt styles shown: the model and its variants, at most gallery.styles.
 std::size_t learnedStylesShown(const RunResults& results, const ClassRunResult& result) {
-    const std::size_t shown =
-        std::min(result.learnedStyles.size(), static_cast<std::size_t>(results.config.gallery.styles));
+    const std::size_t shown = std::min(result.learnedStyles.size(),
+                                       static_cast<std::size_t>(results.config.gallery.styles));
     return shown >= 2 ? shown : 0;
 }
 

@@ -177,8 +177,7 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
     }
     // Fig. 11 shows the learnt styles where the learner found a variant, the k-means split of
     // the gallery elsewhere, and says which.
-    EXPECT_EQ(count(html, "One row per style, each its own trajectory model"),
-              classesWithVariants);
+    EXPECT_EQ(count(html, "One row per style, each its own trajectory model"), classesWithVariants);
     EXPECT_EQ(json["classes"][0]["hanzi"], "横");
     EXPECT_EQ(json["config"]["learning"]["population"], 6);
     EXPECT_TRUE(json["renders"]["available"].get<bool>()) << json["renders"]["note"];

@@ -177,8 +177,8 @@ TEST(LearnCheckpoint, CarriesTheStyleArchiveAndReadsVersionTwo) {
     ASSERT_EQ(bytes[bytes.size() - 1], 0);  // no variants
     ASSERT_EQ(bytes[bytes.size() - 2], 0);  // no elites (the paper's fitness)
     std::vector<std::uint8_t> payload(bytes.begin() + 20, bytes.end() - 2);
-    const SealedFormat version2{{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}, 2, "checkpoint",
-                                "checkpoint"};
+    const SealedFormat version2{
+        {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}, 2, "checkpoint", "checkpoint"};
     const LearnState old = decodeCheckpoint(sealPayload(version2, payload), "old");
     EXPECT_TRUE(old.styleElites.empty());
     EXPECT_EQ(old.population.members, plain.population.members);

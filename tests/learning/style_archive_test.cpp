@@ -99,9 +99,9 @@ TEST(StyleArchive, KeepsTheBestModelOfEachStyleInCellOrder) {
 
     archive.offer({1}, 0.5, longHeavy);
     archive.offer({2}, 0.3, shortLight);
-    archive.offer({3}, 0.4, longHeavy);   // worse in its cell: not kept
-    archive.offer({4}, 0.5, longHeavy);   // a tie keeps the earlier model
-    archive.offer({5}, 0.6, shortLight);  // better: replaces
+    archive.offer({3}, 0.4, longHeavy);              // worse in its cell: not kept
+    archive.offer({4}, 0.5, longHeavy);              // a tie keeps the earlier model
+    archive.offer({5}, 0.6, shortLight);             // better: replaces
     archive.offer({6}, std::nan(""), {55, 4, 0.1});  // no fitness, no elite
     ASSERT_EQ(archive.elites().size(), 2u);
     EXPECT_LT(archive.elites()[0].cell, archive.elites()[1].cell);

@@ -192,8 +192,9 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
 }
 
 QString GalleryPanel::kMeansToolTip() const {
-    return tr("The samples split into two style variants (k-means on the "
-              "written images); each shown as the mean of its samples");
+    return tr(
+        "The samples split into two style variants (k-means on the "
+        "written images); each shown as the mean of its samples");
 }
 
 QString GalleryPanel::runLabel(int run) const {
@@ -311,22 +312,21 @@ void GalleryPanel::onSample(const GallerySample& sample) {
             styleImages.push_back(toQImage(sample.styleImages[v]));
             //: A learnt style: %1 its number (1 = the learnt model), %2 its length, width and
             //: slant in words.
-            styleCaptions << tr("%1 · %2")
-                                 .arg(v + 1)
-                                 .arg(QString::fromStdString(sample.styleDescriptions[v]));
+            styleCaptions << tr("%1 · %2").arg(v + 1).arg(
+                QString::fromStdString(sample.styleDescriptions[v]));
         }
-        variants_->setToolTip(tr("The learnt model (1) and the style variants the learner found: "
-                                 "the best models of other lengths, widths and slants it met, "
-                                 "within 15 % of the model's fitness; one sample of each"));
+        variants_->setToolTip(
+            tr("The learnt model (1) and the style variants the learner found: "
+               "the best models of other lengths, widths and slants it met, "
+               "within 15 % of the model's fitness; one sample of each"));
     } else {
         std::vector<int> counts;
         const std::vector<GrayImage> means = variantMeans(sample, counts);
         for (std::size_t v = 0; v < means.size(); ++v) {
             styleImages.push_back(toQImage(means[v]));
             //: A style variant: %1 its letter (A, B), %2 how many of the samples are in it.
-            styleCaptions << tr("%1 · %2 samples")
-                                 .arg(variantName(static_cast<int>(v)))
-                                 .arg(counts[v]);
+            styleCaptions
+                << tr("%1 · %2 samples").arg(variantName(static_cast<int>(v))).arg(counts[v]);
         }
         variants_->setToolTip(kMeansToolTip());
     }
