@@ -924,12 +924,12 @@
         <translation>—</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+60"/>
         <source>The samples split into two style variants (k-means on the written images); each shown as the mean of its samples</source>
         <translation>样本被分成两种风格变体（对书写图像做 k 均值聚类）；每种以其样本的平均图像显示</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-52"/>
         <source>The model&apos;s mean path (width: pressure), the 2σ spread of each point, and the paths of the samples</source>
         <translation>模型的平均路径（线宽表示压力）、每个点的 2σ 分布范围，以及各样本的路径</translation>
     </message>
@@ -959,7 +959,7 @@
         <translation>尚无学得的模型——在“进化”面板学习一个笔画，或用“文件 ▸ 打开运行文件夹…”查看 --batch run 的作品集。</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+30"/>
         <source>Run %1 · %2 · %3/%4 generations · best %5</source>
         <extracomment>A learning run in a list: %1 its number, %2 class, %3/%4 generations run of G, %5 best.</extracomment>
         <translation>第 %1 次学习 · %2 · %3/%4 代 · 最好 %5</translation>
@@ -977,7 +977,18 @@
         <translation>%1 · 平均评分 %2</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
+        <source>%1 · %2 mm · %3 mm · %4°</source>
+        <extracomment>A learnt style: %1 its number (1 = the learnt model), %2 its length (mm), %3 its mean brush width (mm), %4 the heading of its chord (degrees).</extracomment>
+        <translation>%1 · %2 毫米 · %3 毫米 · %4°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The learnt model (1) and the style variants the learner found: the best models of other lengths, widths and slants it met, within 15 % of the model&apos;s fitness; one sample of each, with its length and mean brush width at true scale and the heading of its chord</source>
+        <translation>学到的模型（1）以及学习器找到的风格变体：它在搜索中遇到的其他长度、宽度和倾斜度的最佳模型，适应度与该模型相差不超过 15 %；每种一个样本，标出其真实尺寸下的长度、平均笔宽以及首尾连线的方向</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>%1 · %2 samples</source>
         <extracomment>A style variant: %1 its letter (A, B), %2 how many of the samples are in it.</extracomment>
         <translation>%1 · %2 个样本</translation>
@@ -1314,12 +1325,12 @@
     </message>
     <message>
         <location line="+6"/>
-        <location line="+242"/>
+        <location line="+260"/>
         <source>There is no run %1.</source>
         <translation>没有第 %1 次学习。</translation>
     </message>
     <message>
-        <location line="-237"/>
+        <location line="-255"/>
         <source>This run has already run all its generations.</source>
         <translation>这次学习已经跑完了全部代数。</translation>
     </message>
@@ -1329,7 +1340,7 @@
         <translation>学习</translation>
     </message>
     <message>
-        <location line="+167"/>
+        <location line="+169"/>
         <source>Sampling the gallery</source>
         <translation>采样作品集</translation>
     </message>
@@ -1339,7 +1350,7 @@
         <translation>这次学习还没有学到的模型。</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+66"/>
         <source>Exporting %1</source>
         <translation>正在导出 %1</translation>
     </message>
@@ -1356,12 +1367,12 @@
     <message>
         <location line="+2"/>
         <location line="+19"/>
-        <location line="+31"/>
+        <location line="+40"/>
         <source>Stop the training or learning first.</source>
         <translation>请先停止训练或学习。</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-42"/>
         <source>Opening the run folder</source>
         <translation>正在打开运行文件夹</translation>
     </message>

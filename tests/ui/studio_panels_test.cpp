@@ -163,6 +163,24 @@ TEST(StudioPanelsTest, GalleryShowsTwentyFiveSamplesVariantsAndTheEnvelope) {
     EXPECT_EQ(gallery.variants()->filledCells(), 2);
     EXPECT_TRUE(window->evolutionPanel()->stages()->filledCells() == kLearningStages);
 
+    // A class-fitness run that found style variants: the panel shows the learnt styles, a
+    // sample of each with its length, width and slant, instead of the k-means split.
+    {
+        GallerySample learnt;
+        learnt.run = 0;
+        learnt.seed = window->session().runs().front().state.settings.seed;
+        learnt.images.assign(25, GrayImage(28, 28, 0.0f));
+        learnt.scores.assign(25, 0.5);
+        learnt.variant.assign(25, 0);
+        learnt.variants = 1;
+        learnt.model = bestModel(window->session().runs().front().state);
+        learnt.styleImages.assign(3, GrayImage(28, 28, 1.0f));
+        learnt.styles = {{26, 2.3, 0.14}, {33, 2.5, 0.05}, {20, 2.1, 0.21}};
+        emit window->session().galleryReady(learnt);
+        EXPECT_EQ(gallery.variants()->filledCells(), 3);
+        EXPECT_EQ(gallery.variants()->caption(1), "2 · 33 mm · 2.5 mm · 3°");
+    }
+
     // A second run, compared side by side.
     window->evolutionPanel()->setSettings(smallRun(3));
     window->evolutionPanel()->startAction()->trigger();

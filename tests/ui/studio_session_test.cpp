@@ -201,7 +201,7 @@ TEST(StudioSessionTest, AClassFitnessRunTrainsTheClassifierOnceAndReadsItsStroke
             const std::size_t variants = session->runs()[0].state.styleVariants.size();
             EXPECT_EQ(gallery->styleImages.size(),
                       variants == 0 ? 0 : 1 + std::min(variants, kStudioStylesShown - 1));
-            EXPECT_EQ(gallery->styleDescriptions.size(), gallery->styleImages.size());
+            EXPECT_EQ(gallery->styles.size(), gallery->styleImages.size());
         }
         return gallery;
     };

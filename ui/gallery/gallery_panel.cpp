@@ -133,7 +133,7 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
     compare_ = new ImageGrid(5, kGallerySize);
     compare_->setObjectName(QStringLiteral("compareGrid"));
     compare_->setPlaceholderText(tr("—"));
-    variants_ = new ImageGrid(2, 2);
+    variants_ = new ImageGrid(2, static_cast<int>(kStudioStylesShown));
     variants_->setObjectName(QStringLiteral("styleVariants"));
     variants_->setMinimumCellSide(84);
     variants_->setToolTip(kMeansToolTip());
@@ -310,15 +310,20 @@ void GalleryPanel::onSample(const GallerySample& sample) {
         // The learnt styles: the model and the variants the learner chose, each its own model.
         for (std::size_t v = 0; v < sample.styleImages.size(); ++v) {
             styleImages.push_back(toQImage(sample.styleImages[v]));
-            //: A learnt style: %1 its number (1 = the learnt model), %2 its length, width and
-            //: slant in words.
-            styleCaptions << tr("%1 · %2").arg(v + 1).arg(
-                QString::fromStdString(sample.styleDescriptions[v]));
+            const StrokeStyle& style = sample.styles[v];
+            //: A learnt style: %1 its number (1 = the learnt model), %2 its length (mm), %3 its
+            //: mean brush width (mm), %4 the heading of its chord (degrees).
+            styleCaptions << tr("%1 · %2 mm · %3 mm · %4°")
+                                 .arg(v + 1)
+                                 .arg(style.lengthMm, 0, 'f', 0)
+                                 .arg(style.widthMm, 0, 'f', 1)
+                                 .arg(style.slant * 180 / 3.14159265358979323846, 0, 'f', 0);
         }
         variants_->setToolTip(
-            tr("The learnt model (1) and the style variants the learner found: "
-               "the best models of other lengths, widths and slants it met, "
-               "within 15 % of the model's fitness; one sample of each"));
+            tr("The learnt model (1) and the style variants the learner found: the best models "
+               "of other lengths, widths and slants it met, within 15 % of the model's fitness; "
+               "one sample of each, with its length and mean brush width at true scale and the "
+               "heading of its chord"));
     } else {
         std::vector<int> counts;
         const std::vector<GrayImage> means = variantMeans(sample, counts);

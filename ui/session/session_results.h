@@ -7,6 +7,7 @@
 #include "core/gray_image.h"
 #include "evaluation/stroke_evaluator.h"
 #include "learning/stroke_learner.h"
+#include "learning/stroke_style.h"
 #include "trajectory/stroke_trajectory.h"
 
 namespace calligraphy::ui {
@@ -75,10 +76,10 @@ struct GallerySample {
     std::vector<int> variant;  ///< cluster of each image, 0 … variants − 1
     int variants = 0;
     /// The learnt styles (class fitness, LearnState::styleVariants): a sample of ω_Δ, then one of
-    /// each style variant, with its style in words (describeStyle). Empty for the paper's fitness
+    /// each style variant, with its style (length, width, slant). Empty for the paper's fitness
     /// or while the run is not finished; then the panel shows the k-means split.
     std::vector<GrayImage> styleImages;
-    std::vector<std::string> styleDescriptions;
+    std::vector<StrokeStyle> styles;
     TrajectoryModel model;  ///< ω_Δ, for the envelope
     StrokeReadout readout;  ///< the classifier's reading of the images
 };

@@ -16,7 +16,6 @@
 #include "evaluation/model_file.h"
 #include "export/gallery_samples.h"
 #include "io/image_file.h"
-#include "learning/learned_styles.h"
 #include "learning/model_gallery.h"
 #include "learning/stroke_fitness.h"
 #include "learning/stroke_priors.h"
@@ -607,14 +606,14 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
             // panel shows), drawn as RUN/<class>/styles/ draws them.
             if (!state.styleVariants.empty() && !sample->images.empty()) {
                 sample->styleImages.push_back(sample->images.front());
-                sample->styleDescriptions.push_back(describeStyle(styleOfSamples({measures[0]})));
+                sample->styles.push_back(styleOfSamples({measures[0]}));
                 for (std::size_t v = 0;
                      v < state.styleVariants.size() && v + 1 < kStudioStylesShown; ++v) {
                     const std::vector<GrayImage> one =
                         writeModelGallery(fitness, state.styleVariants[v].model, 1,
                                           styleGallerySeed(seed, v), nullptr, &measures);
                     sample->styleImages.push_back(one.front());
-                    sample->styleDescriptions.push_back(describeStyle(styleOfSamples(measures)));
+                    sample->styles.push_back(styleOfSamples(measures));
                 }
             }
             post(this, [this, sample] { emit galleryReady(*sample); });
