@@ -12,7 +12,8 @@ namespace fs = std::filesystem;
 
 void findStylesStep(MainJobContext& job) {
     job.progress.beginStep(5, kMainJobSteps, "galleries",
-                           "styles by k-means, k = " + std::to_string(job.config.gallery.styles),
+                           "style variants: the learner's, else k-means (k = " +
+                               std::to_string(job.config.gallery.styles) + ")",
                            0);
     for (ClassRunResult& result : job.results.classes) {
         if (result.failure.empty() &&

@@ -369,17 +369,10 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
     if (figures.has("fig11_" + name + ".png")) {
         html << "<figure>" << figures.img("fig11_" + name + ".png", name + " styles", "strokes");
         if (const std::size_t shown = learnedStylesShown(results, r); shown > 0) {
-            html << "<figcaption><b>Style variants (cf. Fig. 11).</b> One row per style, each its "
-                    "own trajectory model: the first is the learnt model, the others the best "
-                    "models of other styles that differential evolution met on its way (a "
-                    "MAP-Elites archive over length, width and slant), each re-scored from "
-                 << kFinalSelectionSamples << " fresh samples, within "
-                 << fixed((1 - kStyleVariantQuality) * 100, 0)
-                 << " % of the model's fitness, at least "
-                 << fixed(kStyleVariantRecognised * 100, 0)
-                 << " % of them read as the class, and a third of the real strokes' range from "
-                    "the styles before it (length, width and slant are at true scale; the images "
-                    "are the evaluator's, normalised in size). ";
+            html << "<figcaption><b>Style variants (cf. Fig. 11).</b> One row per style, each "
+                    "its own trajectory model: the learnt model, then the variants the learner "
+                    "chose (see the note at the end). Length and width at true scale, the chord's "
+                    "heading; the images are the evaluator's, normalised in size. ";
             for (std::size_t s = 0; s < shown; ++s) {
                 const LearnedStyle& style = r.learnedStyles[s];
                 html << (s > 0 ? "; " : "") << (s + 1) << ": " << escape(describeStyle(style.style))
@@ -390,10 +383,8 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         } else {
             html << "<figcaption><b>Style variants (cf. Fig. 11).</b> ";
             if (!r.learnedStyles.empty()) {
-                html << "Differential evolution met no second style within "
-                     << fixed((1 - kStyleVariantQuality) * 100, 0)
-                     << " % of the learnt model's fitness, so, as in the paper, the gallery is "
-                        "split instead: ";
+                html << "The learner found no second style good enough (see the note at the "
+                        "end), so, as in the paper, the gallery is split instead: ";
             } else {
                 html << "The gallery split into ";
             }
@@ -528,8 +519,15 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
          << c.verification.strokesPerGrade
          << " per grade. Styles: with the class fitness, the learnt model and up to "
          << c.gallery.styles - 1
-         << " style variants from the learner's style archive (RUN/&lt;class&gt;/styles.json); "
-            "otherwise k-means (k = "
+         << " style variants (RUN/&lt;class&gt;/styles.json): every model differential "
+            "evolution scored was offered to a MAP-Elites archive over length, width and slant, "
+            "each cell keeping its fittest; at the end the elites of other styles were re-scored "
+            "from "
+         << kFinalSelectionSamples << " fresh samples, and a variant had to reach "
+         << fixed(kStyleVariantQuality * 100, 0) << " % of the model's fitness, have "
+         << fixed(kStyleVariantRecognised * 100, 0)
+         << " % of its samples read as the class and at true size, and lie a third of the real "
+            "strokes' range from the styles before it; otherwise k-means (k = "
          << c.gallery.styles
          << ") on the gallery's 28×28 pixels, started from the farthest points, so the split is "
             "the same for the same gallery. Stroke images are the 28×28 images the evaluator "
