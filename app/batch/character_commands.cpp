@@ -32,6 +32,11 @@ std::vector<OptionSpec> sharedSpecs() {
         {"--size", "MM", "the character box's side on the board (default 60, the stroke box)"},
         {"--pixels", "N", "em-square images and figures at N×N pixels (default 256)"},
         {"--columns", "N", "characters per row of sheet.png (default 10)"},
+        {"--refine", "",
+         "refine each placed stroke against the glyph's own stroke (differential evolution over "
+         "its points and pressures, IoU at 128 px; off by default)"},
+        {"--refine-generations", "N", "DE generations per stroke when refining (default 40)"},
+        {"--refine-points", "N", "resample each placed stroke to N points before refining"},
         kDatasetOption,
     };
 }
@@ -47,6 +52,11 @@ TextJob sharedJob(const ParsedOptions& options) {
     }
     job.pixels = static_cast<int>(options.integer("--pixels", 256, 32, 2048));
     job.columns = static_cast<int>(options.integer("--columns", 10, 1, 100));
+    job.refinement.enabled = options.has("--refine");
+    job.refinement.generations =
+        static_cast<int>(options.integer("--refine-generations", 40, 0, 10000));
+    job.refinement.seed = job.composition.seed;
+    job.refinement.points = static_cast<int>(options.integer("--refine-points", 0, 0, 64));
     return job;
 }
 
@@ -58,7 +68,8 @@ void printSummary(const std::string& command, const TextJob& job, const TextJobR
             << formatFixed(ink.xorPixels, 0) << " px\n";
     };
     out << command << ": " << result.measures.size() << " characters ("
-        << compositionStyleName(job.composition.style) << ", " << job.boxMm << " mm box, "
+        << compositionStyleName(job.composition.style)
+        << (job.refinement.enabled ? ", refined" : "") << ", " << job.boxMm << " mm box, "
         << job.pixels << " px em square) into " << job.out.string() << "\n";
     line("written (mean)   ", result.written);
     line("round pen (mean) ", result.roundPen);
@@ -81,7 +92,7 @@ int writeText(const std::vector<std::string>& arguments) {
         arguments, specs,
         {"write-text",
          "--models RUN --text TEXT --out DIR [--style neat|varied] [--seed N] [--size MM] "
-         "[--pixels N] [--columns N]",
+         "[--pixels N] [--columns N] [--refine [--refine-generations N]]",
          "Composes each character of TEXT from the run's learned stroke models (each stroke's "
          "type's model placed on the character's stroke), writes it with the arm in the "
          "character box and compares its ink with the font's glyph. Writes DIR/<U+XXXX>.png "
@@ -106,7 +117,7 @@ int characterBenchmark(const std::vector<std::string>& arguments) {
         arguments, specs,
         {"character-benchmark",
          "--models RUN --out DIR [--style neat|varied] [--seed N] [--size MM] [--pixels N] "
-         "[--no-images]",
+         "[--no-images] [--refine [--refine-generations N]]",
          "write-text on the fixed benchmark set: 永, the 100 test-split characters with the "
          "most strokes and 100 other test-split characters (seed 20190610). Prints the mean "
          "IoU, Chamfer distance and XOR of the written characters and of the round-pen "

@@ -15,6 +15,7 @@ calligraphy_engine_module(SOURCES
   procrustes.cpp
   round_pen.cpp
   stroke_placement.cpp
+  stroke_refinement.cpp
   stroke_types.cpp
   text_writing.cpp
   PUBLIC core learning robot strokes trajectory PRIVATE io

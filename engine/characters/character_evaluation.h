@@ -6,6 +6,7 @@
 
 #include "characters/character_writer.h"
 #include "characters/ink_metrics.h"
+#include "characters/stroke_refinement.h"
 
 namespace calligraphy {
 
@@ -29,14 +30,17 @@ struct CharacterMeasure {
 /// Everything one character's writing leaves: the images and the figures.
 struct EvaluatedCharacter {
     ComposedCharacter composed;
+    std::vector<StrokeRefinement> refinement;  ///< per stroke, when refined
     WrittenCharacter written;
     GrayImage glyph;  ///< the font's outlines filled, same em square
     CharacterMeasure measure;
 };
 
-/// Composes, writes (kinematic writer) and measures one character at `pixels` per em square.
+/// Composes, refines when refinement.enabled (stroke_refinement.h), writes (kinematic writer)
+/// and measures one character at `pixels` per em square.
 EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
                                      const CharacterModels& models, const WritingSetup& setup,
-                                     const CompositionSettings& settings, int pixels = 256);
+                                     const CompositionSettings& settings, int pixels = 256,
+                                     const RefinementSettings& refinement = {});
 
 }  // namespace calligraphy

@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "robot/brush.h"
+#include "trajectory/smooth_path.h"
 #include "trajectory/timed_path.h"
 
 namespace calligraphy {
@@ -86,6 +87,38 @@ CharacterMotion planCharacterMotion(const WritingSetup& setup, const ComposedCha
     return result;
 }
 
+CanvasFrame emSquareFrame(const WritingSetup& setup, int pixels) {
+    CanvasFrame frame;
+    frame.left = setup.mapping.originX;
+    frame.top = setup.mapping.originY + setup.mapping.gamma;
+    frame.pixelsPerMm = pixels / setup.mapping.gamma;
+    return frame;
+}
+
+namespace {
+
+GrayImage stampedTips(const WritingSetup& setup, const std::vector<Eigen::Vector3d>& tips,
+                      std::size_t begin, std::size_t end, int pixels) {
+    std::vector<BrushSample> samples;
+    samples.reserve(end - begin);
+    for (std::size_t i = begin; i < end; ++i) {
+        samples.push_back({tips[i].x(), tips[i].y(), -tips[i].z()});
+    }
+    GrayImage ink(pixels, pixels, 0.0f);
+    stampBrushPath(ink, emSquareFrame(setup, pixels), samples, setup.brush);
+    return ink;
+}
+
+}  // namespace
+
+GrayImage placedStrokeInk(const WritingSetup& setup, const StrokeTrajectory& trajectory,
+                          int pixels) {
+    validateTrajectory(trajectory);
+    const TimedPath timed =
+        timePath(SmoothPath(orderedPoints(trajectory)), setup.mapping, setup.timing);
+    return stampedTips(setup, timed.board, 0, timed.board.size(), pixels);
+}
+
 WrittenCharacter writeCharacter(const WritingSetup& setup, const ComposedCharacter& composed,
                                 int pixels) {
     if (pixels < 8 || pixels > 4096) {
@@ -93,20 +126,9 @@ WrittenCharacter writeCharacter(const WritingSetup& setup, const ComposedCharact
     }
     WrittenCharacter written;
     written.motion = planCharacterMotion(setup, composed);
-    // The em square on the board: the character box, row 0 at its top edge (board y up).
-    CanvasFrame frame;
-    frame.left = setup.mapping.originX;
-    frame.top = setup.mapping.originY + setup.mapping.gamma;
-    frame.pixelsPerMm = pixels / setup.mapping.gamma;
     written.ink = GrayImage(pixels, pixels, 0.0f);
     for (const auto& [begin, end] : written.motion.strokes) {
-        std::vector<BrushSample> samples;
-        for (std::size_t i = begin; i < end; ++i) {
-            const Eigen::Vector3d& tip = written.motion.motion.boardTip[i];
-            samples.push_back({tip.x(), tip.y(), -tip.z()});
-        }
-        GrayImage ink(pixels, pixels, 0.0f);
-        stampBrushPath(ink, frame, samples, setup.brush);
+        GrayImage ink = stampedTips(setup, written.motion.motion.boardTip, begin, end, pixels);
         for (std::size_t p = 0; p < ink.pixels.size(); ++p) {
             written.ink.pixels[p] = std::max(written.ink.pixels[p], ink.pixels[p]);
         }

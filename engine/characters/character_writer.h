@@ -5,6 +5,7 @@
 
 #include "characters/character_composition.h"
 #include "core/gray_image.h"
+#include "robot/brush.h"
 #include "robot/writing_motion.h"
 #include "robot/writing_setup.h"
 
@@ -44,6 +45,16 @@ struct WrittenCharacter {
 
 /// Plans the movement (InputError naming an unreachable tip position or a bad trajectory).
 CharacterMotion planCharacterMotion(const WritingSetup& setup, const ComposedCharacter& composed);
+
+/// The em square of the character box as a canvas of `pixels` rows and columns (row 0 at the
+/// box's top edge, board y up).
+CanvasFrame emSquareFrame(const WritingSetup& setup, int pixels);
+
+/// The ink one placed stroke leaves in the em square at `pixels`, as the kinematic writer lays
+/// it (the tip's timed path stamped; no inverse kinematics, which does not move the tip).
+/// InputError for a trajectory that cannot be written.
+GrayImage placedStrokeInk(const WritingSetup& setup, const StrokeTrajectory& trajectory,
+                          int pixels);
 
 /// Writes the composed character and images its ink in the em square at `pixels` (row 0 is the
 /// em box's top, y = 900: the glyph's own raster).

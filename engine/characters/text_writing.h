@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "characters/character_evaluation.h"
+#include "characters/stroke_refinement.h"
 
 namespace calligraphy {
 
@@ -16,6 +17,7 @@ struct TextJob {
     std::filesystem::path out;              ///< created if missing
     std::vector<std::uint32_t> characters;  ///< dataset indices, in writing order
     CompositionSettings composition;
+    RefinementSettings refinement;  ///< off unless refinement.enabled
     double boxMm = kDefaultCharacterBoxMm;
     int pixels = 256;             ///< per em square, for the images and the figures
     int columns = 10;             ///< of the sheet

@@ -10,8 +10,8 @@
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
 #include "learning/stroke_type_training.h"
-#include "strokes/dataset_file.h"
 #include "learning/test_problems.h"
+#include "strokes/dataset_file.h"
 
 using namespace calligraphy;
 
