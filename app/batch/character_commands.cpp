@@ -35,7 +35,7 @@ std::vector<OptionSpec> sharedSpecs() {
         {"--refine", "",
          "refine each placed stroke against the glyph's own stroke (differential evolution over "
          "its points and pressures, IoU at 128 px; off by default)"},
-        {"--refine-generations", "N", "DE generations per stroke when refining (default 40)"},
+        {"--refine-generations", "N", "DE generations per stroke when refining (default 80)"},
         {"--refine-points", "N", "resample each placed stroke to N points before refining"},
         kDatasetOption,
     };
@@ -53,8 +53,8 @@ TextJob sharedJob(const ParsedOptions& options) {
     job.pixels = static_cast<int>(options.integer("--pixels", 256, 32, 2048));
     job.columns = static_cast<int>(options.integer("--columns", 10, 1, 100));
     job.refinement.enabled = options.has("--refine");
-    job.refinement.generations =
-        static_cast<int>(options.integer("--refine-generations", 40, 0, 10000));
+    job.refinement.generations = static_cast<int>(
+        options.integer("--refine-generations", RefinementSettings{}.generations, 0, 10000));
     job.refinement.seed = job.composition.seed;
     job.refinement.points = static_cast<int>(options.integer("--refine-points", 0, 0, 64));
     return job;

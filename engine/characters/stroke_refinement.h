@@ -15,7 +15,7 @@ namespace calligraphy {
 struct RefinementSettings {
     bool enabled = false;
     int population = 16;   ///< DE's Np (the placement is one member)
-    int generations = 40;  ///< DE generations per stroke
+    int generations = 80;  ///< DE generations per stroke (README, Whole characters)
     int pixels = 128;      ///< the em square the IoU is measured in while refining
     /// How far each point may move from its placed position, font units (a stroke is about 60
     /// units wide: up to a stroke's width).

@@ -31,6 +31,8 @@ const std::vector<const Setting*>& allSettings() {
         &kRenderWidth,
         &kRenderHeight,
         &kRenderMoment,
+        &kCharactersEnabled,
+        &kCharactersRefine,
         &kReportInkOnPaper,
     };
     return all;

@@ -105,6 +105,14 @@ inline constexpr Setting kRenderHeight =
     integerSetting("render.height", "", 540, 64, 4096, "render height in pixels");
 inline constexpr Setting kRenderMoment = numberSetting(
     "render.moment", "", 0.6, 0, false, 1, "how far through the stroke the arm is shown");
+// Whole characters (issue 15): written from the learnt models once all nine classes have one.
+inline constexpr Setting kCharactersEnabled = booleanSetting(
+    "characters.enabled", true,
+    "write whole characters from the learnt models: the showcase text placed and refined, and "
+    "the 201-character benchmark set, measured against the font's glyphs");
+inline constexpr Setting kCharactersRefine = booleanSetting(
+    "characters.refine", false,
+    "refine the benchmark set's strokes against the glyphs too (about a minute on two cores)");
 inline constexpr Setting kReportInkOnPaper =
     booleanSetting("report.ink_on_paper", true,
                    "stroke images as black ink on white (false: white on black, as scored)");

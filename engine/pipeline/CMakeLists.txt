@@ -13,6 +13,7 @@ calligraphy_engine_module(SOURCES
   base64.cpp
   evaluator_cache.cpp
   main_job.cpp
+  main_job_characters.cpp
   main_job_evaluators.cpp
   main_job_learning.cpp
   main_job_outputs.cpp
@@ -21,10 +22,12 @@ calligraphy_engine_module(SOURCES
   run_config.cpp
   run_folder_contents.cpp
   run_folder_guard.cpp
+  report_characters.cpp
+  report_html.cpp
   run_report.cpp
   style_variants.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/run_config_presets.cpp
-  PUBLIC core evaluation learning robot strokes trajectory PRIVATE io plot render
-  PRIVATE_HEADERS main_job_steps.h
+  PUBLIC characters core evaluation learning robot strokes trajectory PRIVATE io plot render
+  PRIVATE_HEADERS main_job_steps.h report_characters.h report_html.h
 )
 target_link_libraries(calligraphy_pipeline PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

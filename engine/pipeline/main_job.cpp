@@ -38,7 +38,7 @@ void prepareFolder(const RunConfig& config, const MainJobOptions& options) {
     }
     // A fresh run replaces the outputs of an earlier one, never the evaluator cache, and only
     // the names this job writes.
-    for (const char* name : {"run", "figures", "verification", "renders"}) {
+    for (const char* name : {"run", "figures", "verification", "renders", "characters"}) {
         fs::remove_all(out / name);
     }
     for (const char* name : {"report.html", "summary.json", "timings.json"}) {
@@ -93,6 +93,10 @@ MainJobResult runMainJob(const RunConfig& config, const MainJobOptions& options)
     }
     findStylesStep(job);
     renderClassesStep(job);
+    if (job.stopRequested()) {
+        return outcome;
+    }
+    writeCharactersStep(job);
     if (job.stopRequested()) {
         return outcome;
     }

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "characters/character_text.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "evaluation/model_file.h"
@@ -91,6 +92,16 @@ void loadDatasetStep(MainJobContext& job) {
     job.dataset = config.dataset == "embedded" ? &defaultDataset() : &job.storage;
     job.results.dataset = identifyDataset(config.dataset);
     job.results.datasetProvenance = provenanceLine(*job.dataset);
+    if (config.characters.enabled) {
+        // A showcase text the data cannot write is the configuration's error: say so now, not
+        // after an hour of learning.
+        try {
+            job.results.characters.showcase =
+                parseCharacterText(*job.dataset, config.characters.text);
+        } catch (const InputError& error) {
+            throw InputError(std::string("config characters.text: ") + error.what());
+        }
+    }
     job.progress.note("dataset: " + std::to_string(job.dataset->characters().size()) +
                       " characters, " + std::to_string(job.dataset->strokeCount()) + " strokes (" +
                       job.results.datasetProvenance + ")");

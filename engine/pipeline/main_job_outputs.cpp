@@ -1,4 +1,4 @@
-// Steps 5–7 of the main job: style variants, renders of the arm writing, the report.
+// Steps 5, 6 and 8 of the main job: style variants, renders of the arm writing, the report.
 
 #include "io/color_image_file.h"
 #include "pipeline/main_job_steps.h"
@@ -68,7 +68,7 @@ void renderClassesStep(MainJobContext& job) {
 
 void writeReportStep(MainJobContext& job) {
     const fs::path& out = job.options.out;
-    job.progress.beginStep(7, kMainJobSteps, "report", (out / "report.html").string(), 0);
+    job.progress.beginStep(8, kMainJobSteps, "report", (out / "report.html").string(), 0);
     job.results.totalSeconds = job.progress.elapsedSeconds();
     writeRunReport(job.results, out);
     job.progress.note("report: " + (out / "report.html").string() + ", " +

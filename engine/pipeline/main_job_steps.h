@@ -21,7 +21,7 @@
 
 namespace calligraphy {
 
-inline constexpr int kMainJobSteps = 7;
+inline constexpr int kMainJobSteps = 8;
 
 /// What the steps share.
 struct MainJobContext {
@@ -59,6 +59,7 @@ void verifyEvaluatorsStep(MainJobContext& job);  // 3
 bool learnClassesStep(MainJobContext& job);      // 4
 void findStylesStep(MainJobContext& job);        // 5
 void renderClassesStep(MainJobContext& job);     // 6
-void writeReportStep(MainJobContext& job);       // 7
+void writeCharactersStep(MainJobContext& job);   // 7
+void writeReportStep(MainJobContext& job);       // 8
 
 }  // namespace calligraphy

@@ -324,6 +324,12 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
     r.moment = render.number(settings::kRenderMoment);
     render.rejectUnknownKeys();
 
+    Section characters = top.section("characters");
+    config.characters.enabled = characters.boolean(settings::kCharactersEnabled);
+    config.characters.text = characters.string("text", config.characters.text);
+    config.characters.refine = characters.boolean(settings::kCharactersRefine);
+    characters.rejectUnknownKeys();
+
     Section report = top.section("report");
     config.report.title = report.string("title", config.report.title);
     config.report.inkOnPaper = report.boolean(settings::kReportInkOnPaper);
@@ -404,6 +410,10 @@ Json toJson(const RunConfig& config) {
           {"width", config.render.width},
           {"height", config.render.height},
           {"moment", config.render.moment}}},
+        {"characters",
+         {{"enabled", config.characters.enabled},
+          {"text", config.characters.text},
+          {"refine", config.characters.refine}}},
         {"report", {{"title", config.report.title}, {"ink_on_paper", config.report.inkOnPaper}}},
     };
 }

@@ -27,9 +27,11 @@ namespace calligraphy {
 /// dataset                      string          "embedded" or a .csds   "embedded"
 ///                                              path (relative: to the config file's folder)
 /// evaluator.cache              string          a folder, "" = DIR/evaluators   ""
+/// characters.text              string          characters of the data  "永和九年岁在癸丑"
 /// report.title                 string          any                     "Calligraphy Studio — …"
 /// and every row of core/settings_table.h (seed, evaluator.*, classifier.*, verification.*,
-/// learning.*, gallery.*, render.*, report.ink_on_paper), whose defaults the structs below take.
+/// learning.*, gallery.*, render.*, characters.*, report.ink_on_paper), whose defaults the structs
+/// below take.
 struct EvaluatorConfig {
     int epochs = static_cast<int>(settings::kEvaluatorEpochs.integerDefault);
     int batch = static_cast<int>(settings::kEvaluatorBatch.integerDefault);
@@ -75,6 +77,16 @@ struct RenderConfig {
     double moment = settings::kRenderMoment.numberDefault;
 };
 
+/// The showcase line of the report's characters section: the opening of Wang Xizhi's
+/// 兰亭集序 (Preface to the Orchid Pavilion Poems, 353), the most copied work of calligraphy.
+inline constexpr const char* kDefaultShowcaseText = "永和九年岁在癸丑";
+
+struct CharactersConfig {
+    bool enabled = settings::kCharactersEnabled.booleanDefault;
+    std::string text = kDefaultShowcaseText;  ///< written placed and refined in the report
+    bool refine = settings::kCharactersRefine.booleanDefault;  ///< the benchmark set too
+};
+
 struct ReportConfig {
     std::string title = "Calligraphy Studio — a robot learns the nine basic strokes";
     bool inkOnPaper = settings::kReportInkOnPaper.booleanDefault;
@@ -92,6 +104,7 @@ struct RunConfig {
     LearningConfig learning;
     GalleryConfig gallery;
     RenderConfig render;
+    CharactersConfig characters;
     ReportConfig report;
 
     RunConfig();  ///< all nine classes, the defaults above

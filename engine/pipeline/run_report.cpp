@@ -11,7 +11,8 @@
 #include "core/atomic_file.h"
 #include "core/image_grid.h"
 #include "io/image_file.h"
-#include "pipeline/base64.h"
+#include "pipeline/report_characters.h"
+#include "pipeline/report_html.h"
 #include "plot/box_plot.h"
 #include "plot/fitness_plot.h"
 #include "plot/mean_path_plot.h"
@@ -20,6 +21,9 @@ namespace calligraphy {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using report::escape;
+using report::Figures;
+using report::fixed;
 
 namespace {
 
@@ -33,35 +37,6 @@ std::string id(const ClassRunResult& result) {
 
 bool verified(const ClassRunResult& result) {
     return !result.scoresByGrade[0].empty() && !result.scoresByGrade[2].empty();
-}
-
-std::string fixed(double value, int digits) {
-    std::ostringstream text;
-    text << std::fixed << std::setprecision(digits) << value;
-    return text.str();
-}
-
-std::string escape(const std::string& text) {
-    std::string html;
-    for (const char c : text) {
-        switch (c) {
-            case '&':
-                html += "&amp;";
-                break;
-            case '<':
-                html += "&lt;";
-                break;
-            case '>':
-                html += "&gt;";
-                break;
-            case '"':
-                html += "&quot;";
-                break;
-            default:
-                html += c;
-        }
-    }
-    return html;
 }
 
 std::string duration(double seconds) {
@@ -92,34 +67,6 @@ GrayImage forDisplay(GrayImage image, bool inkOnPaper) {
 GrayImage blankLike(const GrayImage& image) {
     return GrayImage(image.width, image.height, 0.0f);
 }
-
-// The figures, written under DIR/figures and kept as PNG bytes for embedding.
-class Figures {
-  public:
-    explicit Figures(fs::path folder) : folder_(std::move(folder)) {}
-
-    const std::vector<std::uint8_t>& add(const std::string& name, std::vector<std::uint8_t> png) {
-        writeFileAtomically(folder_ / name, png);
-        names_.push_back("figures/" + name);
-        return pngs_[name] = std::move(png);
-    }
-    const std::vector<std::uint8_t>& add(const std::string& name, const GrayImage& image) {
-        return add(name, encodePng(image));
-    }
-    bool has(const std::string& name) const { return pngs_.count(name) > 0; }
-    // <img> with the PNG embedded.
-    std::string img(const std::string& name, const std::string& alt,
-                    const std::string& cssClass = "") const {
-        return "<img class=\"" + cssClass + "\" alt=\"" + escape(alt) +
-               "\" src=\"data:image/png;base64," + base64Encode(pngs_.at(name)) + "\">";
-    }
-    const std::vector<std::string>& names() const { return names_; }
-
-  private:
-    fs::path folder_;
-    std::map<std::string, std::vector<std::uint8_t>> pngs_;
-    std::vector<std::string> names_;
-};
 
 BoxPlotPanel boxPanel(const ClassRunResult& result) {
     return {std::string(info(result).english) + "  (AUC " + fixed(result.aucGoodVsPoor, 3) + ")",
@@ -512,6 +459,7 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
     for (const ClassRunResult& r : results.classes) {
         html << classSection(results, r, figures);
     }
+    html << report::charactersSection(results, figures);
     html << "<footer><p>How the figures were made. Graded strokes: good = real test strokes; "
             "acceptable = the same moderately warped, thickened or bent; poor = strongly "
             "distorted, truncated or broken strokes, blobs, scribbles and other classes' strokes "
@@ -623,7 +571,11 @@ std::string runSummaryJson(const RunResults& results) {
         {"session_seconds", results.totalSeconds},
         {"renders", {{"available", results.renderNote.empty()}, {"note", results.renderNote}}},
         {"classes", classes},
+        {"characters", report::charactersSummary(results)},
     };
+    if (!results.characters.note.empty()) {
+        summary["characters_note"] = results.characters.note;
+    }
     if (!failures.empty()) {  // absent when every class finished, as before issue 14
         summary["failures"] = failures;
     }
@@ -633,6 +585,7 @@ std::string runSummaryJson(const RunResults& results) {
 void writeRunReport(const RunResults& results, const fs::path& out) {
     Figures figures(out / "figures");
     makeFigures(results, figures);
+    report::addCharacterFigures(results, figures);
     writeFileAtomically(out / "summary.json", runSummaryJson(results));
     writeFileAtomically(out / "report.html", reportHtml(results, figures));
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "characters/text_writing.h"
 #include "core/gray_image.h"
 #include "learning/differential_evolution.h"
 #include "learning/learned_styles.h"
@@ -52,6 +53,15 @@ struct ClassRunResult {
     std::optional<std::filesystem::path> render;  ///< the arm-writing PNG, when rendered
 };
 
+/// The characters section (issue 15): whole characters written with the run's learnt models.
+struct CharactersRunResult {
+    std::string note;                     ///< why there are none (or what went wrong), when set
+    std::vector<std::uint32_t> showcase;  ///< the showcase text's characters (dataset indices)
+    std::optional<TextJobResult> showcasePlaced, showcaseRefined, benchmark;
+    bool benchmarkRefined = false;
+    std::filesystem::path folder;  ///< DIR/characters
+};
+
 /// The whole run, as the report and summary.json present it.
 struct RunResults {
     RunConfig config;
@@ -62,6 +72,7 @@ struct RunResults {
     std::vector<ClassRunResult> classes;
     double totalSeconds = 0;  ///< this session's wall time
     std::string renderNote;   ///< why there are no renders, when there are none
+    CharactersRunResult characters;
 };
 
 }  // namespace calligraphy

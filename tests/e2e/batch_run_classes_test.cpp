@@ -126,4 +126,7 @@ TEST(BatchRunClasses, AFailingClassIsReportedAndTheOthersFinish) {
             << file;
     }
     EXPECT_TRUE(contains(contents(out / "report.html"), "failed in learning:"));
+    // A character needs every class's model: the report says which is missing.
+    EXPECT_TRUE(summary["characters"].is_null());
+    EXPECT_TRUE(contains(summary.value("characters_note", ""), "none of 横")) << summary.dump(2);
 }

@@ -117,8 +117,8 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
     }
     EXPECT_EQ(sources, embedded);
     // Fig. 6, 7, 8 overviews + seven figures per class (Fig. 6, 7, 8, 10, 11, the mean path,
-    // the render).
-    EXPECT_EQ(embedded, 3 + 7 * 9);
+    // the render) + the three sheets of whole characters.
+    EXPECT_EQ(embedded, 3 + 7 * 9 + 3);
     EXPECT_TRUE(contains(html, "横折钩"));
     EXPECT_TRUE(contains(html, "horizontal, fold and hook"));
 
@@ -181,6 +181,24 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
     EXPECT_EQ(json["classes"][0]["hanzi"], "横");
     EXPECT_EQ(json["config"]["learning"]["population"], 6);
     EXPECT_TRUE(json["renders"]["available"].get<bool>()) << json["renders"]["note"];
+
+    // Whole characters from the nine models: the showcase placed and refined, the benchmark.
+    const nlohmann::json& characters = json["characters"];
+    ASSERT_TRUE(characters.is_object()) << json.value("characters_note", "");
+    EXPECT_EQ(characters["text"], "永和九年岁在癸丑");
+    EXPECT_EQ(characters["showcase"]["placed"]["count"], 8);
+    EXPECT_GT(characters["showcase"]["refined"]["iou"].get<double>(),
+              characters["showcase"]["placed"]["iou"].get<double>());
+    EXPECT_EQ(characters["benchmark"]["written"]["count"], 201);
+    EXPECT_FALSE(characters["benchmark"]["refined"].get<bool>());
+    for (const char* file :
+         {"showcase-placed/sheet.png", "showcase-refined/sheet.png", "showcase-refined/U+6C38.png",
+          "benchmark/metrics.csv", "benchmark/types.csv", "benchmark/sheet.png"}) {
+        EXPECT_TRUE(fs::exists(out / "characters" / file)) << file;
+    }
+    EXPECT_FALSE(fs::exists(out / "characters" / "benchmark" / "U+6C38.png"));
+    EXPECT_TRUE(contains(html, "<h2>Whole characters</h2>"));
+    EXPECT_TRUE(contains(html, "showcase, refined"));
 }
 
 TEST(BatchRun, BadConfigurationExitsTwoNamingTheKey) {
@@ -197,6 +215,14 @@ TEST(BatchRun, BadConfigurationExitsTwoNamingTheKey) {
     result = runStudio("--batch run --config " + quoted(bad) + " --out " + quoted(out));
     EXPECT_EQ(result.status, 2);
     EXPECT_TRUE(contains(result.err, "\"learning.generation\" is not a known key")) << result.err;
+
+    // A showcase text the data cannot write is refused before any training.
+    std::ofstream(bad) << R"({"characters": {"text": "永a"}})";
+    result = runStudio("--batch run --config " + quoted(bad) + " --out " + quoted(out));
+    EXPECT_EQ(result.status, 2);
+    EXPECT_TRUE(contains(result.err, "config characters.text")) << result.err;
+    EXPECT_TRUE(contains(result.err, "\"a\" (U+0061)")) << result.err;
+    EXPECT_FALSE(fs::exists(out / "evaluators"));
 
     result = runStudio("--batch run --preset slow --out " + quoted(out));
     EXPECT_EQ(result.status, 2);
