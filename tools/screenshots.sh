@@ -1,12 +1,14 @@
 #!/bin/bash
 # Screenshots of every studio panel with real data, for a person to look at (not committed).
 #
-#   bash tools/screenshots.sh [BUILD_DIR] [OUT_DIR] [--lang zh_CN]
+#   bash tools/screenshots.sh [BUILD_DIR] [OUT_DIR] [--lang zh_CN] [--character-models RUN]
 #
 # Builds calligraphy-screenshot-tour in BUILD_DIR (default build/release) and runs it under
 # Xvfb: it trains a small 横 evaluator, verifies it, scores a dropped picture, learns 40
 # generations and samples the gallery, saving OUT_DIR/{dataset,evaluator-training,evaluator,
-# evolution-running,evolution,gallery,arm,teaching}.png (default out/screenshots). Takes a minute or two.
+# evolution-running,evolution,gallery,arm,characters,arm-character,teaching}.png (default
+# out/screenshots); --character-models RUN writes 永和九年 with that run folder's nine models
+# (e.g. out/run of the quick preset). Takes a minute or two.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}

@@ -98,12 +98,12 @@
     <name>calligraphy::ui::ArmPanel</name>
     <message>
         <location filename="../ui/arm/arm_panel.cpp" line="+30"/>
-        <location line="+128"/>
+        <location line="+142"/>
         <source>&amp;Play</source>
         <translation>播放(&amp;P)</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-139"/>
         <source>Play or pause the arm writing the stroke (Ctrl+Space)</source>
         <translation>播放或暂停机械臂书写笔画（Ctrl+空格）</translation>
     </message>
@@ -159,7 +159,7 @@
         <translation>规划机械臂的运动</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+28"/>
         <source>&amp;Pause</source>
         <translation>暂停(&amp;P)</translation>
     </message>
@@ -181,6 +181,148 @@
         <location line="+38"/>
         <source>The 3D view cannot be drawn here: %1</source>
         <translation>无法在此绘制三维视图：%1</translation>
+    </message>
+</context>
+<context>
+    <name>calligraphy::ui::CharactersPanel</name>
+    <message>
+        <location filename="../ui/character_writing/characters_panel.cpp" line="+30"/>
+        <source>%1  %2</source>
+        <extracomment>A stroke type: %1 its Chinese name (笔画), %2 its pinyin.</extracomment>
+        <translation>%1  %2</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Characters to write, e.g. 永和九年</source>
+        <translation>要书写的字，例如 永和九年</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Any of the dataset&apos;s characters; spaces are skipped</source>
+        <translation>数据集中的任意汉字；空格会被跳过</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Neat (each model&apos;s mean)</source>
+        <translation>工整（各模型的均值）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Varied (a sample of each model)</source>
+        <translation>多变（各模型的一个样本）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Refine against the glyph</source>
+        <translation>对照字形精修</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Bend each placed stroke towards the font&apos;s own stroke (differential evolution over its points and pressures; about half a second a character)</source>
+        <translation>把每个放好的笔画向字体自身的笔画调整（对其各点与压力做差分进化；每个字约半秒）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This session&apos;s runs</source>
+        <translation>本次会话的运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+85"/>
+        <source>A run folder…</source>
+        <translation>运行文件夹…</translation>
+    </message>
+    <message>
+        <location line="-84"/>
+        <source>Whose learnt stroke models write the characters</source>
+        <translation>用哪些已学的笔画模型来书写</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Write</source>
+        <translation>书写(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watch the arm write it</source>
+        <translation>观看机械臂书写</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Play the arm&apos;s whole movement for this character in the 3D arm panel</source>
+        <translation>在三维机械臂面板中播放书写此字的完整动作</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Type characters and press Write.</source>
+        <translation>输入汉字，然后按“书写”。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stroke type</source>
+        <translation>笔画类型</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Written by</source>
+        <translation>书写所用模型</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>IoU with its outline</source>
+        <translation>与其轮廓的 IoU</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Models</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>A run folder with learnt models (learn --out RUN, or DIR/run of run --out DIR)</source>
+        <translation>含有已学模型的运行文件夹（learn --out RUN，或 run --out DIR 的 DIR/run）</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Writing and refining…</source>
+        <translation>正在书写并精修…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Writing…</source>
+        <translation>正在书写…</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1  IoU %2</source>
+        <extracomment>A written character in the list: %1 the character, %2 its IoU with the glyph.</extracomment>
+        <translation>%1  IoU %2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Characters written: %1%2; mean IoU with the glyphs %3.</source>
+        <extracomment>%1 how many characters were written, %2 &quot;, refined&quot; or nothing, %3 their mean IoU.</extracomment>
+        <translation>已书写 %1 个字%2；与字形的平均 IoU 为 %3。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>, refined</source>
+        <translation>，已精修</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Left the arm&apos;s ink, right the font&apos;s glyph. IoU %1 with the glyph, Chamfer %2 font units, XOR %3 px (a round pen along the medians: IoU %4).</source>
+        <translation>左为机械臂的墨迹，右为字体的字形。与字形的 IoU 为 %1，Chamfer 距离 %2 字体单位，XOR %3 像素（沿中线的圆笔：IoU %4）。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>its own model</source>
+        <translation>其自身的模型</translation>
     </message>
 </context>
 <context>
@@ -997,13 +1139,13 @@
 <context>
     <name>calligraphy::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+48"/>
-        <location line="+235"/>
+        <location filename="../ui/main_window.cpp" line="+50"/>
+        <location line="+245"/>
         <source>Calligraphy Studio</source>
         <translation>书法工作室</translation>
     </message>
     <message>
-        <location line="-226"/>
+        <location line="-236"/>
         <source>Project saved to %1</source>
         <translation>项目已保存到 %1</translation>
     </message>
@@ -1058,13 +1200,18 @@
         <translation>三维机械臂</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+2"/>
+        <source>Characters</source>
+        <translation>汉字</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>%1 characters · %2 strokes loaded</source>
         <extracomment>Status bar: %1 characters and %2 strokes (all, classified or not) in the dataset.</extracomment>
         <translation>已加载 %1 个汉字 · %2 个笔画</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1159,7 +1306,7 @@
         <translation>关于 &amp;Qt</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+59"/>
         <source>Open a run folder (--batch run --out DIR, or --batch learn --out RUN)</source>
         <translation>打开运行文件夹（--batch run --out DIR 或 --batch learn --out RUN）</translation>
     </message>
@@ -1375,6 +1522,12 @@
         <location line="-42"/>
         <source>Opening the run folder</source>
         <translation>正在打开运行文件夹</translation>
+    </message>
+    <message>
+        <location filename="../ui/character_writing/characters_panel.cpp" line="-100"/>
+        <location filename="../ui/session/studio_session_characters.cpp" line="+32"/>
+        <source>Writing characters</source>
+        <translation>书写汉字</translation>
     </message>
 </context>
 <context>

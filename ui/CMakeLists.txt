@@ -18,6 +18,7 @@ add_library(calligraphy_ui STATIC
   dataset/stroke_list_model.cpp
   arm/arm_panel.cpp
   arm/arm_view.cpp
+  character_writing/characters_panel.cpp
   evaluator/evaluator_panel.cpp
   evolution/evolution_panel.cpp
   evolution/fitness_chart.cpp
@@ -25,6 +26,7 @@ add_library(calligraphy_ui STATIC
   gallery/gallery_panel.cpp
   session/gallery_export.cpp
   session/studio_session.cpp
+  session/studio_session_characters.cpp
   session/worker_threads.cpp
   session/writing_playback.cpp
   teaching/practice_grid_view.cpp

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 
 #include "arm/arm_panel.h"
+#include "character_writing/characters_panel.h"
 #include "dataset/dataset_browser.h"
 #include "dataset/stroke_detail_panel.h"
 #include "evaluator/evaluator_panel.h"
@@ -36,7 +37,8 @@ namespace {
 
 // Bump when the set of docks changes, so that an old saved state is ignored rather than
 // half-applied (QMainWindow::restoreState refuses a state of another version).
-constexpr int kLayoutVersion = 3;  // 2: evaluator, evolution, gallery; 3: the 3D arm
+// 2: evaluator, evolution, gallery; 3: the 3D arm; 4: characters.
+constexpr int kLayoutVersion = 4;
 
 const QString kGeometryKey = QStringLiteral("mainWindow/geometry");
 const QString kStateKey = QStringLiteral("mainWindow/state");
@@ -82,6 +84,14 @@ MainWindow::MainWindow(const StrokeDataset& dataset, QWidget* parent)
     galleryDock_ = addPanel(gallery_, tr("Gallery"), QStringLiteral("galleryDock"));
     arm_ = new ArmPanel(*session_);
     armDock_ = addPanel(arm_, tr("3D arm"), QStringLiteral("armDock"));
+    characters_ = new CharactersPanel(*session_);
+    charactersDock_ = addPanel(characters_, tr("Characters"), QStringLiteral("charactersDock"));
+    connect(characters_, &CharactersPanel::watchRequested, this,
+            [this](const WritingSetup& setup, const WritingMotion& motion, const QString& label) {
+                arm_->showMotion(setup, motion, label);
+                armDock_->raise();
+                arm_->playAction()->setChecked(true);
+            });
     createMenus();
 
     const QLocale locale;
@@ -106,7 +116,8 @@ QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QS
 }
 
 std::vector<QDockWidget*> MainWindow::docks() const {
-    return {browserDock_, detailsDock_, evaluatorDock_, evolutionDock_, galleryDock_, armDock_};
+    return {browserDock_, detailsDock_, evaluatorDock_, evolutionDock_,
+            galleryDock_, armDock_,     charactersDock_};
 }
 
 void MainWindow::createMenus() {
@@ -200,6 +211,7 @@ void MainWindow::resetLayout() {
     tabifyDockWidget(evaluatorDock_, evolutionDock_);
     tabifyDockWidget(evolutionDock_, galleryDock_);
     tabifyDockWidget(galleryDock_, armDock_);
+    tabifyDockWidget(armDock_, charactersDock_);
     evolutionDock_->raise();
     // The thumbnails get most of the width; the details need about a third.
     resizeDocks({browserDock_, detailsDock_}, {width() * 3 / 4, width() / 4}, Qt::Horizontal);

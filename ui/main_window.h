@@ -11,6 +11,7 @@ class QMenu;
 namespace calligraphy::ui {
 
 class ArmPanel;
+class CharactersPanel;
 class DatasetBrowser;
 class EvaluatorPanel;
 class EvolutionPanel;
@@ -41,6 +42,7 @@ class MainWindow : public QMainWindow {
     EvolutionPanel* evolutionPanel() const { return evolution_; }
     GalleryPanel* galleryPanel() const { return gallery_; }
     ArmPanel* armPanel() const { return arm_; }
+    CharactersPanel* charactersPanel() const { return characters_; }
     /// View ▸ Teaching mode: the latest run's stroke full screen (`fullScreen` false: as a
     /// normal window, for tests and screenshots). Returns the window.
     TeachingWindow* openTeachingMode(bool fullScreen = true);
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
     EvolutionPanel* evolution_ = nullptr;
     GalleryPanel* gallery_ = nullptr;
     ArmPanel* arm_ = nullptr;
+    CharactersPanel* characters_ = nullptr;
     TeachingWindow* teaching_ = nullptr;
     QDockWidget* browserDock_ = nullptr;
     QDockWidget* detailsDock_ = nullptr;
@@ -92,6 +95,7 @@ class MainWindow : public QMainWindow {
     QDockWidget* evolutionDock_ = nullptr;
     QDockWidget* galleryDock_ = nullptr;
     QDockWidget* armDock_ = nullptr;
+    QDockWidget* charactersDock_ = nullptr;
     QString lastError_;
     QMenu* viewMenu_ = nullptr;
 };

@@ -1,19 +1,24 @@
-// calligraphy-screenshot-tour OUTDIR [--lang zh_CN]: opens the studio, fills every panel with
-// real data — an evaluator of 横 trained for a few epochs on 100 images, its reconstructions,
-// its Fig. 6 verification, a dropped picture scored, a learning run of 40 generations (Np = 20,
-// l = 4), its gallery and the arm writing it — and saves the whole window with each panel in front
-// as OUTDIR/<panel>.png (QWidget::grab). Not a test: tools/screenshots.sh runs it under Xvfb so a
-// person can look at what a user sees.
+// calligraphy-screenshot-tour OUTDIR [--lang zh_CN] [--character-models RUN]: opens the studio,
+// fills every panel with real data — an evaluator of 横 trained for a few epochs on 100 images, its
+// reconstructions, its Fig. 6 verification, a dropped picture scored, a learning run of 40
+// generations (Np = 20, l = 4), its gallery and the arm writing it, whole characters — and saves
+// the whole window with each panel in front as OUTDIR/<panel>.png (QWidget::grab). Not a test:
+// tools/screenshots.sh runs it under Xvfb so a person can look at what a user sees.
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QTest>
 #include <cstdio>
 
 #include "arm/arm_panel.h"
 #include "arm/arm_view.h"
+#include "character_writing/characters_panel.h"
 #include "evaluator/evaluator_panel.h"
 #include "evolution/evolution_panel.h"
 #include "evolution/fitness_chart.h"
@@ -131,6 +136,31 @@ int main(int argc, char** argv) {
     shoot(window, QStringLiteral("armDock"), out + QStringLiteral("/arm.png"));
     std::printf("3D view: %s\n",
                 arm.view() ? qPrintable(arm.view()->glStatus()) : "no OpenGL context");
+    // Whole characters: a run folder's nine models (--character-models DIR, e.g. out/run of the
+    // quick preset) write 永和九年 refined; without one, the tour's own 横 writes 十二三.
+    CharactersPanel& characters = *window.charactersPanel();
+    const int modelsAt = QApplication::arguments().indexOf(QStringLiteral("--character-models"));
+    if (modelsAt > 0 && modelsAt + 1 < QApplication::arguments().size()) {
+        characters.setModelsFolder(QApplication::arguments().at(modelsAt + 1));
+        characters.textEdit()->setText(QStringLiteral("永和九年"));
+        characters.refineBox()->setChecked(true);
+    } else {
+        characters.textEdit()->setText(QStringLiteral("十二三"));
+    }
+    window.findChild<QDockWidget*>(QStringLiteral("charactersDock"))->raise();
+    characters.writeText();
+    if (!waitFor([&] { return characters.written().has_value(); }, 120000)) {
+        std::fprintf(stderr, "writing characters did not finish: %s\n",
+                     qPrintable(characters.statusLabel()->text()));
+    }
+    shoot(window, QStringLiteral("charactersDock"), out + QStringLiteral("/characters.png"));
+    if (characters.written()) {
+        characters.watchButton()->click();
+        arm.playAction()->setChecked(false);
+        arm.seek(arm.steps() * 2 / 3);
+        shoot(window, QStringLiteral("armDock"), out + QStringLiteral("/arm-character.png"));
+    }
+
     TeachingWindow& teaching = *window.openTeachingMode(false);
     teaching.resize(1600, 1000);
     QTest::qWait(300);

@@ -7,12 +7,17 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSlider>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QtCharts/QBoxPlotSeries>
@@ -23,6 +28,7 @@
 
 #include "arm/arm_panel.h"
 #include "arm/arm_view.h"
+#include "character_writing/characters_panel.h"
 #include "core/atomic_file.h"
 #include "evaluator/evaluator_panel.h"
 #include "evolution/evolution_panel.h"
@@ -312,6 +318,63 @@ TEST(StudioPanelsTest, ArmPanelPlaysScrubsAndShowsInkAndTheCamerasView) {
     const GrayImage photo = playback.cameraPhoto(playback.steps() - 1);
     EXPECT_EQ(photo.width, 512);
     EXPECT_EQ(photo.height, 384);
+}
+
+TEST(StudioPanelsTest, CharactersPanelWritesTextBesideTheGlyphAndTheArmWritesIt) {
+    const auto window = openWindow();
+    StrokeEvaluator evaluator = test::tinyEvaluator();
+    window->session().addEvaluator(evaluator);
+    window->evolutionPanel()->setSettings(smallRun(3));
+    window->evolutionPanel()->startAction()->trigger();
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return !window->session().runs().empty() && !window->session().isLearning(); },
+        kWait));
+
+    // 十 and 二 need no class but 横 (its 竖 is written by 横's model, rotated).
+    CharactersPanel& panel = *window->charactersPanel();
+    panel.textEdit()->setText(QStringLiteral("十 二"));
+    panel.writeButton()->click();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return panel.written().has_value(); }, kWait))
+        << panel.statusLabel()->text().toStdString();
+    ASSERT_EQ(panel.characterList()->count(), 2);
+    EXPECT_TRUE(panel.characterList()->item(0)->text().startsWith(QStringLiteral("十  IoU 0.")));
+    ASSERT_EQ(panel.strokeTable()->rowCount(), 2);  // 十: 横, then 竖
+    EXPECT_TRUE(panel.strokeTable()->item(0, 1)->text().startsWith(QStringLiteral("横")));
+    EXPECT_TRUE(panel.strokeTable()->item(1, 1)->text().startsWith(QStringLiteral("竖")));
+    EXPECT_TRUE(panel.strokeTable()->item(1, 2)->text().startsWith(QStringLiteral("横")));
+    EXPECT_FALSE(panel.imageLabel()->pixmap(Qt::ReturnByValue).isNull());
+    EXPECT_TRUE(panel.figuresLabel()->text().contains(QStringLiteral("IoU 0.")));
+    const double placed = panel.written()->characters[0].measure.written.iou;
+
+    // Refined: every stroke bent towards the glyph, the character closer to it.
+    panel.refineBox()->setChecked(true);
+    panel.writeButton()->click();
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return panel.written() && panel.written()->request.refine; }, kWait));
+    EXPECT_GT(panel.written()->characters[0].measure.written.iou, placed);
+
+    // Watch: the 3D arm panel plays the whole character, pen-up travel included.
+    panel.characterList()->setCurrentRow(0);
+    panel.watchButton()->click();
+    ArmPanel& arm = *window->armPanel();
+    EXPECT_EQ(static_cast<std::size_t>(arm.steps()),
+              panel.written()->characters[0].written.motion.motion.steps());
+    EXPECT_TRUE(arm.playAction()->isChecked());
+    arm.playAction()->setChecked(false);
+
+    // Bad text: a clear message naming the character, never a crash; the last result stays.
+    panel.textEdit()->setText(QStringLiteral("十a"));
+    panel.writeButton()->click();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return panel.writeButton()->isEnabled(); }, kWait));
+    EXPECT_TRUE(panel.statusLabel()->text().contains(QStringLiteral("U+0061")))
+        << panel.statusLabel()->text().toStdString();
+    // 永 needs classes this session has not learnt: the message says which and what to do.
+    panel.textEdit()->setText(QStringLiteral("永"));
+    panel.writeButton()->click();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return panel.writeButton()->isEnabled(); }, kWait));
+    EXPECT_TRUE(panel.statusLabel()->text().contains(QStringLiteral("learn")))
+        << panel.statusLabel()->text().toStdString();
+    EXPECT_EQ(panel.characterList()->count(), 2);
 }
 
 TEST(StudioPanelsTest, TeachingModeWritesTheStrokeSlowlyThenShowsLearnedVariants) {

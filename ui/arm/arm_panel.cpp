@@ -148,6 +148,20 @@ void ArmPanel::showRun(int run) {
     seek(0);
 }
 
+void ArmPanel::showMotion(const WritingSetup& setup, const WritingMotion& motion,
+                          const QString& label) {
+    play_->setChecked(false);
+    playback_.setMotion(setup, motion);
+    {
+        const QSignalBlocker blocker(run_);
+        run_->setCurrentIndex(-1);
+        run_->setPlaceholderText(label);
+    }
+    scrubber_->setRange(0, std::max(0, steps() - 1));
+    play_->setEnabled(playback_.hasMotion());
+    seek(0);
+}
+
 void ArmPanel::seek(int step) {
     step_ = std::clamp(step, 0, std::max(0, steps() - 1));
     position_ = step_;

@@ -35,6 +35,9 @@ class ArmPanel : public QWidget {
     QLabel* cameraView() const { return camera_; }
     /// Shows run `run`'s learned stroke (its best model's means), at its start.
     void showRun(int run);
+    /// Shows a motion planned elsewhere (a whole character, from the Characters panel), at its
+    /// start; `label` names it in the run selector's place.
+    void showMotion(const WritingSetup& setup, const WritingMotion& motion, const QString& label);
     /// Moves to time step `step` of the motion (what the scrubber does).
     void seek(int step);
     int currentStep() const { return step_; }

@@ -17,6 +17,12 @@ QImage toQImage(const GrayImage& image) {
     return result;
 }
 
+QImage toQImage(const ColorImage& image) {
+    return QImage(image.pixels.data(), image.width, image.height, image.width * 3,
+                  QImage::Format_RGB888)
+        .copy();
+}
+
 QImage enlargedPixels(const QImage& image, int factor) {
     return image.scaled(image.size() * factor, Qt::IgnoreAspectRatio, Qt::FastTransformation);
 }

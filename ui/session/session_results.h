@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "characters/character_evaluation.h"
 #include "core/gray_image.h"
 #include "evaluation/stroke_evaluator.h"
 #include "learning/stroke_learner.h"
@@ -82,6 +83,25 @@ struct GallerySample {
     std::vector<StrokeStyle> styles;
     TrajectoryModel model;  ///< ω_Δ, for the envelope
     StrokeReadout readout;  ///< the classifier's reading of the images
+};
+
+/// What the Characters panel asks for (issue 15): text composed from learnt models, written by
+/// the kinematic arm in the 60 mm character box and measured against the glyphs.
+struct CharacterRequest {
+    QString text;
+    CompositionStyle style = CompositionStyle::Neat;
+    bool refine = false;  ///< each stroke refined against the glyph (stroke_refinement.h)
+    std::uint64_t seed = 1;
+    /// A run folder whose RUN/<class>/model.json to use; empty: this session's runs (the
+    /// latest with a model, per class).
+    QString modelsFolder;
+};
+
+/// The characters written for a request, in the text's order.
+struct WrittenText {
+    CharacterRequest request;
+    WritingSetup setup;  ///< the character writing set-up (the arm's board and box)
+    std::vector<EvaluatedCharacter> characters;
 };
 
 }  // namespace calligraphy::ui

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "characters/character_models.h"
 #include "core/folder_lock.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_type_classifier.h"
@@ -125,6 +126,14 @@ class StudioSession : public QObject {
     /// Writes an export of the sample's run (gallery_export.h) → exported or workFailed.
     void exportGallery(GalleryExportKind kind, const GallerySample& sample, const QString& path);
 
+    // ----- Whole characters (studio_session_characters.cpp) -----
+    /// The learnt model of each class from this session's runs (the latest run of the class
+    /// that has one); classes without a run are absent.
+    CharacterModels sessionCharacterModels() const;
+    /// Composes, writes and measures the request's text on a worker → charactersWritten, or
+    /// workFailed naming what is wrong (a character not in the data, a class without a model).
+    void writeCharacters(const CharacterRequest& request);
+
     // ----- Settings and the project -----
     const LearnSettings& learnSettings() const { return learnSettings_; }
     void setLearnSettings(const LearnSettings& settings) { learnSettings_ = settings; }
@@ -175,6 +184,7 @@ class StudioSession : public QObject {
     /// A line of what a run is doing besides generations (training the stroke-type classifier).
     void learningNote(int run, const QString& text);
     void galleryReady(const calligraphy::ui::GallerySample& sample);
+    void charactersWritten(const calligraphy::ui::WrittenText& text);
     void bestResampled(int run, const calligraphy::GrayImage& image);
     void exportStarted(const QString& path);
     void exported(const QString& path);

@@ -9,7 +9,13 @@ WritingPlayback::WritingPlayback()
     : setup_(defaultWritingSetup()), camera_(defaultCamera(setup_.board)) {}
 
 void WritingPlayback::setTrajectory(const StrokeTrajectory& trajectory) {
-    motion_ = planWritingMotion(setup_, trajectory);
+    setMotion(defaultWritingSetup(), planWritingMotion(defaultWritingSetup(), trajectory));
+}
+
+void WritingPlayback::setMotion(const WritingSetup& setup, WritingMotion motion) {
+    setup_ = setup;
+    camera_ = defaultCamera(setup_.board);
+    motion_ = std::move(motion);
     inkStep_.reset();
 }
 

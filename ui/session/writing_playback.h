@@ -22,6 +22,9 @@ class WritingPlayback {
 
     /// Plans the motion (InputError naming the bad point, as the writers do).
     void setTrajectory(const StrokeTrajectory& trajectory);
+    /// A motion planned elsewhere on its own set-up (a whole character on the character box's
+    /// board: character_writer.h).
+    void setMotion(const WritingSetup& setup, WritingMotion motion);
     void clear();
     bool hasMotion() const { return motion_.has_value(); }
     std::size_t steps() const { return motion_ ? motion_->steps() : 0; }
