@@ -10,15 +10,22 @@
 #include "batch/batch_main.h"
 #include "batch/command_line.h"
 #include "batch/common_options.h"
+#include "batch/program_options.h"
 #include "characters/benchmark_set.h"
 #include "characters/character_text.h"
+#include "characters/text_sheet.h"
 #include "characters/text_writing.h"
+#include "core/atomic_file.h"
 #include "core/csv_number.h"
 #include "core/errors.h"
+#include "export/program_layout.h"
+#include "render/writing_video.h"
 
 namespace calligraphy::batch {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 // The options both commands share: the models, where to write, and how.
 std::vector<OptionSpec> sharedSpecs() {
@@ -85,19 +92,97 @@ TextJobResult runWithProgress(const StrokeDataset& dataset, const TextJob& job,
     });
 }
 
+// The whole text on one board: its machine program and the video of the arm writing it.
+void writeBoardOutputs(const ParsedOptions& options, const TextJob& job,
+                       const TextJobResult& result) {
+    if (!options.has("--program") && !options.has("--video")) {
+        return;
+    }
+    TextSheetLayout layout;
+    layout.direction = textDirectionFromName(options.value("--layout", "rows"));
+    layout.perLine = static_cast<int>(options.integer("--per-line", 0, 0, 1000));
+    layout.boxMm = job.boxMm;
+    const TextSheet sheet = layTextSheet(result.composed.size(), layout);
+    if (options.has("--program")) {
+        ProgramOptions program;
+        program.dialect = programDialectFromName(options.required("--program"));
+        const ProgramChoices choices = programChoices(options);
+        program.programFromBoard = programFrame(program.dialect, sheet.board, choices.offset);
+        program.workArea =
+            choices.workArea.value_or(defaultWorkArea(sheet.board, program.programFromBoard));
+        program.dip = choices.dip;
+        program.travelFeed = choices.travelFeed;
+        program.headerLines.push_back("text written from the models of " + job.models.string() +
+                                      ", " + textDirectionName(layout.direction) + ", " +
+                                      formatFixed(job.boxMm, 0) + " mm boxes");
+        const std::vector<ToolPath> paths = textToolPaths(sheet, result.composed);
+        const fs::path file =
+            job.out / (program.dialect == ProgramDialect::Dobot ? "program.csv" : "program.gcode");
+        writeFileAtomically(file, machineProgram(paths, program));
+        std::cout << "wrote " << file.string() << " (" << programDialectName(program.dialect)
+                  << ", " << paths.size() << " strokes, " << sheet.board.board.width << " × "
+                  << sheet.board.board.height << " mm board)\n";
+    }
+    if (options.has("--video")) {
+        render::VideoOptions video;
+        video.frame.width = 640;
+        video.frame.height = 360;
+        if (options.has("--video-size")) {
+            parseSize(options.required("--video-size"), video.frame.width, video.frame.height,
+                      "--video-size");
+        }
+        video.fps = parseNumber(options, "--video-fps", 15, 1, 120);
+        video.speed = parseNumber(options, "--video-speed", 1, 0.05, 20);
+        const CharacterMotion motion = planTextMotion(sheet, result.composed);
+        int lastDecile = -1;
+        const render::VideoResult written = render::writeWritingVideo(
+            sheet.board, motion.motion, options.required("--video"), video,
+            [&](int done, int total) {
+                const int decile = 10 * done / total;
+                if (decile != lastDecile) {
+                    std::cerr << "video: frame " << done << "/" << total << "\n";
+                    lastDecile = decile;
+                }
+            });
+        std::cout << "wrote " << written.file.string() << " (" << written.container << "/"
+                  << written.codec << ", " << written.frames << " frames, "
+                  << formatFixed(motion.motion.duration(), 1) << " s of writing)\n";
+    }
+}
+
 int writeText(const std::vector<std::string>& arguments) {
     std::vector<OptionSpec> specs = sharedSpecs();
     specs.push_back({"--text", "TEXT", "the characters to write (UTF-8; spaces are skipped)"});
+    specs.push_back({"--program", "DIALECT",
+                     "also DIR/program.gcode (grbl, uarm) or DIR/program.csv (dobot): the whole "
+                     "text on one board, stroke order kept, every point checked against the "
+                     "work area"});
+    specs.push_back(
+        {"--video", "FILE.mp4", "also a video of the arm writing the whole text on one board"});
+    specs.push_back({"--layout", "rows|columns",
+                     "the board: rows left to right (default) or columns top to bottom, the "
+                     "first at the right (traditional)"});
+    specs.push_back({"--per-line", "N",
+                     "characters per row or column on the board (default: "
+                     "a square-ish block)"});
+    specs.push_back({"--video-size", "WxH", "video frame size (default 640x360)"});
+    specs.push_back({"--video-fps", "N", "video frames per second (default 15)"});
+    specs.push_back({"--video-speed", "X", "video playback speed, 1 = real time (default 1)"});
+    const std::vector<OptionSpec> program = programChoiceSpecs();
+    specs.insert(specs.end(), program.begin(), program.end());
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
         {"write-text",
          "--models RUN --text TEXT --out DIR [--style neat|varied] [--seed N] [--size MM] "
-         "[--pixels N] [--columns N] [--refine [--refine-generations N]]",
+         "[--pixels N] [--columns N] [--refine [--refine-generations N]] [--program DIALECT "
+         "[program options as for export program]] [--video FILE.mp4 [--video-size WxH] "
+         "[--video-fps N] [--video-speed X]] [--layout rows|columns] [--per-line N]",
          "Composes each character of TEXT from the run's learned stroke models (each stroke's "
          "type's model placed on the character's stroke), writes it with the arm in the "
          "character box and compares its ink with the font's glyph. Writes DIR/<U+XXXX>.png "
          "(written beside the glyph), sheet.png, metrics.csv, strokes.csv, types.csv and "
-         "summary.csv."});
+         "summary.csv; with --program and --video, the whole text on one board as a machine "
+         "program and a video of the arm writing it."});
     if (!parsed) {
         return kExitSuccess;
     }
@@ -107,6 +192,7 @@ int writeText(const std::vector<std::string>& arguments) {
     job.characters = parseCharacterText(dataset, parsed->required("--text"));
     const TextJobResult result = runWithProgress(dataset, job, "write-text");
     printSummary("write-text", job, result);
+    writeBoardOutputs(*parsed, job, result);
     return kExitSuccess;
 }
 

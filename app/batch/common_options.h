@@ -23,6 +23,15 @@ std::vector<StrokeClass> chooseClasses(const ParsedOptions& options);
 /// One class id; InputError listing the known ids otherwise.
 StrokeClass parseStrokeClass(const std::string& id);
 
+/// "WxH", each 16…8192 px, into width and height; InputError naming `option` otherwise.
+void parseSize(const std::string& text, int& width, int& height,
+               const std::string& option = "--size");
+
+/// Option `name` as a number in [minimum, maximum], `fallback` when absent; InputError naming
+/// it otherwise.
+double parseNumber(const ParsedOptions& options, const std::string& name, double fallback,
+                   double minimum, double maximum);
+
 /// True when the arguments ask for --help (then the command prints its usage and exits 0).
 bool wantsHelp(const std::vector<std::string>& arguments);
 

@@ -9,6 +9,7 @@
 #include "batch/batch_main.h"
 #include "batch/command_line.h"
 #include "batch/common_options.h"
+#include "batch/program_options.h"
 #include "calibration/brush_profile_file.h"
 #include "core/atomic_file.h"
 #include "core/csv_number.h"
@@ -37,11 +38,6 @@ std::string lowerExtension(const fs::path& path) {
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     }
     return ext;
-}
-
-Eigen::Vector3d triple(const ParsedOptions& options, const std::string& name) {
-    const std::vector<double> v = parseNumberList(options.required(name), name, 3);
-    return {v[0], v[1], v[2]};
 }
 
 // --brush BRUSH.json: the calibrated brush to write with.
@@ -166,24 +162,16 @@ int exportJoints(const std::vector<std::string>& arguments) {
 }
 
 int exportProgram(const std::vector<std::string>& arguments) {
-    const std::vector<OptionSpec> specs{
+    std::vector<OptionSpec> specs{
         kRunOption,
         {"--class", "ID", "a class to write (repeatable: several strokes side by side)", true},
         {"--dialect", "D", "grbl, uarm or dobot"},
         {"--out", "FILE", "the program (G-code for grbl/uarm, a CSV point list for dobot)"},
-        {"--work-area", "X0,Y0,Z0,X1,Y1,Z1",
-         "the box every point must stay in, mm in the program's frame (default: the board's "
-         "sheet, from full depth to 10 mm above hover height)"},
-        {"--dip-every", "N", "an ink-dip macro before stroke 1 and every N strokes"},
-        {"--dip-at", "X,Y,Z", "the ink well, mm in the program's frame (with --dip-every)"},
-        {"--dip-wait", "S", "seconds the brush stays in the ink (default 0.5)"},
-        {"--feed", "F", "travel feed between strokes, mm/min (default 3000)"},
         {"--gap", "MM", "space between side-by-side strokes' boxes (default 10)"},
-        {"--offset", "X,Y,Z",
-         "uarm/dobot: where the studio's robot frame origin lies in the arm's base frame, mm "
-         "(default 0,0,0)"},
         kBrushOption,
     };
+    const std::vector<OptionSpec> shared = programChoiceSpecs();
+    specs.insert(specs.end() - 1, shared.begin(), shared.end());
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
         {"export program",
@@ -211,32 +199,11 @@ int exportProgram(const std::vector<std::string>& arguments) {
             throw InputError("--gap must not be negative");
         }
     }
-    if (options.has("--offset")) {
-        program.offset = triple(options, "--offset");
-    }
-    if (options.has("--work-area")) {
-        program.workArea = parseWorkArea(options.required("--work-area"));
-    }
-    if (options.has("--dip-every") != options.has("--dip-at")) {
-        throw InputError("--dip-every N and --dip-at X,Y,Z go together");
-    }
-    if (options.has("--dip-every")) {
-        program.dip.everyStrokes = static_cast<int>(options.integer("--dip-every", 1, 1, 100000));
-        program.dip.at = triple(options, "--dip-at");
-        if (options.has("--dip-wait")) {
-            program.dip.dwellSeconds =
-                parseNumberList(options.required("--dip-wait"), "--dip-wait", 1)[0];
-            if (!(program.dip.dwellSeconds >= 0)) {
-                throw InputError("--dip-wait must not be negative");
-            }
-        }
-    }
-    if (options.has("--feed")) {
-        program.travelFeed = parseNumberList(options.required("--feed"), "--feed", 1)[0];
-        if (!(program.travelFeed > 0)) {
-            throw InputError("--feed must be a positive number of mm/min");
-        }
-    }
+    const ProgramChoices choices = programChoices(options);
+    program.offset = choices.offset;
+    program.workArea = choices.workArea;
+    program.dip = choices.dip;
+    program.travelFeed = choices.travelFeed;
     program.brush = realBrush(options);
     writeFileAtomically(out, exportRunProgram(run, classes, program));
     const ProgramDialect dialect = program.dialect;

@@ -22,41 +22,6 @@ namespace calligraphy::batch {
 
 namespace {
 
-// WxH, each 16…8192 px.
-void parseSize(const std::string& text, int& width, int& height) {
-    std::istringstream stream(text);
-    char x = 0;
-    long w = 0, h = 0;
-    if (!(stream >> w >> x >> h) || (x != 'x' && x != 'X') || !stream.eof() || w < 16 || h < 16 ||
-        w > 8192 || h > 8192) {
-        throw InputError("--size: '" + text + "' is not WxH with each 16…8192 px (e.g. 1280x720)");
-    }
-    width = static_cast<int>(w);
-    height = static_cast<int>(h);
-}
-
-double parseNumber(const ParsedOptions& options, const std::string& name, double fallback,
-                   double minimum, double maximum) {
-    if (!options.has(name)) {
-        return fallback;
-    }
-    const std::string& text = options.required(name);
-    std::size_t used = 0;
-    double value = 0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !std::isfinite(value) || value < minimum || value > maximum) {
-        std::ostringstream why;
-        why << name << ": '" << text << "' is not a number in [" << minimum << ", " << maximum
-            << "]";
-        throw InputError(why.str());
-    }
-    return value;
-}
-
 const std::vector<OptionSpec>& cameraSpecs() {
     static const std::vector<OptionSpec> specs{
         {"--azimuth", "DEG",

@@ -17,7 +17,8 @@ calligraphy_engine_module(SOURCES
   stroke_placement.cpp
   stroke_refinement.cpp
   stroke_types.cpp
+  text_sheet.cpp
   text_writing.cpp
-  PUBLIC core learning robot strokes trajectory PRIVATE io
+  PUBLIC core learning machine robot strokes trajectory PRIVATE io
 )
 target_link_libraries(calligraphy_characters PRIVATE opencv_core opencv_imgproc)

@@ -36,7 +36,8 @@ void appendTravel(const WritingSetup& setup, const Eigen::Vector3d from, const E
 
 }  // namespace
 
-WritingSetup characterWritingSetup(double boxMm, const BrushModel& brush) {
+WritingSetup boardWritingSetup(double widthMm, double heightMm, double boxMm,
+                               const BrushModel& brush) {
     if (!std::isfinite(boxMm) || boxMm <= 0) {
         std::ostringstream why;
         why << "character box: the size must be a positive number of mm (got " << boxMm << ")";
@@ -47,13 +48,20 @@ WritingSetup characterWritingSetup(double boxMm, const BrushModel& brush) {
     const Eigen::Vector3d centre =
         setup.board.robotFromBoard *
         Eigen::Vector3d(setup.board.width / 2, setup.board.height / 2, 0);
-    const double side = std::max(setup.board.width, boxMm + 2 * kBoardMarginMm);
-    setup.board.width = setup.board.height = side;
+    setup.board.width = std::max(setup.board.width, widthMm + 2 * kBoardMarginMm);
+    setup.board.height = std::max(setup.board.height, heightMm + 2 * kBoardMarginMm);
     // Keep the board's centre where it was: the board frame's origin moves by half the growth.
     setup.board.robotFromBoard.translation() =
-        centre - setup.board.robotFromBoard.linear() * Eigen::Vector3d(side / 2, side / 2, 0);
+        centre - setup.board.robotFromBoard.linear() *
+                     Eigen::Vector3d(setup.board.width / 2, setup.board.height / 2, 0);
     setup.mapping.gamma = boxMm;
-    setup.mapping.originX = setup.mapping.originY = (side - boxMm) / 2;
+    setup.mapping.originX = (setup.board.width - boxMm) / 2;
+    setup.mapping.originY = (setup.board.height - boxMm) / 2;
+    return setup;
+}
+
+WritingSetup characterWritingSetup(double boxMm, const BrushModel& brush) {
+    WritingSetup setup = boardWritingSetup(boxMm, boxMm, boxMm, brush);
     try {
         checkWritingSetup(setup);
     } catch (const InputError& error) {
@@ -65,8 +73,8 @@ WritingSetup characterWritingSetup(double boxMm, const BrushModel& brush) {
     return setup;
 }
 
-CharacterMotion planCharacterMotion(const WritingSetup& setup, const ComposedCharacter& composed) {
-    CharacterMotion result;
+void appendCharacterMotion(const WritingSetup& setup, const ComposedCharacter& composed,
+                           CharacterMotion& result) {
     WritingMotion& all = result.motion;
     all.timeStep = setup.timing.timeStep;
     for (const ComposedStroke& stroke : composed.strokes) {
@@ -84,6 +92,11 @@ CharacterMotion planCharacterMotion(const WritingSetup& setup, const ComposedCha
         }
         all.writeEnd = begin + part.writeEnd;
     }
+}
+
+CharacterMotion planCharacterMotion(const WritingSetup& setup, const ComposedCharacter& composed) {
+    CharacterMotion result;
+    appendCharacterMotion(setup, composed, result);
     return result;
 }
 

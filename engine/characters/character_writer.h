@@ -25,6 +25,13 @@ inline constexpr double kDefaultCharacterBoxMm = 60;
 WritingSetup characterWritingSetup(double boxMm = kDefaultCharacterBoxMm,
                                    const BrushModel& brush = {});
 
+/// The default writing set-up with its board grown to hold a widthMm × heightMm area with 10 mm
+/// to spare (never smaller than the default board), centred where the stroke box is, and its
+/// stroke box a boxMm square in the middle of it. Not checked for reach (checkWritingSetup).
+/// InputError for a box size that is not a positive finite number.
+WritingSetup boardWritingSetup(double widthMm, double heightMm, double boxMm,
+                               const BrushModel& brush = {});
+
 /// The arm's whole movement for a character: each stroke as planWritingMotion plans it (settle
 /// at hover height, descend, write, lift) and, between strokes, a pen-up move at hover height
 /// from above one stroke's end to above the next one's start (minimum jerk at the set-up's
@@ -45,6 +52,10 @@ struct WrittenCharacter {
 
 /// Plans the movement (InputError naming an unreachable tip position or a bad trajectory).
 CharacterMotion planCharacterMotion(const WritingSetup& setup, const ComposedCharacter& composed);
+/// The same appended to `motion` (pen-up travel from where it ends), for several characters on
+/// one board; `setup`'s board must be the one `motion` was planned on.
+void appendCharacterMotion(const WritingSetup& setup, const ComposedCharacter& composed,
+                           CharacterMotion& motion);
 
 /// The em square of the character box as a canvas of `pixels` rows and columns (row 0 at the
 /// box's top edge, board y up).

@@ -113,6 +113,7 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
 
     TextJobResult result;
     result.measures.resize(count);
+    result.composed.resize(count);
     std::vector<GrayImage> sheetInk(count), sheetGlyph(count);
     std::mutex progressLock;
     std::size_t done = 0;
@@ -126,6 +127,7 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
         sheetInk[i] = shrink(evaluated.written.ink, factor);
         sheetGlyph[i] = shrink(evaluated.glyph, factor);
         result.measures[i] = evaluated.measure;
+        result.composed[i] = evaluated.composed;
         if (progress) {
             const std::lock_guard<std::mutex> lock(progressLock);
             progress(++done, count);

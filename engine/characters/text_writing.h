@@ -38,7 +38,8 @@ struct TypeSummary {
 };
 
 struct TextJobResult {
-    std::vector<CharacterMeasure> measures;  ///< per character, in the job's order
+    std::vector<CharacterMeasure> measures;   ///< per character, in the job's order
+    std::vector<ComposedCharacter> composed;  ///< per character, as written (refined if asked)
     InkSummary written, roundPen;
     std::vector<TypeSummary> types;  ///< the types that occur, in the table's order
 };

@@ -91,6 +91,17 @@ VideoResult writeWritingVideo(const WritingSetup& setup, const StrokeTrajectory&
                               const fs::path& requested, const VideoOptions& options,
                               const std::function<void(int, int)>& progress) {
     checkOptions(options);
+    return writeWritingVideo(setup, planWritingMotion(setup, trajectory), requested, options,
+                             progress);
+}
+
+VideoResult writeWritingVideo(const WritingSetup& setup, const WritingMotion& motion,
+                              const fs::path& requested, const VideoOptions& options,
+                              const std::function<void(int, int)>& progress) {
+    checkOptions(options);
+    if (motion.steps() == 0) {
+        throw InputError("video: the motion is empty");
+    }
     // The finished video is renamed over the target: never over what is not a regular file.
     // A link to an existing file is followed (that file is replaced, the link stays).
     std::error_code statusError;
@@ -108,7 +119,6 @@ VideoResult writeWritingVideo(const WritingSetup& setup, const StrokeTrajectory&
     if (extension != ".mp4" && extension != ".avi") {
         throw InputError("video: " + out.string() + " must end in .mp4 (MP4) or .avi (AVI/MJPG)");
     }
-    const WritingMotion motion = planWritingMotion(setup, trajectory);
     if (!out.parent_path().empty()) {
         std::error_code error;
         fs::create_directories(out.parent_path(), error);

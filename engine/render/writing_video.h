@@ -47,4 +47,9 @@ VideoResult writeWritingVideo(const WritingSetup& setup, const StrokeTrajectory&
                               const std::filesystem::path& out, const VideoOptions& options = {},
                               const std::function<void(int, int)>& progress = {});
 
+/// The same for a motion planned elsewhere (a whole text on its board: characters/text_sheet.h).
+VideoResult writeWritingVideo(const WritingSetup& setup, const WritingMotion& motion,
+                              const std::filesystem::path& out, const VideoOptions& options = {},
+                              const std::function<void(int, int)>& progress = {});
+
 }  // namespace calligraphy::render

@@ -1,4 +1,4 @@
-foreach(test stroke_types placement orientation character_text refinement)
+foreach(test stroke_types placement orientation character_text refinement text_sheet)
   calligraphy_add_test(NAME characters_${test}_test LABELS unit SOURCES ${test}_test.cpp
     LIBS calligraphy_engine)
 endforeach()

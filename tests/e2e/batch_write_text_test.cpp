@@ -62,6 +62,39 @@ TEST(BatchWriteText, WritesImagesSheetAndMetrics) {
     EXPECT_EQ(strokes.back().rfind("十,U+5341,2,shu,heng,", 0), 0u) << strokes.back();
 }
 
+TEST(BatchWriteText, TheWholeTextOnOneBoardAsAProgramAndAVideo) {
+    const fs::path out = workFolder() / "board";
+    const auto result = runStudio(
+        "--batch write-text --models " + quoted(run()) + " --text 一二 --pixels 64 --out " +
+        quoted(out) + " --refine --refine-generations 2 --layout columns --per-line 1 " +
+        "--program grbl --dip-every 2 --dip-at 5,5,2 --video " + quoted(out / "text.avi") +
+        " --video-size 64x48 --video-fps 2 --video-speed 20");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.out.find("refined"), std::string::npos) << result.out;
+    const auto program = readLines(out / "program.gcode");
+    std::vector<std::string> strokes;
+    int dips = 0;
+    for (const std::string& line : program) {
+        if (line.rfind("; stroke ", 0) == 0) {
+            strokes.push_back(line);
+        }
+        dips += line.find("ink dip") != std::string::npos ? 1 : 0;
+    }
+    ASSERT_EQ(strokes.size(), 3u);  // 一, then 二's two strokes, in stroke order
+    EXPECT_EQ(strokes[0].rfind("; stroke 1: 一 1/1", 0), 0u) << strokes[0];
+    EXPECT_EQ(strokes[2].rfind("; stroke 3: 二 2/2", 0), 0u) << strokes[2];
+    EXPECT_GE(dips, 1);
+    EXPECT_GT(fs::file_size(out / "text.avi"), 1000u);
+
+    // A board the arm cannot reach is refused, naming the character.
+    const auto wide =
+        runStudio("--batch write-text --models " + quoted(run()) +
+                  " --text 一二三一二三一二三一二三 --pixels 64 --per-line 12 --out " +
+                  quoted(out) + " --program grbl");
+    EXPECT_EQ(wide.status, 2) << wide.err;
+    EXPECT_NE(wide.err.find("character 1 of 12"), std::string::npos) << wide.err;
+}
+
 TEST(BatchWriteText, BadInputIsExitTwoNamingWhatAndWhy) {
     const std::string base = "--batch write-text --models " + quoted(run()) + " --out " +
                              quoted(workFolder() / "bad") + " --text ";
