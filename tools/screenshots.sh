@@ -6,7 +6,8 @@
 # Builds calligraphy-screenshot-tour in BUILD_DIR (default build/release) and runs it under
 # Xvfb: it trains a small 横 evaluator, verifies it, scores a dropped picture, learns 40
 # generations and samples the gallery, saving OUT_DIR/{dataset,evaluator-training,evaluator,
-# evolution-running,evolution,gallery,arm,characters,arm-character,teaching}.png (default
+# evolution-running,evolution,gallery,arm,characters,arm-character,teaching-character,
+# teaching}.png (default
 # out/screenshots); --character-models RUN writes 永和九年 with that run folder's nine models
 # (e.g. out/run of the quick preset). Takes a minute or two.
 set -euo pipefail

@@ -192,7 +192,7 @@
         <translation>%1  %2</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>Characters to write, e.g. 永和九年</source>
         <translation>要书写的字，例如 永和九年</translation>
     </message>
@@ -228,12 +228,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+85"/>
+        <location line="+100"/>
         <source>A run folder…</source>
         <translation>运行文件夹…</translation>
     </message>
     <message>
-        <location line="-84"/>
+        <location line="-99"/>
         <source>Whose learnt stroke models write the characters</source>
         <translation>用哪些已学的笔画模型来书写</translation>
     </message>
@@ -254,6 +254,16 @@
     </message>
     <message>
         <location line="+11"/>
+        <source>Teach it stroke by stroke</source>
+        <translation>逐笔教学</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Teaching mode: the arm writes this character stroke after stroke, each stroke named</source>
+        <translation>教学模式：机械臂一笔一笔地书写此字，并说出每一笔的名称</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Type characters and press Write.</source>
         <translation>输入汉字，然后按“书写”。</translation>
     </message>
@@ -283,7 +293,7 @@
         <translation>模型</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+45"/>
         <source>A run folder with learnt models (learn --out RUN, or DIR/run of run --out DIR)</source>
         <translation>含有已学模型的运行文件夹（learn --out RUN，或 run --out DIR 的 DIR/run）</translation>
     </message>
@@ -315,7 +325,7 @@
         <translation>，已精修</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Left the arm&apos;s ink, right the font&apos;s glyph. IoU %1 with the glyph, Chamfer %2 font units, XOR %3 px (a round pen along the medians: IoU %4).</source>
         <translation>左为机械臂的墨迹，右为字体的字形。与字形的 IoU 为 %1，Chamfer 距离 %2 字体单位，XOR %3 像素（沿中线的圆笔：IoU %4）。</translation>
     </message>
@@ -1140,12 +1150,12 @@
     <name>calligraphy::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+245"/>
+        <location line="+255"/>
         <source>Calligraphy Studio</source>
         <translation>书法工作室</translation>
     </message>
     <message>
-        <location line="-236"/>
+        <location line="-246"/>
         <source>Project saved to %1</source>
         <translation>项目已保存到 %1</translation>
     </message>
@@ -1205,7 +1215,7 @@
         <translation>汉字</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>%1 characters · %2 strokes loaded</source>
         <extracomment>Status bar: %1 characters and %2 strokes (all, classified or not) in the dataset.</extracomment>
         <translation>已加载 %1 个汉字 · %2 个笔画</translation>
@@ -1306,7 +1316,7 @@
         <translation>关于 &amp;Qt</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+67"/>
         <source>Open a run folder (--batch run --out DIR, or --batch learn --out RUN)</source>
         <translation>打开运行文件夹（--batch run --out DIR 或 --batch learn --out RUN）</translation>
     </message>
@@ -1524,7 +1534,7 @@
         <translation>正在打开运行文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/character_writing/characters_panel.cpp" line="-100"/>
+        <location filename="../ui/character_writing/characters_panel.cpp" line="-101"/>
         <location filename="../ui/session/studio_session_characters.cpp" line="+32"/>
         <source>Writing characters</source>
         <translation>书写汉字</translation>
@@ -1533,18 +1543,18 @@
 <context>
     <name>calligraphy::ui::TeachingWindow</name>
     <message>
-        <location filename="../ui/teaching/teaching_window.cpp" line="+55"/>
+        <location filename="../ui/teaching/teaching_window.cpp" line="+56"/>
         <source>Teaching mode</source>
         <translation>教学模式</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+141"/>
+        <location line="+207"/>
         <source>&amp;Play</source>
         <translation>播放(&amp;P)</translation>
     </message>
     <message>
-        <location line="-138"/>
+        <location line="-204"/>
         <source>Write the stroke (Space)</source>
         <translation>书写笔画（空格）</translation>
     </message>
@@ -1559,7 +1569,7 @@
         <translation>让毛笔前进笔画的二十分之一（→）</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+23"/>
         <source>米字格 grid</source>
         <translation>米字格</translation>
     </message>
@@ -1609,7 +1619,7 @@
         <translation>机器人学到的：其最好模型写出的十个笔画</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+51"/>
         <source>in %1</source>
         <extracomment>Under the example character: %1 the character.</extracomment>
         <translation>出自「%1」</translation>
@@ -1620,7 +1630,13 @@
         <translation>规划机械臂的运动</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+47"/>
+        <source>stroke %1 of %2 · %3</source>
+        <extracomment>Teaching a character: %1 the stroke&apos;s number, %2 how many strokes, %3 its English name.</extracomment>
+        <translation>第 %1 笔，共 %2 笔 · %3</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>&amp;Pause</source>
         <translation>暂停(&amp;P)</translation>
     </message>

@@ -92,6 +92,8 @@ MainWindow::MainWindow(const StrokeDataset& dataset, QWidget* parent)
                 armDock_->raise();
                 arm_->playAction()->setChecked(true);
             });
+    connect(characters_, &CharactersPanel::teachRequested, this,
+            [this](int index) { openCharacterTeaching(index); });
     createMenus();
 
     const QLocale locale;
@@ -229,6 +231,14 @@ TeachingWindow* MainWindow::openTeachingMode(bool fullScreen) {
     }
     teaching_->raise();
     return teaching_;
+}
+
+TeachingWindow* MainWindow::openCharacterTeaching(int index, bool fullScreen) {
+    TeachingWindow* teaching = openTeachingMode(fullScreen);
+    if (characters_->written()) {
+        teaching->showCharacter(*characters_->written(), index);
+    }
+    return teaching;
 }
 
 void MainWindow::showWorkError(const QString& what, const QString& reason) {

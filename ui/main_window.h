@@ -46,6 +46,9 @@ class MainWindow : public QMainWindow {
     /// View ▸ Teaching mode: the latest run's stroke full screen (`fullScreen` false: as a
     /// normal window, for tests and screenshots). Returns the window.
     TeachingWindow* openTeachingMode(bool fullScreen = true);
+    /// Teaching mode for character `index` of the Characters panel's written text, stroke by
+    /// stroke (its Teach button).
+    TeachingWindow* openCharacterTeaching(int index, bool fullScreen = true);
     StudioSession& session() const { return *session_; }
 
     /// Shows the reason a piece of work failed, in a window-modal message box that does not

@@ -159,6 +159,15 @@ int main(int argc, char** argv) {
         arm.playAction()->setChecked(false);
         arm.seek(arm.steps() * 2 / 3);
         shoot(window, QStringLiteral("armDock"), out + QStringLiteral("/arm-character.png"));
+        // Teaching mode for the character, in the middle of its third stroke.
+        TeachingWindow& lesson = *window.openCharacterTeaching(0, false);
+        lesson.resize(1600, 1000);
+        lesson.stepAction()->trigger();
+        lesson.stepAction()->trigger();
+        lesson.stepAction()->trigger();
+        QTest::qWait(300);
+        lesson.grab().save(out + QStringLiteral("/teaching-character.png"));
+        std::printf("wrote %s/teaching-character.png\n", qPrintable(out));
     }
 
     TeachingWindow& teaching = *window.openTeachingMode(false);

@@ -362,6 +362,22 @@ TEST(StudioPanelsTest, CharactersPanelWritesTextBesideTheGlyphAndTheArmWritesIt)
     EXPECT_TRUE(arm.playAction()->isChecked());
     arm.playAction()->setChecked(false);
 
+    // Teaching mode, stroke by stroke: each stroke named with its number, lit in the character.
+    TeachingWindow& teaching = *window->openCharacterTeaching(0, false);
+    EXPECT_EQ(teaching.steps(), arm.steps());
+    EXPECT_EQ(teaching.currentStroke(), 0);
+    EXPECT_EQ(teaching.hanzi()->text(), QStringLiteral("横"));
+    EXPECT_TRUE(teaching.english()->text().startsWith(QStringLiteral("stroke 1 of 2")))
+        << teaching.english()->text().toStdString();
+    teaching.stepAction()->trigger();  // to the end of the 横
+    EXPECT_EQ(teaching.currentStroke(), 0);
+    teaching.stepAction()->trigger();  // through the travel and the 竖
+    EXPECT_EQ(teaching.currentStroke(), 1);
+    EXPECT_EQ(teaching.hanzi()->text(), QStringLiteral("竖"));
+    EXPECT_TRUE(teaching.english()->text().contains(QStringLiteral("stroke 2 of 2 · vertical")));
+    EXPECT_FALSE(teaching.variants()->isVisible());
+    teaching.close();
+
     // Bad text: a clear message naming the character, never a crash; the last result stays.
     panel.textEdit()->setText(QStringLiteral("十a"));
     panel.writeButton()->click();

@@ -84,6 +84,17 @@ CharactersPanel::CharactersPanel(StudioSession& session, QWidget* parent)
                             characters_->currentItem()->text());
     });
 
+    teach_ = new QPushButton(tr("Teach it stroke by stroke"));
+    teach_->setObjectName(QStringLiteral("charactersTeach"));
+    teach_->setEnabled(false);
+    teach_->setToolTip(
+        tr("Teaching mode: the arm writes this character stroke after stroke, each stroke named"));
+    connect(teach_, &QPushButton::clicked, this, [this] {
+        if (written_ && characters_->currentRow() >= 0) {
+            emit teachRequested(characters_->currentRow());
+        }
+    });
+
     status_ = new QLabel(tr("Type characters and press Write."));
     status_->setObjectName(QStringLiteral("charactersStatus"));
     status_->setWordWrap(true);
@@ -117,7 +128,11 @@ CharactersPanel::CharactersPanel(StudioSession& session, QWidget* parent)
     auto* result = new QVBoxLayout;
     result->addWidget(image_, 1);
     result->addWidget(figures_);
-    result->addWidget(watch_, 0, Qt::AlignLeft);
+    auto* actions = new QHBoxLayout;
+    actions->addWidget(watch_);
+    actions->addWidget(teach_);
+    actions->addStretch();
+    result->addLayout(actions);
     result->addWidget(strokes_, 1);
     auto* body = new QHBoxLayout;
     body->addWidget(characters_);
@@ -203,6 +218,7 @@ void CharactersPanel::showWritten(const WrittenText& text) {
 void CharactersPanel::showCharacter(int index) {
     strokes_->setRowCount(0);
     watch_->setEnabled(written_ && index >= 0);
+    teach_->setEnabled(written_ && index >= 0);
     if (!written_ || index < 0 || index >= static_cast<int>(written_->characters.size())) {
         image_->clear();
         figures_->clear();

@@ -32,6 +32,7 @@ class CharactersPanel : public QWidget {
     QCheckBox* refineBox() const { return refine_; }
     QPushButton* writeButton() const { return write_; }
     QPushButton* watchButton() const { return watch_; }
+    QPushButton* teachButton() const { return teach_; }
     QListWidget* characterList() const { return characters_; }
     QTableWidget* strokeTable() const { return strokes_; }
     QLabel* imageLabel() const { return image_; }
@@ -50,6 +51,8 @@ class CharactersPanel : public QWidget {
     /// "Watch": the arm's whole movement for the character shown, for the 3D arm panel.
     void watchRequested(const calligraphy::WritingSetup& setup,
                         const calligraphy::WritingMotion& motion, const QString& label);
+    /// "Teach": character `index` of written() stroke by stroke in teaching mode.
+    void teachRequested(int index);
 
   private:
     void chooseModelsFolder();
@@ -63,6 +66,7 @@ class CharactersPanel : public QWidget {
     QComboBox* source_ = nullptr;
     QPushButton* write_ = nullptr;
     QPushButton* watch_ = nullptr;
+    QPushButton* teach_ = nullptr;
     QLabel* status_ = nullptr;
     QListWidget* characters_ = nullptr;
     QTableWidget* strokes_ = nullptr;

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 #include <exception>
 
+#include "characters/stroke_types.h"
 #include "dataset/character_view.h"
 #include "dataset/display_names.h"
 #include "dataset/gray_image_conversion.h"
@@ -63,6 +64,16 @@ TeachingWindow::TeachingWindow(StudioSession& session, QWidget* parent)
     step_->setToolTip(tr("Move the brush one twentieth of the stroke on (→)"));
     connect(step_, &QAction::triggered, this, [this] {
         play_->setChecked(false);
+        if (!lessonStrokes_.empty()) {  // character mode: to the end of this stroke, or the next
+            for (const auto& [begin, end] : lessonStrokes_) {
+                if (static_cast<int>(end) - 1 > current_) {
+                    showStep(static_cast<int>(end) - 1);
+                    return;
+                }
+            }
+            showStep(steps() - 1);
+            return;
+        }
         showStep(current_ + std::max(1, steps() / kSingleSteps));
     });
     addAction(play_);
@@ -133,9 +144,9 @@ TeachingWindow::TeachingWindow(StudioSession& session, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(controls);
     layout->addLayout(middle, 1);
-    auto* variantsTitle = bigLabel(24, false);
-    variantsTitle->setText(tr("What the robot learned: ten strokes of its best model"));
-    layout->addWidget(variantsTitle);
+    variantsTitle_ = bigLabel(24, false);
+    variantsTitle_->setText(tr("What the robot learned: ten strokes of its best model"));
+    layout->addWidget(variantsTitle_);
     layout->addWidget(variants_);
     setMinimumSize(900, 640);
 
@@ -169,6 +180,11 @@ void TeachingWindow::showRun(int run) {
     }
     run_->setCurrentIndex(index);
     shownRun_ = run;
+    lessonCharacter_.reset();
+    lessonStrokes_.clear();
+    lessonStroke_ = -1;
+    variantsTitle_->show();
+    variants_->show();
     const LearnState& state = session_.runs()[static_cast<std::size_t>(run)].state;
     const StrokeClass stroke = state.settings.stroke;
     // Names from the engine's class table.
@@ -191,6 +207,57 @@ void TeachingWindow::showRun(int run) {
         session_.reportFailure(tr("Planning the arm's motion"), QString::fromUtf8(error.what()));
     }
     showStep(0);
+}
+
+void TeachingWindow::showCharacter(const WrittenText& text, int index) {
+    if (index < 0 || index >= static_cast<int>(text.characters.size())) {
+        return;
+    }
+    const EvaluatedCharacter& character = text.characters[static_cast<std::size_t>(index)];
+    play_->setChecked(false);
+    shownRun_ = -1;
+    lessonCharacter_ = session_.dataset().characters().at(character.composed.character);
+    lessonTypes_.clear();
+    for (const ComposedStroke& stroke : character.composed.strokes) {
+        lessonTypes_.push_back(stroke.type);
+    }
+    lessonStrokes_ = character.written.motion.strokes;
+    lessonStroke_ = -1;
+    {
+        const QSignalBlocker blocker(run_);
+        run_->setCurrentIndex(-1);
+        run_->setPlaceholderText(QString::fromStdString(lessonCharacter_->utf8()));
+    }
+    variantsTitle_->hide();
+    variants_->hide();
+    variants_->clear();
+    playback_.setMotion(text.setup, character.written.motion.motion);
+    showStep(0);
+}
+
+void TeachingWindow::showLessonStroke() {
+    // The stroke being written: the last one whose writing has begun (the first before any).
+    int stroke = 0;
+    for (std::size_t s = 0; s < lessonStrokes_.size(); ++s) {
+        if (static_cast<int>(lessonStrokes_[s].first) <= current_) {
+            stroke = static_cast<int>(s);
+        }
+    }
+    if (stroke == lessonStroke_) {
+        return;
+    }
+    lessonStroke_ = stroke;
+    const StrokeTypeInfo& type = strokeTypeTable()[lessonTypes_[static_cast<std::size_t>(stroke)]];
+    hanzi_->setText(QString::fromUtf8(type.hanzi.data(), static_cast<int>(type.hanzi.size())));
+    pinyin_->setText(QString::fromUtf8(type.pinyin.data(), static_cast<int>(type.pinyin.size())));
+    //: Teaching a character: %1 the stroke's number, %2 how many strokes, %3 its English name.
+    english_->setText(
+        tr("stroke %1 of %2 · %3")
+            .arg(stroke + 1)
+            .arg(lessonStrokes_.size())
+            .arg(QString::fromUtf8(type.english.data(), static_cast<int>(type.english.size()))));
+    character_->setCharacter(*lessonCharacter_, stroke);
+    characterCaption_->setText(QString::fromStdString(lessonCharacter_->utf8()));
 }
 
 void TeachingWindow::setPlaying(bool playing) {
@@ -226,6 +293,10 @@ void TeachingWindow::showStep(int step) {
     current_ = std::clamp(step, 0, std::max(0, steps() - 1));
     position_ = current_;
     sheet_->setInk(playback_.strokeBoxInk(static_cast<std::size_t>(current_), kSheetMarginMm));
+    if (!lessonStrokes_.empty()) {
+        showLessonStroke();
+        return;  // no learned variants of a character
+    }
     if (playback_.hasMotion() && current_ == steps() - 1) {
         finished();
     }

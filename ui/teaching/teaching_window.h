@@ -2,6 +2,9 @@
 
 #include <QElapsedTimer>
 #include <QWidget>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "session/session_results.h"
 #include "session/writing_playback.h"
@@ -25,6 +28,10 @@ class StudioSession;
 /// real ink of the writing motion, growing as the brush moves), the stroke in a character that
 /// contains it, and when the writing is done, ten learned variants (samples of the run's best
 /// model). Speed, single step (→), loop, play/pause (Space); Esc leaves.
+///
+/// Or a whole character (the Characters panel's): written stroke after stroke, each stroke's
+/// type named in large type with its number ("stroke 2 of 5") and lit in the character beside
+/// it; a single step (→) finishes the stroke being written, the next press the next one.
 class TeachingWindow : public QWidget {
     Q_OBJECT
 
@@ -33,6 +40,11 @@ class TeachingWindow : public QWidget {
 
     /// Shows run `run`'s stroke from the start (an index of session.runs()).
     void showRun(int run);
+    /// Shows character `index` of a written text, stroke by stroke, from the start.
+    void showCharacter(const WrittenText& text, int index);
+    /// The stroke being written in character mode (0-based), −1 in stroke mode.
+    int currentStroke() const { return lessonStroke_; }
+    QLabel* english() const { return english_; }
     QAction* playAction() const { return play_; }
     QAction* stepAction() const { return step_; }
     QCheckBox* loop() const { return loop_; }
@@ -47,6 +59,7 @@ class TeachingWindow : public QWidget {
     void advance();
     void showStep(int step);
     void finished();
+    void showLessonStroke();
     void setPlaying(bool playing);
 
     StudioSession& session_;
@@ -67,6 +80,12 @@ class TeachingWindow : public QWidget {
     QTimer* timer_ = nullptr;
     QElapsedTimer clock_;
     int shownRun_ = -1;
+    /// Character mode: the character, its strokes' types and their [begin, end) steps.
+    std::optional<CharacterRecord> lessonCharacter_;
+    std::vector<std::size_t> lessonTypes_;
+    std::vector<std::pair<std::size_t, std::size_t>> lessonStrokes_;
+    int lessonStroke_ = -1;
+    QLabel* variantsTitle_ = nullptr;
     int current_ = 0;
     double position_ = 0;
 };
