@@ -43,6 +43,8 @@ std::vector<OptionSpec> sharedSpecs() {
          "refine each placed stroke against the glyph's own stroke (differential evolution over "
          "its points and pressures, IoU at 128 px; off by default)"},
         {"--refine-generations", "N", "DE generations per stroke when refining (default 80)"},
+        {"--writer", "KIND",
+         "kinematic (the tip follows the plan; default) or simulated (the arm in Bullet)"},
         {"--refine-points", "N", "resample each placed stroke to N points before refining"},
         kDatasetOption,
     };
@@ -59,6 +61,7 @@ TextJob sharedJob(const ParsedOptions& options) {
     }
     job.pixels = static_cast<int>(options.integer("--pixels", 256, 32, 2048));
     job.columns = static_cast<int>(options.integer("--columns", 10, 1, 100));
+    job.writer = writerKindFromName(options.value("--writer", "kinematic"));
     job.refinement.enabled = options.has("--refine");
     job.refinement.generations = static_cast<int>(
         options.integer("--refine-generations", RefinementSettings{}.generations, 0, 10000));
@@ -76,8 +79,9 @@ void printSummary(const std::string& command, const TextJob& job, const TextJobR
     };
     out << command << ": " << result.measures.size() << " characters ("
         << compositionStyleName(job.composition.style)
-        << (job.refinement.enabled ? ", refined" : "") << ", " << job.boxMm << " mm box, "
-        << job.pixels << " px em square) into " << job.out.string() << "\n";
+        << (job.refinement.enabled ? ", refined" : "") << ", " << writerKindName(job.writer)
+        << " writer, " << job.boxMm << " mm box, " << job.pixels << " px em square) into "
+        << job.out.string() << "\n";
     line("written (mean)   ", result.written);
     line("round pen (mean) ", result.roundPen);
     std::cout << out.str();

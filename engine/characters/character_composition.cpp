@@ -6,6 +6,10 @@
 
 namespace calligraphy {
 
+namespace {
+const std::vector<double> kStandInPrefixes{0.6, 0.7, 0.8, 0.9, 1.0};
+}  // namespace
+
 const char* compositionStyleName(CompositionStyle style) {
     return style == CompositionStyle::Neat ? "neat" : "varied";
 }
@@ -47,8 +51,12 @@ ComposedCharacter composeCharacter(const StrokeDataset& dataset, std::uint32_t c
             mix64(settings.seed ^ mix64((static_cast<std::uint64_t>(record.codepoint) << 16) | s));
         const std::vector<TrajectoryPoint> model =
             modelStroke(models.model(stroke.writtenBy), settings.style, strokeSeed);
-        stroke.placed =
-            placeStroke(model, strokeWidthProfile(record.strokes[s]), setup, settings.placement);
+        PlacementSettings placement = settings.placement;
+        if (!strokeTypeTable()[stroke.type].learned && placement.prefixes.size() == 1) {
+            // A stand-in class may have more to it than the type (a hook the type lacks).
+            placement.prefixes = kStandInPrefixes;
+        }
+        stroke.placed = placeStroke(model, strokeWidthProfile(record.strokes[s]), setup, placement);
         composed.strokes.push_back(std::move(stroke));
     }
     return composed;

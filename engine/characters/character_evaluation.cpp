@@ -8,14 +8,14 @@ namespace calligraphy {
 EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
                                      const CharacterModels& models, const WritingSetup& setup,
                                      const CompositionSettings& settings, int pixels,
-                                     const RefinementSettings& refinement) {
+                                     const RefinementSettings& refinement, WriterKind writer) {
     const CharacterRecord& record = dataset.characters().at(character);
     EvaluatedCharacter result;
     result.composed = composeCharacter(dataset, character, models, setup, settings);
     if (refinement.enabled) {
         result.refinement = refineCharacter(record, result.composed, setup, refinement);
     }
-    result.written = writeCharacter(setup, result.composed, pixels);
+    result.written = writeCharacter(setup, result.composed, pixels, writer);
     result.glyph = glyphImage(record, pixels);
     CharacterMeasure& measure = result.measure;
     measure.character = character;

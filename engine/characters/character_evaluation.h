@@ -36,11 +36,12 @@ struct EvaluatedCharacter {
     CharacterMeasure measure;
 };
 
-/// Composes, refines when refinement.enabled (stroke_refinement.h), writes (kinematic writer)
-/// and measures one character at `pixels` per em square.
+/// Composes, refines when refinement.enabled (stroke_refinement.h, against the kinematic
+/// writer's ink), writes with `writer` and measures one character at `pixels` per em square.
 EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
                                      const CharacterModels& models, const WritingSetup& setup,
                                      const CompositionSettings& settings, int pixels = 256,
-                                     const RefinementSettings& refinement = {});
+                                     const RefinementSettings& refinement = {},
+                                     WriterKind writer = WriterKind::Kinematic);
 
 }  // namespace calligraphy

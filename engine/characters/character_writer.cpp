@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "robot/arm_simulation.h"
 #include "robot/brush.h"
 #include "trajectory/smooth_path.h"
 #include "trajectory/timed_path.h"
@@ -133,15 +134,30 @@ GrayImage placedStrokeInk(const WritingSetup& setup, const StrokeTrajectory& tra
 }
 
 WrittenCharacter writeCharacter(const WritingSetup& setup, const ComposedCharacter& composed,
-                                int pixels) {
+                                int pixels, WriterKind writer) {
     if (pixels < 8 || pixels > 4096) {
         throw InputError("character image: " + std::to_string(pixels) + " px is outside 8–4096");
     }
     WrittenCharacter written;
     written.motion = planCharacterMotion(setup, composed);
+    const WritingMotion& motion = written.motion.motion;
+    // The tip as it went: the plan itself (kinematic), or the simulated arm following the
+    // whole movement, travel included, so each stroke starts from where the last one left it.
+    std::vector<Eigen::Vector3d> tips = motion.boardTip;
+    if (writer == WriterKind::Simulated) {
+        SimulationParameters physics;
+        physics.timeStep = motion.timeStep;
+        const SimulationRecord record = simulateArm(setup, motion.robotTip, physics);
+        const Eigen::Isometry3d boardFromRobot = setup.board.robotFromBoard.inverse();
+        for (std::size_t i = 0; i < tips.size(); ++i) {
+            const Eigen::Vector3d board = boardFromRobot * record.tip[i];
+            tips[i] = {board.x(), board.y(), -record.depth[i]};
+        }
+        written.tracking = record.tracking;
+    }
     written.ink = GrayImage(pixels, pixels, 0.0f);
     for (const auto& [begin, end] : written.motion.strokes) {
-        GrayImage ink = stampedTips(setup, written.motion.motion.boardTip, begin, end, pixels);
+        GrayImage ink = stampedTips(setup, tips, begin, end, pixels);
         for (std::size_t p = 0; p < ink.pixels.size(); ++p) {
             written.ink.pixels[p] = std::max(written.ink.pixels[p], ink.pixels[p]);
         }

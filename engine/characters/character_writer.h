@@ -1,11 +1,14 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "characters/character_composition.h"
 #include "core/gray_image.h"
+#include "robot/arm_simulation.h"
 #include "robot/brush.h"
+#include "robot/stroke_writer.h"
 #include "robot/writing_motion.h"
 #include "robot/writing_setup.h"
 
@@ -42,12 +45,14 @@ struct CharacterMotion {
     std::vector<std::pair<std::size_t, std::size_t>> strokes;
 };
 
-/// A character as the kinematic writer lays it on the board (the tip follows the planned path
-/// exactly; the brush stamped as the writers stamp).
+/// A character as a writer lays it on the board: the kinematic writer's tip follows the planned
+/// path exactly, the simulated arm's where its dynamics take it; the brush stamped as the
+/// writers stamp.
 struct WrittenCharacter {
-    GrayImage ink;                     ///< the em square, pixels², 1 = ink (white on black)
-    std::vector<GrayImage> strokeInk;  ///< each stroke's ink alone, same square
-    CharacterMotion motion;
+    GrayImage ink;                          ///< the em square, pixels², 1 = ink (white on black)
+    std::vector<GrayImage> strokeInk;       ///< each stroke's ink alone, same square
+    CharacterMotion motion;                 ///< as planned (commanded)
+    std::optional<TrackingError> tracking;  ///< simulated: the tip against the command
 };
 
 /// Plans the movement (InputError naming an unreachable tip position or a bad trajectory).
@@ -68,8 +73,9 @@ GrayImage placedStrokeInk(const WritingSetup& setup, const StrokeTrajectory& tra
                           int pixels);
 
 /// Writes the composed character and images its ink in the em square at `pixels` (row 0 is the
-/// em box's top, y = 900: the glyph's own raster).
+/// em box's top, y = 900: the glyph's own raster). The simulated writer runs the arm in Bullet
+/// through the whole movement (robot/arm_simulation.h), the ink laid where its tip went.
 WrittenCharacter writeCharacter(const WritingSetup& setup, const ComposedCharacter& composed,
-                                int pixels = 256);
+                                int pixels = 256, WriterKind writer = WriterKind::Kinematic);
 
 }  // namespace calligraphy

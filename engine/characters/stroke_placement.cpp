@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "characters/em_square.h"
@@ -16,11 +17,58 @@ double pressureForHalfWidth(double halfWidthUnits, const WritingSetup& setup) {
     return std::clamp(depth / setup.mapping.depthPerPressure, 0.0, kMaxPressure);
 }
 
-PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const WidthProfile& profile,
-                             const WritingSetup& setup, const PlacementSettings& settings) {
-    if (model.size() < 2 || profile.median.empty()) {
-        throw std::invalid_argument("placeStroke: a model of 2 points or more and a median");
+namespace {
+
+// The first `fraction` of the model's path (by arc length) as as many points as the model has,
+// evenly spaced, ends kept: a prefix the writer draws as it would the model up to there.
+std::vector<TrajectoryPoint> modelPrefix(const std::vector<TrajectoryPoint>& model,
+                                         double fraction) {
+    if (fraction >= 1.0) {
+        return model;
     }
+    const SmoothPath path(model);
+    std::vector<TrajectoryPoint> prefix;
+    for (std::size_t i = 0; i < model.size(); ++i) {
+        prefix.push_back(path.at(fraction * path.length() * static_cast<double>(i) /
+                                 static_cast<double>(model.size() - 1)));
+    }
+    return prefix;
+}
+
+// How far the placed path lies from the median as shapes: the mean distance from each of either's
+// points to the other's nearest, both ways, over the median's RMS spread.
+double shapeResidual(const std::vector<PlanePoint>& drawn, const std::vector<PlanePoint>& target,
+                     const SimilarityTransform& placement) {
+    std::vector<PlanePoint> placed;
+    for (const PlanePoint& p : drawn) {
+        placed.push_back(placement.apply(p));
+    }
+    const auto meanNearest = [](const std::vector<PlanePoint>& from,
+                                const std::vector<PlanePoint>& to) {
+        double sum = 0;
+        for (const PlanePoint& p : from) {
+            const PlanePoint& q = to[nearestIndex(to, p)];
+            sum += std::hypot(p.x - q.x, p.y - q.y);
+        }
+        return sum / static_cast<double>(from.size());
+    };
+    PlanePoint centre{0, 0};
+    for (const PlanePoint& p : target) {
+        centre.x += p.x / static_cast<double>(target.size());
+        centre.y += p.y / static_cast<double>(target.size());
+    }
+    double spread = 0;
+    for (const PlanePoint& p : target) {
+        spread += (std::pow(p.x - centre.x, 2) + std::pow(p.y - centre.y, 2)) /
+                  static_cast<double>(target.size());
+    }
+    return (meanNearest(placed, target) + meanNearest(target, placed)) /
+           std::max(std::sqrt(spread), 1e-9);
+}
+
+PlacedTrajectory placeWhole(const std::vector<TrajectoryPoint>& model, const WidthProfile& profile,
+                            const WritingSetup& setup, const PlacementSettings& settings,
+                            double* shape) {
     // The model as the writer draws it: the spline through its points, not their polygon.
     const SmoothPath path(model);
     std::vector<PlanePoint> drawn;
@@ -34,6 +82,7 @@ PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const Wi
     placed.placement = refineByClosestPoints(drawn, target, fitSimilarity(drawn, target),
                                              settings.closestPointIterations);
     placed.fitResidual = relativeResidual(drawn, target, placed.placement);
+    *shape = shapeResidual(drawn, target, placed.placement);
 
     // Each placed point takes the width of the outline where the median passes nearest to it.
     std::vector<PlanePoint> corners;
@@ -56,6 +105,29 @@ PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const Wi
                                             std::clamp(pressure, 0.0, kMaxPressure)});
     }
     return placed;
+}
+
+}  // namespace
+
+PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const WidthProfile& profile,
+                             const WritingSetup& setup, const PlacementSettings& settings) {
+    if (model.size() < 2 || profile.median.empty() || settings.prefixes.empty()) {
+        throw std::invalid_argument(
+            "placeStroke: a model of 2 points or more, a median and a prefix to try");
+    }
+    PlacedTrajectory best;
+    double bestShape = std::numeric_limits<double>::infinity();
+    for (const double fraction : settings.prefixes) {
+        double shape = 0;
+        PlacedTrajectory placed =
+            placeWhole(modelPrefix(model, fraction), profile, setup, settings, &shape);
+        if (shape < bestShape) {
+            bestShape = shape;
+            best = std::move(placed);
+            best.prefix = std::min(fraction, 1.0);
+        }
+    }
+    return best;
 }
 
 }  // namespace calligraphy

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "characters/outline_width.h"
 #include "characters/procrustes.h"
 #include "robot/writing_setup.h"
@@ -18,6 +20,11 @@ struct PlacementSettings {
     /// the outline's width times the model's pressure over its mean). Measured on the benchmark
     /// set (README, Characters).
     double modelPressureWeight = 0.0;
+    /// The leading fractions of the model's path to try (by arc length); the one whose placed
+    /// path lies closest to the median, both ways, is kept. {1}: the whole model. A class that
+    /// stands in for a type with less to it (横折钩 writing 横折, without the hook) tries shorter
+    /// prefixes (composeCharacter).
+    std::vector<double> prefixes{1.0};
 };
 
 /// A model stroke placed on a character's stroke.
@@ -25,6 +32,7 @@ struct PlacedTrajectory {
     StrokeTrajectory trajectory;    ///< the unit character frame (em box, y up), as-given order
     SimilarityTransform placement;  ///< model stroke frame → font units
     double fitResidual = 0;         ///< relativeResidual of the fit (0 = the median exactly)
+    double prefix = 1;              ///< the fraction of the model's path placed
 };
 
 /// Places `model` (in writing order, the stroke frame of TrajectoryPoint) onto the stroke whose

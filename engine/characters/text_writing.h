@@ -18,6 +18,7 @@ struct TextJob {
     std::vector<std::uint32_t> characters;  ///< dataset indices, in writing order
     CompositionSettings composition;
     RefinementSettings refinement;  ///< off unless refinement.enabled
+    WriterKind writer = WriterKind::Kinematic;
     double boxMm = kDefaultCharacterBoxMm;
     int pixels = 256;             ///< per em square, for the images and the figures
     int columns = 10;             ///< of the sheet

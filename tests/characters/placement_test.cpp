@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "characters/character_writer.h"
+#include "characters/em_square.h"
 #include "characters/procrustes.h"
 #include "characters/stroke_placement.h"
 #include "core/errors.h"
@@ -107,6 +108,41 @@ TEST(Placement, KeepsTheMediansWritingDirection) {
     EXPECT_NEAR(placed.trajectory.points.front().y * 1024 - 124, 300, 5);
     EXPECT_NEAR(placed.trajectory.points.back().x * 1024, 200, 5);
     EXPECT_NEAR(placed.placement.rotation, std::atan2(50, -600) - std::atan2(0.05, 0.8), 0.01);
+}
+
+TEST(Placement, AStandInWithMoreToItPlacesOnlyThePartTheStrokeHas) {
+    // A 横折钩-like model (bar, fold, down, then a hook back left) onto a 横折-like median: the
+    // model's first three parts, without the hook.
+    const std::vector<TrajectoryPoint> hooked{{0.1, 0.8, 2.0}, {0.5, 0.8, 2.0}, {0.8, 0.8, 2.0},
+                                              {0.8, 0.5, 2.0}, {0.8, 0.2, 2.0}, {0.6, 0.3, 2.0}};
+    WidthProfile fold;
+    for (int i = 0; i <= 100; ++i) {  // right along y = 800, then down x = 800 to y = 300
+        const double t = i / 100.0;
+        fold.median.push_back(t < 0.5 ? PlanePoint{100 + 1400 * t, 800}
+                                      : PlanePoint{800, 800 - 1000 * (t - 0.5)});
+        fold.halfWidth.push_back(30);
+    }
+    fold.typicalHalfWidth = 30;
+    const WritingSetup setup = characterWritingSetup();
+    PlacementSettings whole = outlineOnly();
+    PlacementSettings prefixes = whole;
+    prefixes.prefixes = {0.6, 0.7, 0.8, 0.9, 1.0};
+    const PlacedTrajectory all = placeStroke(hooked, fold, setup, whole);
+    const PlacedTrajectory part = placeStroke(hooked, fold, setup, prefixes);
+    EXPECT_EQ(all.prefix, 1.0);
+    EXPECT_LT(part.prefix, 1.0);
+    EXPECT_GE(part.prefix, 0.7);
+    // The placed part ends on the fold's downstroke, not hooked back to its left.
+    const TrajectoryPoint end = part.trajectory.points.back();
+    EXPECT_NEAR(fontUnitsOf({end.x, end.y}).x, 800, 40);
+    EXPECT_LT(fontUnitsOf({end.x, end.y}).y, 450);
+    EXPECT_THROW(placeStroke(hooked, fold, setup,
+                             [] {
+                                 PlacementSettings none;
+                                 none.prefixes.clear();
+                                 return none;
+                             }()),
+                 std::invalid_argument);
 }
 
 TEST(Placement, PressureLaysTheOutlinesWidth) {
