@@ -118,8 +118,9 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     std::mutex progressLock;
     std::size_t done = 0;
     parallelFor(count, [&](std::size_t i) {
-        const EvaluatedCharacter evaluated = evaluateCharacter(
-            dataset, job.characters[i], models, setup, job.composition, job.pixels, job.refinement);
+        const EvaluatedCharacter evaluated =
+            evaluateCharacter(dataset, job.characters[i], models, setup, job.composition,
+                              job.pixels, job.refinement, job.writer);
         if (job.characterImages) {
             writeColorPngFile(characterBesideGlyph(evaluated.written.ink, evaluated.glyph),
                               job.out / (codepointLabel(evaluated.measure.codepoint) + ".png"));

@@ -62,6 +62,19 @@ TEST(BatchWriteText, WritesImagesSheetAndMetrics) {
     EXPECT_EQ(strokes.back().rfind("十,U+5341,2,shu,heng,", 0), 0u) << strokes.back();
 }
 
+TEST(BatchWriteText, TheSimulatedArmWritesItsOwnInk) {
+    const auto write = [&](const std::string& writer) {
+        const fs::path out = workFolder() / ("writer-" + writer);
+        const auto result =
+            runStudio("--batch write-text --models " + quoted(run()) +
+                      " --text 十 --pixels 128 --writer " + writer + " --out " + quoted(out));
+        EXPECT_EQ(result.status, 0) << result.err;
+        EXPECT_NE(result.out.find(writer + " writer"), std::string::npos) << result.out;
+        return readLines(out / "U+5341.png");
+    };
+    EXPECT_NE(write("kinematic"), write("simulated"));
+}
+
 TEST(BatchWriteText, TheWholeTextOnOneBoardAsAProgramAndAVideo) {
     const fs::path out = workFolder() / "board";
     const auto result = runStudio(
