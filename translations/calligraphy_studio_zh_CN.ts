@@ -218,8 +218,8 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>Bend each placed stroke towards the font&apos;s own stroke (differential evolution over its points and pressures; about half a second a character)</source>
-        <translation>把每个放好的笔画向字体自身的笔画调整（对其各点与压力做差分进化；每个字约半秒）</translation>
+        <source>Bend each placed stroke towards the font&apos;s own stroke (differential evolution over its points and pressures; a second or two a character)</source>
+        <translation>把每个放好的笔画向字体自身的笔画调整（对其各点与压力做差分进化；每个字一两秒）</translation>
     </message>
     <message>
         <location line="+4"/>

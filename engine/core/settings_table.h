@@ -112,7 +112,7 @@ inline constexpr Setting kCharactersEnabled = booleanSetting(
     "the 201-character benchmark set, measured against the font's glyphs");
 inline constexpr Setting kCharactersRefine = booleanSetting(
     "characters.refine", false,
-    "refine the benchmark set's strokes against the glyphs too (about a minute on two cores)");
+    "refine the benchmark set's strokes against the glyphs too (about 2½ minutes on two cores)");
 inline constexpr Setting kReportInkOnPaper =
     booleanSetting("report.ink_on_paper", true,
                    "stroke images as black ink on white (false: white on black, as scored)");

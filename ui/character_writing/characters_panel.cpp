@@ -54,7 +54,7 @@ CharactersPanel::CharactersPanel(StudioSession& session, QWidget* parent)
     refine_->setObjectName(QStringLiteral("charactersRefine"));
     refine_->setToolTip(
         tr("Bend each placed stroke towards the font's own stroke (differential evolution over "
-           "its points and pressures; about half a second a character)"));
+           "its points and pressures; a second or two a character)"));
     source_ = new QComboBox;
     source_->setObjectName(QStringLiteral("charactersModels"));
     source_->addItem(tr("This session's runs"));
