@@ -81,8 +81,8 @@ void AutoEncoder::setOutputPrior(double meanPixel) {
     std::fill(outputBias.begin(), outputBias.end(), static_cast<float>(std::log(p / (1 - p))));
 }
 
-const Tensor& AutoEncoder::reconstruct(const Tensor& images) {
-    return network_.infer(images);  // no backward follows: no activations kept
+const Tensor& AutoEncoder::reconstruct(const Tensor& images, Precision precision) {
+    return network_.infer(images, precision);  // no backward follows: no activations kept
 }
 
 }  // namespace calligraphy

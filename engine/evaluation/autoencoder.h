@@ -48,8 +48,10 @@ class AutoEncoder {
     /// for about half of the seeds we tried, and for none with this prior.
     void setOutputPrior(double meanPixel);
 
-    /// Reconstructs a batch {n, 1, 28, 28}; the result stays valid until the next call.
-    const nn::Tensor& reconstruct(const nn::Tensor& images);
+    /// Reconstructs a batch {n, 1, 28, 28} at `precision` (training's validation: fp32; scoring:
+    /// nn::scoringPrecision()); the result stays valid until the next call.
+    const nn::Tensor& reconstruct(const nn::Tensor& images,
+                                  nn::Precision precision = nn::Precision::Fp32);
 
     nn::Sequential& network() { return network_; }
     std::vector<std::string> architecture() const { return network_.architecture(); }

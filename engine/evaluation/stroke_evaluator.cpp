@@ -36,12 +36,17 @@ nn::Tensor imagesToBatch(const std::vector<GrayImage>& images, std::size_t first
 }
 
 std::vector<double> StrokeEvaluator::score(const std::vector<GrayImage>& images) {
+    return score(images, nn::scoringPrecision());
+}
+
+std::vector<double> StrokeEvaluator::score(const std::vector<GrayImage>& images,
+                                           nn::Precision precision) {
     std::vector<double> scores;
     scores.reserve(images.size());
     for (std::size_t first = 0; first < images.size(); first += kScoreBatch) {
         const std::size_t count = std::min(kScoreBatch, images.size() - first);
         const nn::Tensor batch = imagesToBatch(images, first, count);
-        const nn::Tensor& reconstruction = autoEncoder_.reconstruct(batch);
+        const nn::Tensor& reconstruction = autoEncoder_.reconstruct(batch, precision);
         for (std::size_t i = 0; i < count; ++i) {
             scores.push_back(strokeScore(batch.item(static_cast<int>(i)),
                                          reconstruction.item(static_cast<int>(i)), kPixels));
@@ -54,7 +59,8 @@ std::vector<GrayImage> StrokeEvaluator::reconstruct(const std::vector<GrayImage>
     std::vector<GrayImage> reconstructions;
     for (std::size_t first = 0; first < images.size(); first += kScoreBatch) {
         const std::size_t count = std::min(kScoreBatch, images.size() - first);
-        const nn::Tensor& output = autoEncoder_.reconstruct(imagesToBatch(images, first, count));
+        const nn::Tensor& output =
+            autoEncoder_.reconstruct(imagesToBatch(images, first, count), nn::scoringPrecision());
         for (std::size_t i = 0; i < count; ++i) {
             GrayImage image(kSide, kSide);
             std::memcpy(image.pixels.data(), output.item(static_cast<int>(i)),

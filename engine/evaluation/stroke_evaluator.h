@@ -40,9 +40,12 @@ class StrokeEvaluator {
     TrainingRecord& training() { return training_; }
     const TrainingRecord& training() const { return training_; }
 
-    /// Scores normalised 28×28 images (white ink on black), in batches. Throws InputError
-    /// naming the image for a wrong size or a non-finite pixel.
+    /// Scores normalised 28×28 images (white ink on black), in batches, at the scoring
+    /// precision (nn::scoringPrecision(): bf16 where the CPU has it). Throws InputError naming
+    /// the image for a wrong size or a non-finite pixel.
     std::vector<double> score(const std::vector<GrayImage>& images);
+    /// The same at a chosen precision (to compare precisions).
+    std::vector<double> score(const std::vector<GrayImage>& images, nn::Precision precision);
     /// Reconstructions of the images, as 28×28 images (for the studio's side-by-side view).
     std::vector<GrayImage> reconstruct(const std::vector<GrayImage>& images);
 

@@ -2,6 +2,7 @@ calligraphy_engine_module(SOURCES
   activations.cpp
   adam.cpp
   batch_chunks.cpp
+  bf16_gemm.cpp
   conv2d.cpp
   conv_transpose2d.cpp
   dense.cpp
@@ -11,6 +12,7 @@ calligraphy_engine_module(SOURCES
   large_buffer.cpp
   loss.cpp
   network_codec.cpp
+  precision.cpp
   sequential.cpp
   tensor.cpp
   PUBLIC core

@@ -39,6 +39,14 @@ Shape Conv2d::outputShape(const Shape& input) const {
 }
 
 void Conv2d::forward(const Tensor& input, Tensor& output) {
+    run(input, output, Precision::Fp32);
+}
+
+void Conv2d::infer(const Tensor& input, Tensor& output, Precision precision) {
+    run(input, output, precision);
+}
+
+void Conv2d::run(const Tensor& input, Tensor& output, Precision precision) {
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = g.outHeight * g.outWidth;
@@ -46,9 +54,19 @@ void Conv2d::forward(const Tensor& input, Tensor& output) {
     output.resize(outputShape(input.shape()));
     const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
+    // Packed here, before the chunks run concurrently.
+    const std::uint32_t* packedWeight =
+        precision == Precision::Bf16 ? packedWeight_
+                                           .words([&](bf16::WordBuffer& words) {
+                                               return bf16::packRows(weight_.data(), rows, false,
+                                                                     out_, rows, words);
+                                           })
+                                           .data()
+                                     : nullptr;
     forEachChunk(n, chunk, [&](int first, int count) {
         // Per-thread scratch: chunks run concurrently on the pool's threads.
         static thread_local FloatBuffer cols, product;
+        static thread_local bf16::WordBuffer packedCols;
         const int columns = count * spatial;
         cols.resize(static_cast<std::size_t>(rows) * columns);
         im2col(input.data() + first * inputItem, count, g, cols.data());
@@ -58,8 +76,14 @@ void Conv2d::forward(const Tensor& input, Tensor& output) {
             std::fill_n(product.data() + static_cast<std::size_t>(f) * columns, columns,
                         bias_[static_cast<std::size_t>(f)]);
         }
-        gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols.data(), columns,
-             1.0f, product.data(), columns);
+        if (packedWeight != nullptr) {
+            bf16::packPanels(cols.data(), columns, false, rows, columns, packedCols);
+            bf16::multiply(out_, columns, packedWeight_.pairs(), packedWeight, packedCols.data(),
+                           1.0f, product.data(), columns);
+        } else {
+            gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols.data(),
+                 columns, 1.0f, product.data(), columns);
+        }
         channelMajorToBatch(product.data(), count, out_, spatial,
                             output.data() + first * outputItem);
     });
@@ -67,6 +91,7 @@ void Conv2d::forward(const Tensor& input, Tensor& output) {
 
 void Conv2d::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,
                       Tensor& gradInput) {
+    packedWeight_.markStale();  // an optimiser step follows
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = g.outHeight * g.outWidth;
@@ -96,6 +121,7 @@ void Conv2d::backward(const Tensor& input, const Tensor& /*output*/, const Tenso
 }
 
 std::vector<Parameter> Conv2d::parameters() {
+    packedWeight_.markStale();  // the caller may write the weights
     return {{"weight", {out_, in_, k_, k_}, &weight_, &weightGrad_},
             {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "nn/im2col.h"
+#include "nn/bf16_weights.h"
 #include "nn/layer.h"
 
 namespace calligraphy::nn {
@@ -16,6 +17,7 @@ class Conv2d : public Layer {
     std::string describe() const override;
     Shape outputShape(const Shape& input) const override;
     void forward(const Tensor& input, Tensor& output) override;
+    void infer(const Tensor& input, Tensor& output, Precision precision) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
     std::vector<Parameter> parameters() override;
@@ -26,10 +28,12 @@ class Conv2d : public Layer {
 
   private:
     ConvGeometry geometry(const Shape& input) const;
+    void run(const Tensor& input, Tensor& output, Precision precision);
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
     FloatBuffer cols_, product_;  // scratch
+    bf16::PackedWeights packedWeight_;  // W (F × C·K·K) as pair rows
 };
 
 }  // namespace calligraphy::nn

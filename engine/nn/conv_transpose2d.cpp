@@ -41,6 +41,14 @@ Shape ConvTranspose2d::outputShape(const Shape& input) const {
 }
 
 void ConvTranspose2d::forward(const Tensor& input, Tensor& output) {
+    run(input, output, Precision::Fp32);
+}
+
+void ConvTranspose2d::infer(const Tensor& input, Tensor& output, Precision precision) {
+    run(input, output, precision);
+}
+
+void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precision) {
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = input.shape().h * input.shape().w;
@@ -49,17 +57,33 @@ void ConvTranspose2d::forward(const Tensor& input, Tensor& output) {
     const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
     const std::size_t map = static_cast<std::size_t>(g.height) * g.width;
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
+    // Packed here, before the chunks run concurrently.
+    const std::uint32_t* packedWeight =
+        precision == Precision::Bf16 ? packedWeight_
+                                           .words([&](bf16::WordBuffer& words) {
+                                               return bf16::packRows(weight_.data(), rows, true,
+                                                                     rows, in_, words);
+                                           })
+                                           .data()
+                                     : nullptr;
     forEachChunk(n, chunk, [&](int first, int count) {
         // Per-thread scratch: chunks run concurrently on the pool's threads.
         static thread_local FloatBuffer channelMajor, cols;
+        static thread_local bf16::WordBuffer packedInput;
         const int columns = count * spatial;
         channelMajor.resize(static_cast<std::size_t>(in_) * columns);
         batchToChannelMajor(input.data() + first * inputItem, count, in_, spatial,
                             channelMajor.data());
         // cols (Cout·K·K × count·spatial) = Wᵀ (Cout·K·K × Cin) · X (Cin × count·spatial)
         cols.resize(static_cast<std::size_t>(rows) * columns);
-        gemm(true, false, rows, columns, in_, 1.0f, weight_.data(), rows, channelMajor.data(),
-             columns, 0.0f, cols.data(), columns);
+        if (packedWeight != nullptr) {
+            bf16::packPanels(channelMajor.data(), columns, false, in_, columns, packedInput);
+            bf16::multiply(rows, columns, packedWeight_.pairs(), packedWeight, packedInput.data(),
+                           0.0f, cols.data(), columns);
+        } else {
+            gemm(true, false, rows, columns, in_, 1.0f, weight_.data(), rows, channelMajor.data(),
+                 columns, 0.0f, cols.data(), columns);
+        }
         float* target = output.data() + first * outputItem;
         for (int i = 0; i < count; ++i) {
             for (int c = 0; c < out_; ++c) {
@@ -73,6 +97,7 @@ void ConvTranspose2d::forward(const Tensor& input, Tensor& output) {
 
 void ConvTranspose2d::backward(const Tensor& input, const Tensor& /*output*/,
                                const Tensor& gradOutput, Tensor& gradInput) {
+    packedWeight_.markStale();  // an optimiser step follows
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = input.shape().h * input.shape().w;
@@ -106,6 +131,7 @@ void ConvTranspose2d::backward(const Tensor& input, const Tensor& /*output*/,
 }
 
 std::vector<Parameter> ConvTranspose2d::parameters() {
+    packedWeight_.markStale();  // the caller may write the weights
     return {{"weight", {in_, out_, k_, k_}, &weight_, &weightGrad_},
             {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "nn/im2col.h"
+#include "nn/bf16_weights.h"
 #include "nn/layer.h"
 
 namespace calligraphy::nn {
@@ -16,6 +17,7 @@ class ConvTranspose2d : public Layer {
     std::string describe() const override;
     Shape outputShape(const Shape& input) const override;
     void forward(const Tensor& input, Tensor& output) override;
+    void infer(const Tensor& input, Tensor& output, Precision precision) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
     std::vector<Parameter> parameters() override;
@@ -23,10 +25,12 @@ class ConvTranspose2d : public Layer {
   private:
     // The geometry of the equivalent forward convolution: from the output map to the input.
     ConvGeometry geometry(const Shape& input) const;
+    void run(const Tensor& input, Tensor& output, Precision precision);
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
     FloatBuffer cols_, channelMajor_;  // scratch
+    bf16::PackedWeights packedWeight_;  // Wᵀ (Cout·K·K × Cin) as pair rows
 };
 
 }  // namespace calligraphy::nn

@@ -38,8 +38,29 @@ void Dense::forward(const Tensor& input, Tensor& output) {
          output.data(), out_);
 }
 
+void Dense::infer(const Tensor& input, Tensor& output, Precision precision) {
+    if (precision == Precision::Fp32) {
+        forward(input, output);
+        return;
+    }
+    const bf16::WordBuffer& weights = packedWeight_.words([&](bf16::WordBuffer& words) {
+        bf16::packPanels(weight_.data(), in_, true, in_, out_, words);
+        return (in_ + 1) / 2;
+    });
+    output.resize(outputShape(input.shape()));
+    const int n = input.shape().n;
+    for (int i = 0; i < n; ++i) {
+        std::copy(bias_.begin(), bias_.end(), output.item(i));
+    }
+    static thread_local bf16::WordBuffer packedInput;
+    bf16::packRows(input.data(), in_, false, n, in_, packedInput);
+    bf16::multiply(n, out_, packedWeight_.pairs(), packedInput.data(), weights.data(), 1.0f,
+                   output.data(), out_);
+}
+
 void Dense::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,
                      Tensor& gradInput) {
+    packedWeight_.markStale();  // an optimiser step follows
     const int n = input.shape().n;
     for (int o = 0; o < out_; ++o) {
         double sum = 0;
@@ -58,6 +79,7 @@ void Dense::backward(const Tensor& input, const Tensor& /*output*/, const Tensor
 }
 
 std::vector<Parameter> Dense::parameters() {
+    packedWeight_.markStale();  // the caller may write the weights
     return {{"weight", {out_, in_, 1, 1}, &weight_, &weightGrad_},
             {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
 }

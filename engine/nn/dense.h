@@ -1,5 +1,6 @@
 #pragma once
 
+#include "nn/bf16_weights.h"
 #include "nn/layer.h"
 
 namespace calligraphy::nn {
@@ -14,6 +15,7 @@ class Dense : public Layer {
     std::string describe() const override;
     Shape outputShape(const Shape& input) const override;
     void forward(const Tensor& input, Tensor& output) override;
+    void infer(const Tensor& input, Tensor& output, Precision precision) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
     std::vector<Parameter> parameters() override;
@@ -21,6 +23,7 @@ class Dense : public Layer {
   private:
     int in_, out_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
+    bf16::PackedWeights packedWeight_;  // Wᵀ (I × O) as pair panels
 };
 
 }  // namespace calligraphy::nn

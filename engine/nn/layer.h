@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/precision.h"
 #include "nn/tensor.h"
 
 namespace calligraphy::nn {
@@ -33,6 +34,12 @@ class Layer {
     /// Throws std::invalid_argument naming the layer when the input shape does not fit.
     virtual Shape outputShape(const Shape& input) const = 0;
     virtual void forward(const Tensor& input, Tensor& output) = 0;
+    /// forward() for inference at `precision`. This default (and every layer at fp32) is
+    /// forward(); the layers with matrix products override it to run them in bf16.
+    virtual void infer(const Tensor& input, Tensor& output, Precision precision) {
+        (void)precision;
+        forward(input, output);
+    }
     virtual void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                           Tensor& gradInput) = 0;
     virtual std::vector<Parameter> parameters() { return {}; }

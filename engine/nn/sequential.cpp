@@ -17,7 +17,7 @@ const Tensor& Sequential::forward(const Tensor& input) {
     return activations_.back();
 }
 
-const Tensor& Sequential::infer(const Tensor& input) {
+const Tensor& Sequential::infer(const Tensor& input, Precision precision) {
     // One output buffer per layer that needs one, kept between calls: a buffer shared by
     // layers of different sizes would be re-grown — and zero-filled — at every layer.
     inference_.resize(layers_.size());
@@ -27,7 +27,7 @@ const Tensor& Sequential::infer(const Tensor& input) {
             layers_[i]->forwardInPlace(*latest);
             continue;
         }
-        layers_[i]->forward(latest != nullptr ? *latest : input, inference_[i]);
+        layers_[i]->infer(latest != nullptr ? *latest : input, inference_[i], precision);
         latest = &inference_[i];
     }
     return latest != nullptr ? *latest : input;

@@ -15,9 +15,10 @@ class Sequential {
     /// Runs the batch through every layer; the result stays valid until the next forward().
     const Tensor& forward(const Tensor& input);
     /// The output alone, for inference: no activations are kept (no backward() may follow),
-    /// and elementwise layers run in place. Same values as forward(); valid until the next
+    /// and elementwise layers run in place. At fp32 the same values as forward(); at bf16 the
+    /// matrix products round their operands to bf16 (nn/precision.h). Valid until the next
     /// infer().
-    const Tensor& infer(const Tensor& input);
+    const Tensor& infer(const Tensor& input, Precision precision = Precision::Fp32);
     /// Back-propagates dL/d(output of the last forward()) and accumulates parameter gradients.
     /// Returns dL/d(input).
     const Tensor& backward(const Tensor& gradOutput);

@@ -9,6 +9,7 @@
 #include "core/random.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_evaluator.h"
+#include "nn/bf16_gemm.h"
 #include "nn/gemm.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
@@ -79,3 +80,30 @@ static void BM_GemmPeak(benchmark::State& state) {
     state.SetLabel(nn::gemmBackend());
 }
 BENCHMARK(BM_GemmPeak)->Arg(1024)->Arg(2048)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The same products in bf16 (nn/bf16_gemm.h: operands rounded to bf16, fp32 accumulation),
+// counting the per-product packing of B as scoring pays it; A is packed once, as weights are.
+static void BM_GemmPeakBf16(benchmark::State& state) {
+    if (!nn::bf16::cpuSupported()) {
+        state.SkipWithError("this CPU has no AVX512_BF16");
+        return;
+    }
+    const int n = static_cast<int>(state.range(0));
+    std::vector<float> a(static_cast<std::size_t>(n) * n), b(a.size()), c(a.size());
+    Random random(3);
+    for (float& v : a)
+        v = static_cast<float>(random.uniform());
+    for (float& v : b)
+        v = static_cast<float>(random.uniform());
+    nn::bf16::WordBuffer packedA, packedB;
+    const int pairs = nn::bf16::packRows(a.data(), n, false, n, n, packedA);
+    for (auto _ : state) {
+        nn::bf16::packPanels(b.data(), n, false, n, n, packedB);
+        nn::bf16::multiply(n, n, pairs, packedA.data(), packedB.data(), 0.0f, c.data(), n);
+        benchmark::ClobberMemory();
+    }
+    state.counters["FLOPS"] = benchmark::Counter(
+        2.0 * n * n * static_cast<double>(n) * static_cast<double>(state.iterations()),
+        benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GemmPeakBf16)->Arg(1024)->Arg(2048)->UseRealTime()->Unit(benchmark::kMillisecond);

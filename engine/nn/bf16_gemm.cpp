@@ -1,0 +1,193 @@
+#include "nn/bf16_gemm.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cstddef>
+
+#include "core/parallel.h"
+
+// The kernels are compiled for AVX512_BF16 function by function (the rest of the engine keeps
+// the baseline x86-64 ISA) and only called where cpuSupported() says the CPU has it.
+#define CALLIGRAPHY_BF16_TARGET __attribute__((target("avx512f,avx512bw,avx512vl,avx512bf16")))
+
+namespace calligraphy::nn::bf16 {
+
+namespace {
+
+constexpr int kPanel = 32;    // columns of B per panel: two 16-lane vectors
+constexpr int kRowTile = 8;   // rows of C per kernel call: 2 × 8 accumulators of the 32
+constexpr int kHalf = 16;     // fp32 lanes per vector
+
+__mmask16 laneMask(int count) {
+    if (count >= kHalf) {
+        return 0xFFFF;
+    }
+    return count <= 0 ? __mmask16{0} : static_cast<__mmask16>((1u << count) - 1u);
+}
+
+// Rounds 16 + 16 floats to bf16 and interleaves them into 16 words: word j = even[j] in its
+// low half, odd[j] in its high half. Lanes outside `mask` are zero.
+CALLIGRAPHY_BF16_TARGET inline __m512i interleavedWords(const float* even, const float* odd,
+                                                        __mmask16 mask) {
+    const __m512 low = _mm512_maskz_loadu_ps(mask, even);
+    const __m512 high = odd != nullptr ? _mm512_maskz_loadu_ps(mask, odd) : _mm512_setzero_ps();
+    // bf16 elements 0…15 are `low`, 16…31 are `high`; element 2j ← j, 2j + 1 ← 16 + j.
+    alignas(64) static const std::uint16_t kInterleave[32] = {
+        0, 16, 1, 17, 2,  18, 3,  19, 4,  20, 5,  21, 6,  22, 7,  23,
+        8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
+    const __m512i both = reinterpret_cast<__m512i>(_mm512_cvtne2ps_pbh(high, low));
+    return _mm512_permutexvar_epi16(_mm512_load_si512(kInterleave), both);
+}
+
+// Rounds `count` consecutive floats to bf16 in order: (count + 1) / 2 words, the last one's high
+// half zero when count is odd.
+CALLIGRAPHY_BF16_TARGET void convertRow(const float* source, int count, std::uint32_t* words) {
+    for (int at = 0; at < count; at += 2 * kHalf) {
+        const int left = count - at;
+        const __m512 low = _mm512_maskz_loadu_ps(laneMask(left), source + at);
+        const __m512 high = _mm512_maskz_loadu_ps(laneMask(left - kHalf), source + at + kHalf);
+        // cvtne2ps puts its second operand first: bf16 elements in source order.
+        const __m512i both = reinterpret_cast<__m512i>(_mm512_cvtne2ps_pbh(high, low));
+        _mm512_mask_storeu_epi32(words + at / 2, laneMask((left + 1) / 2), both);
+    }
+}
+
+CALLIGRAPHY_BF16_TARGET void packPanelsRowMajor(const float* b, int ldb, int k, int n,
+                                                std::uint32_t* packed) {
+    const int pairs = (k + 1) / 2;
+    const int panels = (n + kPanel - 1) / kPanel;
+    for (int q = 0; q < panels; ++q) {
+        std::uint32_t* panel = packed + static_cast<std::size_t>(q) * pairs * kPanel;
+        for (int p = 0; p < pairs; ++p) {
+            const float* even = b + static_cast<std::ptrdiff_t>(2 * p) * ldb + q * kPanel;
+            const float* odd = 2 * p + 1 < k ? even + ldb : nullptr;
+            for (int h = 0; h < 2; ++h) {
+                const int columns = n - q * kPanel - h * kHalf;
+                const __m512i words =
+                    interleavedWords(even + h * kHalf, odd ? odd + h * kHalf : nullptr,
+                                     laneMask(columns));
+                _mm512_storeu_si512(panel + static_cast<std::size_t>(p) * kPanel + h * kHalf,
+                                    words);
+            }
+        }
+    }
+}
+
+// One tile of C: `Rows` rows (≤ kRowTile) × one panel (≤ 32 columns, `columns` of them real).
+template <int Rows>
+CALLIGRAPHY_BF16_TARGET void multiplyTile(int pairs, const std::uint32_t* a, int lda,
+                                          const std::uint32_t* panel, float beta, float* c,
+                                          int ldc, int columns) {
+    __m512 left[Rows], right[Rows];
+#pragma GCC unroll 8
+    for (int r = 0; r < Rows; ++r) {
+        left[r] = _mm512_setzero_ps();
+        right[r] = _mm512_setzero_ps();
+    }
+    for (int p = 0; p < pairs; ++p) {
+        const __m512bh b0 = reinterpret_cast<__m512bh>(_mm512_loadu_si512(panel));
+        const __m512bh b1 = reinterpret_cast<__m512bh>(_mm512_loadu_si512(panel + kHalf));
+        panel += kPanel;
+#pragma GCC unroll 8
+        for (int r = 0; r < Rows; ++r) {
+            const __m512bh word = reinterpret_cast<__m512bh>(
+                _mm512_set1_epi32(static_cast<int>(a[static_cast<std::ptrdiff_t>(r) * lda + p])));
+            left[r] = _mm512_dpbf16_ps(left[r], word, b0);
+            right[r] = _mm512_dpbf16_ps(right[r], word, b1);
+        }
+    }
+    const __mmask16 leftMask = laneMask(columns), rightMask = laneMask(columns - kHalf);
+#pragma GCC unroll 8
+    for (int r = 0; r < Rows; ++r) {
+        float* row = c + static_cast<std::ptrdiff_t>(r) * ldc;
+        if (beta != 0.0f) {
+            left[r] = _mm512_add_ps(left[r], _mm512_maskz_loadu_ps(leftMask, row));
+            right[r] = _mm512_add_ps(right[r], _mm512_maskz_loadu_ps(rightMask, row + kHalf));
+        }
+        _mm512_mask_storeu_ps(row, leftMask, left[r]);
+        _mm512_mask_storeu_ps(row + kHalf, rightMask, right[r]);
+    }
+}
+
+using TileKernel = void (*)(int, const std::uint32_t*, int, const std::uint32_t*, float, float*,
+                            int, int);
+
+TileKernel tileKernel(int rows) {
+    static const TileKernel kernels[kRowTile] = {
+        multiplyTile<1>, multiplyTile<2>, multiplyTile<3>, multiplyTile<4>,
+        multiplyTile<5>, multiplyTile<6>, multiplyTile<7>, multiplyTile<8>};
+    return kernels[rows - 1];
+}
+
+}  // namespace
+
+bool cpuSupported() {
+    static const bool supported =
+        __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bf16");
+    return supported;
+}
+
+int packRows(const float* a, int lda, bool transposed, int m, int k, WordBuffer& packed) {
+    const int pairs = (k + 1) / 2;
+    packed.resize(static_cast<std::size_t>(m) * pairs);
+    std::vector<float> column(transposed ? static_cast<std::size_t>(k) : 0);
+    for (int r = 0; r < m; ++r) {
+        const float* row = a + static_cast<std::ptrdiff_t>(r) * lda;
+        if (transposed) {  // row r of aᵀ is column r of a
+            for (int i = 0; i < k; ++i) {
+                column[static_cast<std::size_t>(i)] = a[static_cast<std::ptrdiff_t>(i) * lda + r];
+            }
+            row = column.data();
+        }
+        convertRow(row, k, packed.data() + static_cast<std::size_t>(r) * pairs);
+    }
+    return pairs;
+}
+
+void packPanels(const float* b, int ldb, bool transposed, int k, int n, WordBuffer& packed) {
+    const int pairs = (k + 1) / 2;
+    const int panels = (n + kPanel - 1) / kPanel;
+    packed.resize(static_cast<std::size_t>(panels) * pairs * kPanel);
+    if (!transposed) {
+        packPanelsRowMajor(b, ldb, k, n, packed.data());
+        return;
+    }
+    std::vector<float> rowMajor(static_cast<std::size_t>(k) * n);  // B = bᵀ, K × N
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < k; ++i) {
+            rowMajor[static_cast<std::size_t>(i) * n + j] = b[static_cast<std::ptrdiff_t>(j) * ldb + i];
+        }
+    }
+    packPanelsRowMajor(rowMajor.data(), n, k, n, packed.data());
+}
+
+void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32_t* b, float beta,
+              float* c, int ldc) {
+    const int panels = (n + kPanel - 1) / kPanel;
+    // About four blocks of panels keep two cores busy; the cut depends on the shape alone.
+    const int panelsPerBlock = std::max(1, (panels + 3) / 4);
+    const int blocks = (panels + panelsPerBlock - 1) / panelsPerBlock;
+    const std::size_t workPerBlock =
+        static_cast<std::size_t>(panelsPerBlock) * kPanel * static_cast<std::size_t>(m) * pairs;
+    parallelFor(
+        static_cast<std::size_t>(blocks),
+        [&](std::size_t block) {
+            const int firstPanel = static_cast<int>(block) * panelsPerBlock;
+            const int endPanel = std::min(panels, firstPanel + panelsPerBlock);
+            for (int q = firstPanel; q < endPanel; ++q) {
+                const std::uint32_t* panel = b + static_cast<std::size_t>(q) * pairs * kPanel;
+                const int columns = std::min(kPanel, n - q * kPanel);
+                for (int i = 0; i < m; i += kRowTile) {
+                    const int rows = std::min(kRowTile, m - i);
+                    tileKernel(rows)(pairs, a + static_cast<std::size_t>(i) * pairs, pairs, panel,
+                                     beta, c + static_cast<std::ptrdiff_t>(i) * ldc + q * kPanel,
+                                     ldc, columns);
+                }
+            }
+        },
+        workPerBlock);
+}
+
+}  // namespace calligraphy::nn::bf16
