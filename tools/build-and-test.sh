@@ -7,21 +7,30 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash tools/setup.sh
+# Each phase says how long it took, so that CI's time can be read off its log.
+started=$SECONDS
+phase() {
+  local name=$1 since=$SECONDS
+  shift
+  "$@"
+  echo "build-and-test: $name: $((SECONDS - since)) s (total $((SECONDS - started)) s)" >&2
+}
 
-cmake --preset release
-cmake --build --preset release
-ctest --preset release
+phase setup bash tools/setup.sh
+
+phase "release configure" cmake --preset release
+phase "release build" cmake --build --preset release
+phase "release tests" ctest --preset release
 # The Debian package: built, installed with apt-get, run from /usr/bin, removed (needs root).
-RUN=tiny bash tools/test-deb.sh
+phase "package" env RUN=tiny bash tools/test-deb.sh
 
 # clang at -O1 with line tables: a third of GCC's -O2 -g build time under the sanitizers, the
 # same checks. The exhaustive all-characters test runs in the release build only.
-cmake --preset asan
-cmake --build --preset asan
-ctest --preset asan --label-regex 'unit|e2e' --label-exclude exhaustive
+phase "asan configure" cmake --preset asan
+phase "asan build" cmake --build --preset asan
+phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude exhaustive
 
 # Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
 # replaying the saved regression inputs (README.md, "Reliability").
-bash tools/fuzz.sh 10
+phase fuzz bash tools/fuzz.sh 10
 echo "build-and-test: all tests passed" >&2

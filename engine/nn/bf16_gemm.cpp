@@ -15,9 +15,9 @@ namespace calligraphy::nn::bf16 {
 
 namespace {
 
-constexpr int kPanel = 32;    // columns of B per panel: two 16-lane vectors
-constexpr int kRowTile = 8;   // rows of C per kernel call: 2 × 8 accumulators of the 32
-constexpr int kHalf = 16;     // fp32 lanes per vector
+constexpr int kPanel = 32;   // columns of B per panel: two 16-lane vectors
+constexpr int kRowTile = 8;  // rows of C per kernel call: 2 × 8 accumulators of the 32
+constexpr int kHalf = 16;    // fp32 lanes per vector
 
 __mmask16 laneMask(int count) {
     if (count >= kHalf) {
@@ -64,9 +64,8 @@ CALLIGRAPHY_BF16_TARGET void packPanelsRowMajor(const float* b, int ldb, int k, 
             const float* odd = 2 * p + 1 < k ? even + ldb : nullptr;
             for (int h = 0; h < 2; ++h) {
                 const int columns = n - q * kPanel - h * kHalf;
-                const __m512i words =
-                    interleavedWords(even + h * kHalf, odd ? odd + h * kHalf : nullptr,
-                                     laneMask(columns));
+                const __m512i words = interleavedWords(
+                    even + h * kHalf, odd ? odd + h * kHalf : nullptr, laneMask(columns));
                 _mm512_storeu_si512(panel + static_cast<std::size_t>(p) * kPanel + h * kHalf,
                                     words);
             }
@@ -77,8 +76,8 @@ CALLIGRAPHY_BF16_TARGET void packPanelsRowMajor(const float* b, int ldb, int k, 
 // One tile of C: `Rows` rows (≤ kRowTile) × one panel (≤ 32 columns, `columns` of them real).
 template <int Rows>
 CALLIGRAPHY_BF16_TARGET void multiplyTile(int pairs, const std::uint32_t* a, int lda,
-                                          const std::uint32_t* panel, float beta, float* c,
-                                          int ldc, int columns) {
+                                          const std::uint32_t* panel, float beta, float* c, int ldc,
+                                          int columns) {
     __m512 left[Rows], right[Rows];
 #pragma GCC unroll 8
     for (int r = 0; r < Rows; ++r) {
@@ -114,9 +113,9 @@ using TileKernel = void (*)(int, const std::uint32_t*, int, const std::uint32_t*
                             int, int);
 
 TileKernel tileKernel(int rows) {
-    static const TileKernel kernels[kRowTile] = {
-        multiplyTile<1>, multiplyTile<2>, multiplyTile<3>, multiplyTile<4>,
-        multiplyTile<5>, multiplyTile<6>, multiplyTile<7>, multiplyTile<8>};
+    static const TileKernel kernels[kRowTile] = {multiplyTile<1>, multiplyTile<2>, multiplyTile<3>,
+                                                 multiplyTile<4>, multiplyTile<5>, multiplyTile<6>,
+                                                 multiplyTile<7>, multiplyTile<8>};
     return kernels[rows - 1];
 }
 
@@ -157,7 +156,8 @@ void packPanels(const float* b, int ldb, bool transposed, int k, int n, WordBuff
     std::vector<float> rowMajor(static_cast<std::size_t>(k) * n);  // B = bᵀ, K × N
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < k; ++i) {
-            rowMajor[static_cast<std::size_t>(i) * n + j] = b[static_cast<std::ptrdiff_t>(j) * ldb + i];
+            rowMajor[static_cast<std::size_t>(i) * n + j] =
+                b[static_cast<std::ptrdiff_t>(j) * ldb + i];
         }
     }
     packPanelsRowMajor(rowMajor.data(), n, k, n, packed.data());

@@ -56,13 +56,13 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision) {
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
     // Packed here, before the chunks run concurrently.
     const std::uint32_t* packedWeight =
-        precision == Precision::Bf16 ? packedWeight_
-                                           .words([&](bf16::WordBuffer& words) {
-                                               return bf16::packRows(weight_.data(), rows, false,
-                                                                     out_, rows, words);
-                                           })
-                                           .data()
-                                     : nullptr;
+        precision == Precision::Bf16
+            ? packedWeight_
+                  .words([&](bf16::WordBuffer& words) {
+                      return bf16::packRows(weight_.data(), rows, false, out_, rows, words);
+                  })
+                  .data()
+            : nullptr;
     forEachChunk(n, chunk, [&](int first, int count) {
         // Per-thread scratch: chunks run concurrently on the pool's threads.
         static thread_local FloatBuffer cols, product;

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "nn/im2col.h"
 #include "nn/bf16_weights.h"
+#include "nn/im2col.h"
 #include "nn/layer.h"
 
 namespace calligraphy::nn {
@@ -32,7 +32,7 @@ class Conv2d : public Layer {
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
-    FloatBuffer cols_, product_;  // scratch
+    FloatBuffer cols_, product_;        // scratch
     bf16::PackedWeights packedWeight_;  // W (F × C·K·K) as pair rows
 };
 

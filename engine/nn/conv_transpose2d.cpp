@@ -59,13 +59,13 @@ void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precisi
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
     // Packed here, before the chunks run concurrently.
     const std::uint32_t* packedWeight =
-        precision == Precision::Bf16 ? packedWeight_
-                                           .words([&](bf16::WordBuffer& words) {
-                                               return bf16::packRows(weight_.data(), rows, true,
-                                                                     rows, in_, words);
-                                           })
-                                           .data()
-                                     : nullptr;
+        precision == Precision::Bf16
+            ? packedWeight_
+                  .words([&](bf16::WordBuffer& words) {
+                      return bf16::packRows(weight_.data(), rows, true, rows, in_, words);
+                  })
+                  .data()
+            : nullptr;
     forEachChunk(n, chunk, [&](int first, int count) {
         // Per-thread scratch: chunks run concurrently on the pool's threads.
         static thread_local FloatBuffer channelMajor, cols;

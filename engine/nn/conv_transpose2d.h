@@ -1,7 +1,7 @@
 #pragma once
 
-#include "nn/im2col.h"
 #include "nn/bf16_weights.h"
+#include "nn/im2col.h"
 #include "nn/layer.h"
 
 namespace calligraphy::nn {
@@ -29,7 +29,7 @@ class ConvTranspose2d : public Layer {
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
-    FloatBuffer cols_, channelMajor_;  // scratch
+    FloatBuffer cols_, channelMajor_;   // scratch
     bf16::PackedWeights packedWeight_;  // Wᵀ (Cout·K·K × Cin) as pair rows
 };
 

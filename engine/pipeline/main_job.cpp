@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "nn/precision.h"
 #include "pipeline/main_job_steps.h"
 
 namespace calligraphy {
@@ -78,6 +79,8 @@ MainJobResult runMainJob(const RunConfig& config, const MainJobOptions& options)
 
     MainJobContext job(config, options, progress);
     job.results.config = config;
+    // A bad CALLIGRAPHY_PRECISION stops the run here, before any work, not at the first score.
+    job.results.scoringPrecision = std::string(nn::precisionName(nn::scoringPrecision()));
     for (const StrokeClass stroke : config.classes) {
         job.results.classes.emplace_back();
         job.results.classes.back().stroke = stroke;

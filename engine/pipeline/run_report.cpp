@@ -396,8 +396,9 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
          << ", G = " << c.learning.generations << " generations, l = " << c.learning.samples
          << " samples per model, F = " << c.learning.F << ", Cr = " << c.learning.Cr << ", "
          << writerKindName(c.learning.writer) << " writer, seed " << c.seed
-         << "; evaluators trained for at most " << c.evaluator.epochs
-         << " epochs. Data: real strokes from " << escape(results.datasetProvenance)
+         << "; evaluators trained for at most " << c.evaluator.epochs << " epochs, scoring in "
+         << results.scoringPrecision << ". Data: real strokes from "
+         << escape(results.datasetProvenance)
          << " (outlines: Arphic Public License; stroke names: MIT). This session took "
          << duration(results.totalSeconds) << ".";
     if (!c.description.empty()) {
@@ -569,6 +570,7 @@ std::string runSummaryJson(const RunResults& results) {
         {"evaluator_cache",
          {{"folder", results.cacheFolder.string()}, {"key", results.cacheKey.hash}}},
         {"session_seconds", results.totalSeconds},
+        {"scoring_precision", results.scoringPrecision},
         {"renders", {{"available", results.renderNote.empty()}, {"note", results.renderNote}}},
         {"classes", classes},
         {"characters", report::charactersSummary(results)},

@@ -70,8 +70,9 @@ struct RunResults {
     EvaluatorCacheKey cacheKey;
     std::filesystem::path cacheFolder;
     std::vector<ClassRunResult> classes;
-    double totalSeconds = 0;  ///< this session's wall time
-    std::string renderNote;   ///< why there are no renders, when there are none
+    double totalSeconds = 0;       ///< this session's wall time
+    std::string scoringPrecision;  ///< "bf16" or "fp32": how this session's evaluators scored
+    std::string renderNote;        ///< why there are no renders, when there are none
     CharactersRunResult characters;
 };
 

@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "core/random.h"
@@ -11,6 +12,7 @@
 #include "evaluation/stroke_evaluator.h"
 #include "nn/bf16_gemm.h"
 #include "nn/gemm.h"
+#include "nn/precision.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
 
@@ -42,7 +44,8 @@ static void BM_ScoreBatch(benchmark::State& state) {
         benchmark::DoNotOptimize(evaluator.score(images));
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
-    state.SetLabel(nn::gemmBackend());
+    state.SetLabel(std::string(nn::gemmBackend()) + ", scoring in " +
+                   std::string(nn::precisionName(nn::scoringPrecision())));
 }
 BENCHMARK(BM_ScoreBatch)->Arg(1)->Arg(60)->Arg(480)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -42,7 +43,8 @@ int count(const std::string& text, const std::string& part) {
 }
 
 // Tiny but the whole pipeline: one training epoch per evaluator, 5 graded strokes per grade,
-// six generations of six models with two samples each.
+// six generations of six models with two samples each; a two-character showcase (refining
+// the default eight costs the sanitizer build half a minute).
 const fs::path& tinyConfig() {
     static const fs::path file = [] {
         const fs::path path = workFolder() / "tiny.json";
@@ -52,7 +54,8 @@ const fs::path& tinyConfig() {
           "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
           "verification": {"strokes_per_grade": 5},
           "learning": {"population": 6, "generations": 6, "samples": 2, "checkpoint_every": 2},
-          "render": {"width": 192, "height": 108}
+          "render": {"width": 192, "height": 108},
+          "characters": {"text": "永九"}
         })";
         return path;
     }();
@@ -126,6 +129,10 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
         EXPECT_GT(fs::file_size(out / "figures" / name), 1000u) << name;
     }
     const nlohmann::json json = summary(out);
+    // bf16 wherever the CPU has it (CALLIGRAPHY_PRECISION unset), and the report says which.
+    const std::string precision = json["scoring_precision"];
+    EXPECT_TRUE(precision == "bf16" || precision == "fp32") << precision;
+    EXPECT_TRUE(contains(html, "scoring in " + precision));
     ASSERT_EQ(json["classes"].size(), 9u);
     int classesWithVariants = 0;
     for (std::size_t i = 0; i < 9; ++i) {
@@ -185,8 +192,8 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
     // Whole characters from the nine models: the showcase placed and refined, the benchmark.
     const nlohmann::json& characters = json["characters"];
     ASSERT_TRUE(characters.is_object()) << json.value("characters_note", "");
-    EXPECT_EQ(characters["text"], "永和九年岁在癸丑");
-    EXPECT_EQ(characters["showcase"]["placed"]["count"], 8);
+    EXPECT_EQ(characters["text"], "永九");
+    EXPECT_EQ(characters["showcase"]["placed"]["count"], 2);
     EXPECT_GT(characters["showcase"]["refined"]["iou"].get<double>(),
               characters["showcase"]["placed"]["iou"].get<double>());
     EXPECT_EQ(characters["benchmark"]["written"]["count"], 201);
@@ -233,6 +240,13 @@ TEST(BatchRun, BadConfigurationExitsTwoNamingTheKey) {
     result = runStudio("--batch run --preset quick");
     EXPECT_EQ(result.status, 2);
     EXPECT_TRUE(contains(result.err, "--out")) << result.err;
+    // A precision the engine does not know stops the run before it trains anything.
+    ::setenv("CALLIGRAPHY_PRECISION", "half", 1);
+    result = runStudio(tinyRun(workFolder() / "bad-precision"));
+    ::unsetenv("CALLIGRAPHY_PRECISION");
+    EXPECT_EQ(result.status, 2);
+    EXPECT_TRUE(contains(result.err, "CALLIGRAPHY_PRECISION=half: not a precision")) << result.err;
+    EXPECT_FALSE(fs::exists(workFolder() / "bad-precision" / "run"));
     result = runStudio(tinyRun(workFolder() / "nothing-to-resume", " --resume"));
     EXPECT_EQ(result.status, 2);
     EXPECT_TRUE(contains(result.err, "no run to resume")) << result.err;
@@ -240,6 +254,7 @@ TEST(BatchRun, BadConfigurationExitsTwoNamingTheKey) {
     const auto printed = runStudio("--batch run --preset paper --print-config");
     EXPECT_EQ(printed.status, 0);
     EXPECT_EQ(nlohmann::json::parse(printed.out)["learning"]["generations"], 2000);
+    EXPECT_EQ(nlohmann::json::parse(printed.out)["characters"]["text"], "永和九年岁在癸丑");
 }
 
 TEST(BatchRun, AnInterruptedRunResumesWithNothingLost) {

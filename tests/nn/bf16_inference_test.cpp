@@ -23,9 +23,9 @@ using namespace calligraphy::nn;
 
 namespace {
 
-#define SKIP_WITHOUT_BF16()                                 \
-    if (!bf16::cpuSupported()) {                            \
-        GTEST_SKIP() << "this CPU has no AVX512_BF16";      \
+#define SKIP_WITHOUT_BF16()                            \
+    if (!bf16::cpuSupported()) {                       \
+        GTEST_SKIP() << "this CPU has no AVX512_BF16"; \
     }
 
 // Values of the form j/8 with |j| ≤ 16 are exact in bf16, and so are their products and sums
@@ -53,10 +53,11 @@ TEST_P(Bf16Product, MatchesExactArithmeticOnEveryTilingEdge) {
             for (const float beta : {0.0f, 1.0f}) {
                 const std::vector<float> a = exactValues(static_cast<std::size_t>(m) * k, random);
                 const std::vector<float> b = exactValues(static_cast<std::size_t>(k) * n, random);
-                const std::vector<float> start = exactValues(static_cast<std::size_t>(m) * n, random);
+                const std::vector<float> start =
+                    exactValues(static_cast<std::size_t>(m) * n, random);
                 bf16::WordBuffer packedA, packedB;
-                const int pairs = bf16::packRows(a.data(), transposeA ? m : k, transposeA, m, k,
-                                                 packedA);
+                const int pairs =
+                    bf16::packRows(a.data(), transposeA ? m : k, transposeA, m, k, packedA);
                 EXPECT_EQ(pairs, (k + 1) / 2);
                 bf16::packPanels(b.data(), transposeB ? k : n, transposeB, k, n, packedB);
                 std::vector<float> c = start;
@@ -72,8 +73,8 @@ TEST_P(Bf16Product, MatchesExactArithmeticOnEveryTilingEdge) {
                             sum += static_cast<double>(x) * y;
                         }
                         ASSERT_EQ(c[static_cast<std::size_t>(i) * n + j], sum)
-                            << "C[" << i << "][" << j << "] of " << m << "×" << k << "·" << k
-                            << "×" << n << (transposeA ? " Aᵀ" : "") << (transposeB ? " Bᵀ" : "")
+                            << "C[" << i << "][" << j << "] of " << m << "×" << k << "·" << k << "×"
+                            << n << (transposeA ? " Aᵀ" : "") << (transposeB ? " Bᵀ" : "")
                             << " beta " << beta;
                     }
                 }
@@ -92,10 +93,10 @@ INSTANTIATE_TEST_SUITE_P(Shapes, Bf16Product,
 TEST(Bf16Rounding, RoundsToNearestEven) {
     SKIP_WITHOUT_BF16();
     // bf16 keeps 8 significant bits: around 1 its step is 2⁻⁷.
-    const float values[] = {1.0f + 0x1p-8f,         // halfway: to even, 1
-                            1.0f + 3 * 0x1p-8f,     // halfway: to even, 1 + 2⁻⁵
+    const float values[] = {1.0f + 0x1p-8f,             // halfway: to even, 1
+                            1.0f + 3 * 0x1p-8f,         // halfway: to even, 1 + 2⁻⁵
                             1.0f + 0x1p-8f + 0x1p-20f,  // above halfway: up, 1 + 2⁻⁷
-                            -2.5f};                 // exact
+                            -2.5f};                     // exact
     bf16::WordBuffer words;
     ASSERT_EQ(bf16::packRows(values, 4, false, 1, 4, words), 2);
     const auto high = [](float v) {
@@ -114,8 +115,10 @@ TEST(Bf16Product, SameBitsOnOneThreadAsOnTwo) {
     Random random(5);
     const int m = 72, n = 700, k = 301;
     std::vector<float> a(static_cast<std::size_t>(m) * k), b(static_cast<std::size_t>(k) * n);
-    for (float& v : a) v = static_cast<float>(random.uniform(-1, 1));
-    for (float& v : b) v = static_cast<float>(random.uniform(-1, 1));
+    for (float& v : a)
+        v = static_cast<float>(random.uniform(-1, 1));
+    for (float& v : b)
+        v = static_cast<float>(random.uniform(-1, 1));
     bf16::WordBuffer packedA, packedB;
     const int pairs = bf16::packRows(a.data(), k, false, m, k, packedA);
     bf16::packPanels(b.data(), n, false, k, n, packedB);
@@ -135,10 +138,12 @@ TEST(Bf16Product, SameBitsOnOneThreadAsOnTwo) {
 template <typename LayerType>
 double largestRelativeDifference(LayerType& layer, const nn::Shape& shape, Random& random) {
     for (const Parameter& parameter : layer.parameters()) {
-        for (float& v : *parameter.value) v = static_cast<float>(random.uniform(-0.2, 0.2));
+        for (float& v : *parameter.value)
+            v = static_cast<float>(random.uniform(-0.2, 0.2));
     }
     Tensor input(shape);
-    for (std::size_t i = 0; i < input.size(); ++i) input[i] = static_cast<float>(random.uniform());
+    for (std::size_t i = 0; i < input.size(); ++i)
+        input[i] = static_cast<float>(random.uniform());
     Tensor exact, rounded;
     layer.forward(input, exact);
     layer.infer(input, rounded, Precision::Bf16);
