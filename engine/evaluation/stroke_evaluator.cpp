@@ -18,7 +18,14 @@ constexpr std::size_t kPixels = static_cast<std::size_t>(kSide) * kSide;
 
 nn::Tensor imagesToBatch(const std::vector<GrayImage>& images, std::size_t first,
                          std::size_t count) {
-    nn::Tensor batch({static_cast<int>(count), 1, kSide, kSide});
+    nn::Tensor batch;
+    imagesToBatch(images, first, count, batch);
+    return batch;
+}
+
+void imagesToBatch(const std::vector<GrayImage>& images, std::size_t first, std::size_t count,
+                   nn::Tensor& batch) {
+    batch.resize({static_cast<int>(count), 1, kSide, kSide});
     for (std::size_t i = 0; i < count; ++i) {
         const GrayImage& image = images[first + i];
         if (image.width != kSide || image.height != kSide) {
@@ -32,7 +39,6 @@ nn::Tensor imagesToBatch(const std::vector<GrayImage>& images, std::size_t first
         }
         std::memcpy(batch.item(static_cast<int>(i)), image.pixels.data(), sizeof(float) * kPixels);
     }
-    return batch;
 }
 
 std::vector<double> StrokeEvaluator::score(const std::vector<GrayImage>& images) {
@@ -45,7 +51,10 @@ std::vector<double> StrokeEvaluator::score(const std::vector<GrayImage>& images,
     scores.reserve(images.size());
     for (std::size_t first = 0; first < images.size(); first += kScoreBatch) {
         const std::size_t count = std::min(kScoreBatch, images.size() - first);
-        const nn::Tensor batch = imagesToBatch(images, first, count);
+        // Into the evaluator's own buffer: a fresh 1.5 MB batch per call is fresh pages, and
+        // faulting them in cost the learner about 5 % of a generation.
+        nn::Tensor& batch = batch_;
+        imagesToBatch(images, first, count, batch);
         const nn::Tensor& reconstruction = autoEncoder_.reconstruct(batch, precision);
         for (std::size_t i = 0; i < count; ++i) {
             scores.push_back(strokeScore(batch.item(static_cast<int>(i)),

@@ -53,11 +53,15 @@ class StrokeEvaluator {
     StrokeClass stroke_;
     AutoEncoder autoEncoder_;
     TrainingRecord training_;
+    nn::Tensor batch_;  ///< score()'s input batch, kept between calls
 };
 
 /// Packs 28×28 images into a {n, 1, 28, 28} batch; InputError naming image i when it is not
 /// 28×28 or holds a NaN/infinite pixel.
 nn::Tensor imagesToBatch(const std::vector<GrayImage>& images, std::size_t first,
                          std::size_t count);
+/// The same into `batch`, reusing its storage.
+void imagesToBatch(const std::vector<GrayImage>& images, std::size_t first, std::size_t count,
+                   nn::Tensor& batch);
 
 }  // namespace calligraphy

@@ -79,8 +79,8 @@ std::vector<std::vector<double>> StrokeTypeClassifier::probabilities(
     std::vector<std::vector<double>> rows(images.size(), std::vector<double>(labels_.size(), 0.0));
     for (std::size_t first = 0; first < images.size(); first += kBatch) {
         const std::size_t count = std::min(kBatch, images.size() - first);
-        const nn::Tensor batch = imagesToBatch(images, first, count);
-        const nn::Tensor& logits = network_.infer(batch);
+        imagesToBatch(images, first, count, batch_);
+        const nn::Tensor& logits = network_.infer(batch_);
         for (std::size_t i = 0; i < count; ++i) {
             nn::softmax(logits.item(static_cast<int>(i)), labelCount(), rows[first + i].data());
         }

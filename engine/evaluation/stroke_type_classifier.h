@@ -71,6 +71,7 @@ class StrokeTypeClassifier {
     int rejectLabel_ = -1;
     double rejectThreshold_ = 0.5;
     nn::Sequential network_;
+    nn::Tensor batch_;  ///< probabilities()'s input batch, kept between calls
 };
 
 /// The classifier file (.cls): the sealed envelope of core/sealed_file.h ("CSTYPE\r\n", version 1)

@@ -21,3 +21,7 @@ calligraphy_engine_module(SOURCES
   PUBLIC core evaluation robot strokes trajectory PRIVATE io
 )
 target_link_libraries(calligraphy_learning PRIVATE nlohmann_json::nlohmann_json)
+# The class fitness measures every written sample here (distances between paths): without
+# errno, std::sqrt is one instruction the vectoriser can use. Results are unchanged (sqrt is
+# exactly rounded either way); only errno would have been set, and nothing reads it.
+set_source_files_properties(stroke_priors.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -272,14 +272,22 @@ StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const Writi
     }
     StrokeMotion motion;
     motion.pathMm = arc.back();
+    // Sample i retraces when an earlier sample j, more than a brush width back along the path,
+    // lies within half a radius of it. The arc length grows with j, so the j far enough back
+    // are a prefix, found by bisection on the same test; the distance test over that prefix
+    // then runs without branches (vectorised: this is the class fitness's per-sample hot spot).
     for (std::size_t i = 1; i < x.size(); ++i) {
-        bool covered = false;
-        for (std::size_t j = 0; j < i && !covered; ++j) {
+        const double reach = 2 * radius[i], near = 0.25 * radius[i] * radius[i];
+        const std::size_t back = static_cast<std::size_t>(
+            std::partition_point(arc.begin(), arc.begin() + static_cast<std::ptrdiff_t>(i),
+                                 [&](double a) { return arc[i] - a > reach; }) -
+            arc.begin());
+        int hits = 0;
+        for (std::size_t j = 0; j < back; ++j) {
             const double dx = x[i] - x[j], dy = y[i] - y[j];
-            covered =
-                arc[i] - arc[j] > 2 * radius[i] && dx * dx + dy * dy < 0.25 * radius[i] * radius[i];
+            hits += dx * dx + dy * dy < near ? 1 : 0;
         }
-        if (!covered) {
+        if (hits == 0) {
             motion.centreLineMm += arc[i] - arc[i - 1];
         }
     }
