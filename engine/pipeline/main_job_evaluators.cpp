@@ -2,10 +2,13 @@
 // stroke-type classifier.
 
 #include <filesystem>
+#include <mutex>
+#include <vector>
 
 #include "characters/character_text.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "evaluation/model_file.h"
 #include "learning/stroke_type_cache.h"
 #include "learning/stroke_type_training.h"
@@ -43,9 +46,14 @@ TrainingOptions trainingOptions(const RunConfig& config) {
 
 enum class Trained { Yes, Failed, Interrupted };
 
-// Trains the class's evaluator into the cache.
+// parallelFor's cost of one item: a whole evaluator's training always pays for a thread.
+constexpr std::size_t kWholeTraining = std::size_t{1} << 40;
+
+// Trains the class's evaluator into the cache. Runs beside other classes' training: what it
+// shares with them (the progress, the count of epochs, the cache folder, the class's failure
+// note) it touches under `shared`.
 Trained trainOne(MainJobContext& job, ClassRunResult& result, std::size_t index, std::size_t count,
-                 double& epochsDone) {
+                 double& epochsDone, std::mutex& shared) {
     const StrokeClass stroke = result.stroke;
     const std::string id = strokeClassId(stroke);
     try {
@@ -55,6 +63,7 @@ Trained trainOne(MainJobContext& job, ClassRunResult& result, std::size_t index,
         TrainingCallbacks callbacks;
         callbacks.stop = job.options.stop;
         callbacks.onEpoch = [&](const EpochRecord& epoch) {
+            const std::lock_guard<std::mutex> lock(shared);
             epochsDone += 1;
             job.progress.update(
                 epochsDone, id + " (" + std::to_string(index + 1) + "/" + std::to_string(count) +
@@ -67,6 +76,7 @@ Trained trainOne(MainJobContext& job, ClassRunResult& result, std::size_t index,
         if (evaluator.training().cancelled || job.stopRequested()) {
             return Trained::Interrupted;  // a half-trained evaluator is not cached
         }
+        const std::lock_guard<std::mutex> lock(shared);
         job.progress.skip(job.training.maxEpochs - evaluator.training().epochsRun);
         evaluator.training().datasetSource =
             job.config.dataset + " (" + job.results.datasetProvenance + ")";
@@ -76,6 +86,7 @@ Trained trainOne(MainJobContext& job, ClassRunResult& result, std::size_t index,
                           job.cache->modelPath(stroke).string());
         return Trained::Yes;
     } catch (const std::exception& error) {
+        const std::lock_guard<std::mutex> lock(shared);
         job.fail(result, "evaluator training", error.what());
         return Trained::Failed;
     }
@@ -130,18 +141,28 @@ bool trainEvaluatorsStep(MainJobContext& job) {
                                std::to_string(classCount) + " cached in " +
                                job.cache->folder().string(),
                            static_cast<double>(toTrain.size()) * job.training.maxEpochs);
+    // The classes train side by side, one per worker thread: at a batch of 64 images the
+    // products are too small to keep two cores busy on one class. Training is a function of
+    // the class's images and the seed alone, never of the thread count, so the evaluators are
+    // the same, byte for byte, as trained one after another (tested).
     double epochsDone = 0;
+    std::mutex shared;
+    std::vector<Trained> outcomes(toTrain.size(), Trained::Interrupted);
+    parallelFor(
+        toTrain.size(),
+        [&](std::size_t k) {
+            if (!job.stopRequested()) {
+                outcomes[k] = trainOne(job, job.results.classes[toTrain[k]], k, toTrain.size(),
+                                       epochsDone, shared);
+            }
+        },
+        kWholeTraining);
     for (std::size_t k = 0; k < toTrain.size(); ++k) {
-        if (job.stopRequested()) {
+        if (outcomes[k] == Trained::Interrupted) {
             return false;
         }
-        ClassRunResult& result = job.results.classes[toTrain[k]];
-        const Trained trained = trainOne(job, result, k, toTrain.size(), epochsDone);
-        if (trained == Trained::Interrupted) {
-            return false;
-        }
-        if (trained == Trained::Yes) {
-            job.trained.push_back(result.stroke);
+        if (outcomes[k] == Trained::Yes) {
+            job.trained.push_back(job.results.classes[toTrain[k]].stroke);
         }
     }
     return true;

@@ -20,7 +20,7 @@ calligraphy_add_test(NAME batch_learn_test LABELS e2e SOURCES batch_learn_test.c
 target_include_directories(batch_learn_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 calligraphy_add_test(NAME batch_run_test LABELS e2e SOURCES batch_run_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS calligraphy_engine nlohmann_json::nlohmann_json)
 target_include_directories(batch_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 calligraphy_add_test(NAME batch_render_test LABELS e2e SOURCES batch_render_test.cpp

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/model_file.h"
 #include "support/run_studio.h"
 #include "support/test_files.h"
 
@@ -310,4 +311,34 @@ TEST(BatchRun, AnInterruptedRunResumesWithNothingLost) {
                   b["classes"][i]["gallery"]["style_sizes"]);
     }
     EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
+// The main job trains the classes' evaluators side by side, one per thread. Trained one after
+// another (one thread) they must come out the same: the same weights, the same epochs.
+TEST(BatchRun, EvaluatorsTrainedSideBySideEqualThoseTrainedOneAfterAnother) {
+    const fs::path whole = wholeRun();  // nine classes, side by side on the default threads
+    const fs::path out = workFolder() / "one-thread";
+    ::setenv("CALLIGRAPHY_THREADS", "1", 1);
+    const auto result = runStudio("--batch run --config " + quoted(twoClassConfig()) + " --cache " +
+                                  quoted(workFolder() / "one-thread-cache") + " --out " +
+                                  quoted(out) + " --interrupt-after-generations 1");
+    ::unsetenv("CALLIGRAPHY_THREADS");
+    ASSERT_EQ(result.status, 130) << result.err;
+    // The cache key is a function of the data and the training settings, not of the classes.
+    const std::string key = summary(whole)["evaluator_cache"]["key"];
+    for (const calligraphy::StrokeClass stroke :
+         {calligraphy::StrokeClass::Heng, calligraphy::StrokeClass::DuanPie}) {
+        calligraphy::StrokeEvaluator alone = calligraphy::loadEvaluatorFor(
+            calligraphy::evaluatorPath(workFolder() / "one-thread-cache" / key, stroke), stroke);
+        calligraphy::StrokeEvaluator beside = calligraphy::loadEvaluatorFor(
+            calligraphy::evaluatorPath(workFolder() / "cache" / key, stroke), stroke);
+        EXPECT_EQ(alone.training().epochsRun, beside.training().epochsRun);
+        const auto a = alone.autoEncoder().network().parameters();
+        const auto b = beside.autoEncoder().network().parameters();
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_TRUE(*a[i].value == *b[i].value)
+                << calligraphy::strokeClassId(stroke) << " parameter " << i << " differs";
+        }
+    }
 }
