@@ -63,23 +63,40 @@ static void BM_TrainEpoch(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainEpoch)->UseRealTime()->Unit(benchmark::kSecond)->Iterations(1);
 
+namespace {
+
+// n × n matrices of uniform values for the peak benchmarks: a, b and the product c.
+struct SquareProduct {
+    explicit SquareProduct(int size)
+        : n(size), a(static_cast<std::size_t>(n) * n), b(a.size()), c(a.size()) {
+        Random random(3);
+        for (float& v : a)
+            v = static_cast<float>(random.uniform());
+        for (float& v : b)
+            v = static_cast<float>(random.uniform());
+    }
+    // 2·n³ flops per product: the FLOPS counter is the rate reached.
+    void countFlops(benchmark::State& state) const {
+        state.counters["FLOPS"] = benchmark::Counter(
+            2.0 * n * n * static_cast<double>(n) * static_cast<double>(state.iterations()),
+            benchmark::Counter::kIsRate);
+    }
+    int n;
+    std::vector<float> a, b, c;
+};
+
+}  // namespace
+
 // The machine's single-precision matrix-multiply peak through the same gemm() the network
-// uses: 2·n³ flops per product (items per second ×2n³ = flop/s; see the FLOPS counter).
+// uses.
 static void BM_GemmPeak(benchmark::State& state) {
-    const int n = static_cast<int>(state.range(0));
-    std::vector<float> a(static_cast<std::size_t>(n) * n), b(a.size()), c(a.size());
-    Random random(3);
-    for (float& v : a)
-        v = static_cast<float>(random.uniform());
-    for (float& v : b)
-        v = static_cast<float>(random.uniform());
+    SquareProduct p(static_cast<int>(state.range(0)));
     for (auto _ : state) {
-        nn::gemm(false, false, n, n, n, 1.0f, a.data(), n, b.data(), n, 0.0f, c.data(), n);
+        nn::gemm(false, false, p.n, p.n, p.n, 1.0f, p.a.data(), p.n, p.b.data(), p.n, 0.0f,
+                 p.c.data(), p.n);
         benchmark::ClobberMemory();
     }
-    state.counters["FLOPS"] = benchmark::Counter(
-        2.0 * n * n * static_cast<double>(n) * static_cast<double>(state.iterations()),
-        benchmark::Counter::kIsRate);
+    p.countFlops(state);
     state.SetLabel(nn::gemmBackend());
 }
 BENCHMARK(BM_GemmPeak)->Arg(1024)->Arg(2048)->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -91,22 +108,14 @@ static void BM_GemmPeakBf16(benchmark::State& state) {
         state.SkipWithError("this CPU has no AVX512_BF16");
         return;
     }
-    const int n = static_cast<int>(state.range(0));
-    std::vector<float> a(static_cast<std::size_t>(n) * n), b(a.size()), c(a.size());
-    Random random(3);
-    for (float& v : a)
-        v = static_cast<float>(random.uniform());
-    for (float& v : b)
-        v = static_cast<float>(random.uniform());
+    SquareProduct p(static_cast<int>(state.range(0)));
     nn::bf16::WordBuffer packedA, packedB;
-    const int pairs = nn::bf16::packRows(a.data(), n, false, n, n, packedA);
+    const int pairs = nn::bf16::packRows(p.a.data(), p.n, false, p.n, p.n, packedA);
     for (auto _ : state) {
-        nn::bf16::packPanels(b.data(), n, false, n, n, packedB);
-        nn::bf16::multiply(n, n, pairs, packedA.data(), packedB.data(), 0.0f, c.data(), n);
+        nn::bf16::packPanels(p.b.data(), p.n, false, p.n, p.n, packedB);
+        nn::bf16::multiply(p.n, p.n, pairs, packedA.data(), packedB.data(), 0.0f, p.c.data(), p.n);
         benchmark::ClobberMemory();
     }
-    state.counters["FLOPS"] = benchmark::Counter(
-        2.0 * n * n * static_cast<double>(n) * static_cast<double>(state.iterations()),
-        benchmark::Counter::kIsRate);
+    p.countFlops(state);
 }
 BENCHMARK(BM_GemmPeakBf16)->Arg(1024)->Arg(2048)->UseRealTime()->Unit(benchmark::kMillisecond);

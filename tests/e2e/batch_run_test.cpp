@@ -318,18 +318,28 @@ TEST(BatchRun, AnInterruptedRunResumesWithNothingLost) {
 TEST(BatchRun, EvaluatorsTrainedSideBySideEqualThoseTrainedOneAfterAnother) {
     const fs::path whole = wholeRun();  // nine classes, side by side on the default threads
     const fs::path out = workFolder() / "one-thread";
+    // The cache key is a function of the data and the training settings, not of the classes.
+    const std::string key = summary(whole)["evaluator_cache"]["key"];
+    // The classifier is not what this compares: taken from the whole run's cache, so that the
+    // run trains only the two evaluators (single-threaded under the sanitizers, this is slow).
+    const fs::path cache = workFolder() / "one-thread-cache" / key;
+    fs::create_directories(cache);
+    for (const char* file : {"stroke-types.cls", "stroke-types.key"}) {
+        fs::copy_file(workFolder() / "cache" / key / file, cache / file,
+                      fs::copy_options::overwrite_existing);
+    }
     ::setenv("CALLIGRAPHY_THREADS", "1", 1);
     const auto result = runStudio("--batch run --config " + quoted(twoClassConfig()) + " --cache " +
                                   quoted(workFolder() / "one-thread-cache") + " --out " +
                                   quoted(out) + " --interrupt-after-generations 1");
     ::unsetenv("CALLIGRAPHY_THREADS");
     ASSERT_EQ(result.status, 130) << result.err;
-    // The cache key is a function of the data and the training settings, not of the classes.
-    const std::string key = summary(whole)["evaluator_cache"]["key"];
+    EXPECT_TRUE(contains(result.err, "0 of 2 cached")) << result.err;
+    EXPECT_FALSE(contains(result.err, "stroke-type classifier: training")) << result.err;
     for (const calligraphy::StrokeClass stroke :
          {calligraphy::StrokeClass::Heng, calligraphy::StrokeClass::DuanPie}) {
-        calligraphy::StrokeEvaluator alone = calligraphy::loadEvaluatorFor(
-            calligraphy::evaluatorPath(workFolder() / "one-thread-cache" / key, stroke), stroke);
+        calligraphy::StrokeEvaluator alone =
+            calligraphy::loadEvaluatorFor(calligraphy::evaluatorPath(cache, stroke), stroke);
         calligraphy::StrokeEvaluator beside = calligraphy::loadEvaluatorFor(
             calligraphy::evaluatorPath(workFolder() / "cache" / key, stroke), stroke);
         EXPECT_EQ(alone.training().epochsRun, beside.training().epochsRun);
