@@ -150,7 +150,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
     std::vector<TrajectoryModel> models;
     models.reserve(candidates.size());
     for (const auto& omega : candidates) {
-        models.push_back(decodeTrajectoryModel(omega, encoding()));
+        models.push_back(decodeTrajectoryModelForSampling(omega, encoding()));
     }
     std::vector<GrayImage> images(total);
     std::vector<char> written(total, 0);

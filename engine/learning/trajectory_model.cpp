@@ -9,6 +9,19 @@
 
 namespace calligraphy {
 
+namespace {
+
+void checkModelVectorSize(const std::vector<double>& omega, TrajectoryEncoding encoding) {
+    if (omega.size() % 6 != 0 || omega.size() < 12) {
+        throw std::invalid_argument(std::string("A ") +
+                                    (encoding == TrajectoryEncoding::Path ? "path " : "") +
+                                    "trajectory model vector has 6T values, T ≥ 2 (got " +
+                                    std::to_string(omega.size()) + ")");
+    }
+}
+
+}  // namespace
+
 const char* trajectoryEncodingName(TrajectoryEncoding encoding) {
     return encoding == TrajectoryEncoding::Path ? "path" : "points";
 }
@@ -59,11 +72,7 @@ DeBounds trajectoryModelBounds(int points, double box, TrajectoryEncoding encodi
 TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega,
                                       TrajectoryEncoding encoding) {
     if (encoding == TrajectoryEncoding::Path) {
-        if (omega.size() % 6 != 0 || omega.size() < 12) {
-            throw std::invalid_argument(
-                "A path trajectory model vector has 6T values, T ≥ 2 (got " +
-                std::to_string(omega.size()) + ")");
-        }
+        checkModelVectorSize(omega, encoding);
         TrajectoryModel model;
         model.encoding = encoding;
         model.genome = omega;
@@ -75,10 +84,7 @@ TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega,
         model.spread = pathGenomePointSpread(omega);
         return model;
     }
-    if (omega.size() % 6 != 0 || omega.size() < 12) {
-        throw std::invalid_argument("A trajectory model vector has 6T values, T ≥ 2 (got " +
-                                    std::to_string(omega.size()) + ")");
-    }
+    checkModelVectorSize(omega, encoding);
     const std::size_t points = omega.size() / 6;
     const std::size_t half = omega.size() / 2;
     TrajectoryModel model;
@@ -87,6 +93,18 @@ TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega,
         model.spread.push_back(
             {omega[half + 3 * t], omega[half + 3 * t + 1], omega[half + 3 * t + 2]});
     }
+    return model;
+}
+
+TrajectoryModel decodeTrajectoryModelForSampling(const std::vector<double>& omega,
+                                                 TrajectoryEncoding encoding) {
+    if (encoding != TrajectoryEncoding::Path) {
+        return decodeTrajectoryModel(omega, encoding);  // its samples are drawn from mean ± spread
+    }
+    checkModelVectorSize(omega, encoding);
+    TrajectoryModel model;
+    model.encoding = encoding;
+    model.genome = omega;
     return model;
 }
 

@@ -61,6 +61,11 @@ DeBounds trajectoryModelBounds(int points, double box = 1.0,
 TrajectoryModel decodeTrajectoryModel(const std::vector<double>& omega,
                                       TrajectoryEncoding encoding = TrajectoryEncoding::Points);
 std::vector<double> encodeTrajectoryModel(const TrajectoryModel& model);
+/// What sampleTrajectory needs of ω, and no more: a path model's `mean` and `spread` are left
+/// empty (its samples are drawn from the genome, and the spread is a 256-sample Monte-Carlo
+/// estimate for display, which per candidate of a generation cost as much as writing it).
+TrajectoryModel decodeTrajectoryModelForSampling(
+    const std::vector<double>& omega, TrajectoryEncoding encoding = TrajectoryEncoding::Points);
 
 /// One sample m ~ N(μ, diag σ²) (Eq. 13). Points: each component drawn from `random` in Eq. 11's
 /// order (x₁, y₁, p₁, x₂, …); a component the normal carries outside the writable range

@@ -54,6 +54,30 @@ TEST(PathGenome, WithoutSpreadEverySampleIsTheMeanPath) {
     }
 }
 
+// The learner decodes each candidate only to sample it: the sampling decode must draw exactly
+// the samples of the full model (the same stream, the same points), for either encoding.
+TEST(PathGenome, TheSamplingDecodeDrawsTheSamplesOfTheFullModel) {
+    for (const TrajectoryEncoding encoding :
+         {TrajectoryEncoding::Path, TrajectoryEncoding::Points}) {
+        const std::vector<double> omega = lShape(kMaxAngleSpread, 0.05);
+        const TrajectoryModel full = decodeTrajectoryModel(omega, encoding);
+        const TrajectoryModel lean = decodeTrajectoryModelForSampling(omega, encoding);
+        Random a(5), b(5);
+        for (int n = 0; n < 20; ++n) {
+            const StrokeTrajectory x = sampleTrajectory(full, PointOrder::AsGiven, a);
+            const StrokeTrajectory y = sampleTrajectory(lean, PointOrder::AsGiven, b);
+            ASSERT_EQ(x.points.size(), y.points.size());
+            for (std::size_t t = 0; t < x.points.size(); ++t) {
+                EXPECT_EQ(x.points[t].x, y.points[t].x);
+                EXPECT_EQ(x.points[t].y, y.points[t].y);
+                EXPECT_EQ(x.points[t].pressure, y.points[t].pressure);
+            }
+        }
+    }
+    EXPECT_THROW(decodeTrajectoryModelForSampling(std::vector<double>(7), TrajectoryEncoding::Path),
+                 std::invalid_argument);
+}
+
 // What the path coordinates are for: a sample varies as a writer would — a bar a little
 // longer, a fold a little steeper — and stays the same stroke, never a zig-zag of jittered
 // points. Every sample of the L goes right, then down, in that order.
