@@ -4,7 +4,7 @@
 <context>
     <name>Split</name>
     <message>
-        <location filename="../ui/dataset/display_names.cpp" line="+61"/>
+        <location filename="../ui/dataset/display_names.cpp" line="+83"/>
         <source>Train</source>
         <extracomment>The training split of the dataset.</extracomment>
         <translation>训练集</translation>
@@ -28,7 +28,7 @@
 <context>
     <name>StrokeClass</name>
     <message>
-        <location line="-57"/>
+        <location line="-79"/>
         <source>horizontal</source>
         <translation>自左向右的平画</translation>
     </message>
@@ -71,6 +71,116 @@
         <location line="+1"/>
         <source>horizontal and curved hook</source>
         <translation>先横后斜弯向右下，末端向上钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vertical</source>
+        <translation>自上而下的直画</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left-falling, medium (250–450 units)</source>
+        <translation>向左下撇出，长短居中（250–450 单位）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dot</source>
+        <translation>短小的点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal and fold</source>
+        <translation>先横后折向下</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rising</source>
+        <translation>自左下向右上挑出</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal and hook</source>
+        <translation>先横，末端向左下钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vertical and hook</source>
+        <translation>先竖，末端向左钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left dot</source>
+        <translation>向左下的点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left-falling and fold</source>
+        <translation>先撇后折向右</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vertical and rising</source>
+        <translation>先竖，末端向右上提</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vertical and bend</source>
+        <translation>先竖后向右弯</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>slanting hook</source>
+        <translation>向右下斜弯，末端向上钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>lying hook</source>
+        <translation>横卧的弯，末端向左上钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left-falling and dot</source>
+        <translation>先撇后点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal, three folds and hook</source>
+        <translation>先横，三次转折，末端钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal, left-falling, bend and hook</source>
+        <translation>先横后撇，再弯，末端钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal, two folds and left-falling</source>
+        <translation>先横，两次转折，末端撇</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal, fold and rising</source>
+        <translation>先横后折竖，末端提</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>curved hook</source>
+        <translation>弯竖，末端向左钩</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal and two folds, or fold and bend</source>
+        <translation>先横，两次转折（或折后弯）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vertical, fold and left-falling, or two folds</source>
+        <translation>先竖，折后撇（或两次转折）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal and three folds</source>
+        <translation>先横，三次转折</translation>
     </message>
     <message>
         <location line="+31"/>
@@ -330,7 +440,7 @@
         <translation>左为机械臂的墨迹，右为字体的字形。与字形的 IoU 为 %1，Chamfer 距离 %2 字体单位，XOR %3 像素（沿中线的圆笔：IoU %4）。</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>its own model</source>
         <translation>其自身的模型</translation>
     </message>
@@ -338,9 +448,10 @@
 <context>
     <name>calligraphy::ui::DatasetBrowser</name>
     <message>
-        <location filename="../ui/dataset/dataset_browser.cpp" line="+66"/>
-        <source>All classes</source>
-        <translation>全部类别</translation>
+        <location filename="../ui/dataset/dataset_browser.cpp" line="+67"/>
+        <source>All types</source>
+        <extracomment>Every stroke type: the nine classes and the others (竖, 点, …).</extracomment>
+        <translation>全部笔画</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -391,7 +502,7 @@
 <context>
     <name>calligraphy::ui::EvaluatorPanel</name>
     <message>
-        <location filename="../ui/evaluator/evaluator_panel.cpp" line="+63"/>
+        <location filename="../ui/evaluator/evaluator_panel.cpp" line="+64"/>
         <source>poor</source>
         <translation>差</translation>
     </message>
@@ -487,12 +598,7 @@
         <translation>训练</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>The classes to train an evaluator for</source>
-        <translation>要训练评估器的笔画类别</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+14"/>
         <source>At most this many epochs; training stops earlier when the held-out loss stops improving</source>
         <translation>最多训练这么多轮；留出集损失不再下降时提前停止</translation>
     </message>
@@ -603,7 +709,12 @@
         <translation>进行验证，查看评分是否随等级变化</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-231"/>
+        <source>The classes and stroke types to train an evaluator for (every type with enough real strokes to learn from)</source>
+        <translation>要训练评估器的笔画类别与笔画类型（凡真实笔画足以学习的类型）</translation>
+    </message>
+    <message>
+        <location line="+232"/>
         <source>Eq. 10 score of graded test strokes</source>
         <translation>分级测试笔画的式 10 评分</translation>
     </message>
@@ -642,7 +753,7 @@
 <context>
     <name>calligraphy::ui::EvolutionPanel</name>
     <message>
-        <location filename="../ui/evolution/evolution_panel.cpp" line="+38"/>
+        <location filename="../ui/evolution/evolution_panel.cpp" line="+39"/>
         <source>%1 · %2</source>
         <extracomment>Under a stroke of the Evolution panel: %1 which individual, %2 its fitness.</extracomment>
         <translation>%1 · %2</translation>
@@ -739,12 +850,7 @@
         <translation>设置</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>The stroke class to learn; it needs a trained evaluator</source>
-        <translation>要学习的笔画类别；需要已训练好的评估器</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+9"/>
         <source>T: points of the trajectory (the paper: 6)</source>
         <translation>T：轨迹的点数（论文：6）</translation>
     </message>
@@ -874,14 +980,19 @@
         <translation>点的顺序</translation>
     </message>
     <message>
-        <location line="-86"/>
-        <location line="+143"/>
+        <location line="-87"/>
+        <location line="+144"/>
         <location line="+27"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
     </message>
     <message>
-        <location line="-83"/>
+        <location line="-123"/>
+        <source>The stroke class or type to learn; it needs a trained evaluator</source>
+        <translation>要学习的笔画类别或类型；需要已训练好的评估器</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Fitness</source>
         <translation>适应度</translation>
     </message>
@@ -1406,7 +1517,7 @@
     <message>
         <location line="+32"/>
         <source>(unclassified)</source>
-        <extracomment>The stroke is in none of the nine classes (e.g. a dot or a plain vertical).</extracomment>
+        <extracomment>The stroke&apos;s cnchar name is none the studio knows (a dataset built from other data).</extracomment>
         <translation>（未分类）</translation>
     </message>
 </context>
@@ -1534,7 +1645,7 @@
         <translation>正在打开运行文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/character_writing/characters_panel.cpp" line="-101"/>
+        <location filename="../ui/character_writing/characters_panel.cpp" line="-102"/>
         <location filename="../ui/session/studio_session_characters.cpp" line="+32"/>
         <source>Writing characters</source>
         <translation>书写汉字</translation>
@@ -1630,13 +1741,13 @@
         <translation>规划机械臂的运动</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+48"/>
         <source>stroke %1 of %2 · %3</source>
         <extracomment>Teaching a character: %1 the stroke&apos;s number, %2 how many strokes, %3 its English name.</extracomment>
         <translation>第 %1 笔，共 %2 笔 · %3</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>&amp;Pause</source>
         <translation>暂停(&amp;P)</translation>
     </message>

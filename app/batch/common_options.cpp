@@ -26,10 +26,10 @@ StrokeClass parseStrokeClass(const std::string& id) {
         return *stroke;
     }
     std::string known;
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         known += (known.empty() ? "" : ", ") + std::string(info.id);
     }
-    throw InputError("unknown stroke class '" + id + "' (known: " + known + ")");
+    throw InputError("unknown stroke class or type '" + id + "' (known: " + known + ")");
 }
 
 std::vector<StrokeClass> chooseClasses(const ParsedOptions& options) {

@@ -61,14 +61,25 @@ int datasetInfo(const std::vector<std::string>& arguments) {
     report["train_size"] = selectionOptions.trainSize;
     report["test_size"] = selectionOptions.testSize;
     report["selection_seed"] = selectionOptions.seed;
-    nlohmann::ordered_json classes = nlohmann::ordered_json::array();
-    for (const StrokeClassInfo& info : strokeClassTable()) {
-        const ClassSelection selection = selectClassSamples(dataset, info.stroke, selectionOptions);
+    // The nine classes, then the other stroke types (issue 15): each learnable one has its sets
+    // as a class has; a rarer one only its counts and the class that writes it.
+    const auto entryFor = [&](const StrokeClassInfo& info) {
         nlohmann::ordered_json entry;
         entry["id"] = info.id;
         entry["hanzi"] = info.hanzi;
         entry["pinyin"] = info.pinyin;
         entry["english"] = info.english;
+        const bool learnable = isLearnable(dataset, info.stroke);
+        if (!isPaperClass(info.stroke)) {
+            entry["learnable"] = learnable;
+            entry["stand_in"] = strokeClassInfo(info.writtenBy).id;
+        }
+        if (!learnable) {
+            entry["train"] = {{"available", dataset.strokesOf(info.stroke, Split::Train).size()}};
+            entry["test"] = {{"available", dataset.strokesOf(info.stroke, Split::Test).size()}};
+            return entry;
+        }
+        const ClassSelection selection = selectClassSamples(dataset, info.stroke, selectionOptions);
         entry["train"] = {{"available", selection.availableTrain},
                           {"real", selection.realTrainCount()},
                           {"augmented", selection.augmentedTrainCount()},
@@ -77,9 +88,15 @@ int datasetInfo(const std::vector<std::string>& arguments) {
         entry["test"] = {{"available", selection.availableTest},
                          {"images", selection.test.size()},
                          {"characters", distinctCharacters(selection.test)}};
-        classes.push_back(entry);
+        return entry;
+    };
+    nlohmann::ordered_json classes = nlohmann::ordered_json::array();
+    nlohmann::ordered_json types = nlohmann::ordered_json::array();
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
+        (isPaperClass(info.stroke) ? classes : types).push_back(entryFor(info));
     }
     report["classes"] = classes;
+    report["types"] = types;
 
     if (options.has("--json")) {
         std::cout << report.dump(2) << "\n";
@@ -96,20 +113,34 @@ int datasetInfo(const std::vector<std::string>& arguments) {
               << "\n\n";
     std::cout << "class         train: available   real  augmented  images  chars"
                  " | test: available  images  chars | name\n";
-    for (const auto& entry : report["classes"]) {
+    const auto printRow = [](const nlohmann::ordered_json& entry) {
         const auto& train = entry["train"];
         const auto& test = entry["test"];
+        const auto count = [](const nlohmann::ordered_json& side, const char* key) {
+            return side.contains(key) ? std::to_string(side[key].get<std::size_t>()) : "-";
+        };
         std::cout << std::left << std::setw(14) << entry["id"].get<std::string>() << std::right
-                  << std::setw(16) << train["available"].get<std::size_t>() << std::setw(7)
-                  << train["real"].get<std::size_t>() << std::setw(11)
-                  << train["augmented"].get<std::size_t>() << std::setw(8)
-                  << train["images"].get<std::size_t>() << std::setw(7)
-                  << train["characters"].get<std::size_t>() << " |" << std::setw(16)
-                  << test["available"].get<std::size_t>() << std::setw(8)
-                  << test["images"].get<std::size_t>() << std::setw(7)
-                  << test["characters"].get<std::size_t>() << " | "
-                  << entry["hanzi"].get<std::string>() << " " << entry["pinyin"].get<std::string>()
-                  << ", " << entry["english"].get<std::string>() << "\n";
+                  << std::setw(16) << count(train, "available") << std::setw(7)
+                  << count(train, "real") << std::setw(11) << count(train, "augmented")
+                  << std::setw(8) << count(train, "images") << std::setw(7)
+                  << count(train, "characters") << " |" << std::setw(16) << count(test, "available")
+                  << std::setw(8) << count(test, "images") << std::setw(7)
+                  << count(test, "characters") << " | " << entry["hanzi"].get<std::string>() << " "
+                  << entry["pinyin"].get<std::string>() << ", "
+                  << entry["english"].get<std::string>();
+        if (entry.contains("learnable") && !entry["learnable"].get<bool>()) {
+            std::cout << " (too few to learn: written by " << entry["stand_in"].get<std::string>()
+                      << ")";
+        }
+        std::cout << "\n";
+    };
+    for (const auto& entry : report["classes"]) {
+        printRow(entry);
+    }
+    std::cout << "\nother stroke types (learnable with at least " << kMinimumLearningStrokes
+              << " real training strokes)\n";
+    for (const auto& entry : report["types"]) {
+        printRow(entry);
     }
     return kExitSuccess;
 }
@@ -123,7 +154,7 @@ std::string numbered(std::size_t index) {
 int datasetExport(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--out", "DIR", "folder to write DIR/<class>/<split>/NNNN.png and DIR/index.csv into"},
-        {"--class", "ID", "only this class (default: all nine)", true},
+        {"--class", "ID", "only this class or stroke type (default: the nine classes)", true},
         kDatasetOption};
     const std::optional<ParsedOptions> parsed =
         parseCommandLine(arguments, specs,

@@ -75,7 +75,7 @@ int exportGallery(const std::vector<std::string>& arguments) {
         if (!fs::is_directory(run)) {
             throw InputError("run folder " + run.string() + " does not exist");
         }
-        for (const StrokeClassInfo& info : strokeClassTable()) {
+        for (const StrokeClassInfo& info : strokeTypeTable()) {
             if (fs::exists(learnedModelPath(run, info.stroke))) {
                 classes.push_back(info.stroke);
             }

@@ -82,7 +82,7 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
     };
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
-        {"run", "[--config FILE | --preset quick|paper] --out DIR [--resume]",
+        {"run", "[--config FILE | --preset quick|paper|characters] --out DIR [--resume]",
          "The main job: the dataset, an evaluator per class (trained, or reused from the "
          "cache when dataset and settings are unchanged), their verification against graded "
          "strokes (Fig. 6), learning each stroke (Algorithm 1), galleries, style variants, "

@@ -44,7 +44,7 @@ ComposedCharacter composeCharacter(const StrokeDataset& dataset, std::uint32_t c
     for (std::uint16_t s = 0; s < record.strokes.size(); ++s) {
         ComposedStroke stroke;
         stroke.type = strokeTypeOf(dataset, {character, s});
-        stroke.writtenBy = strokeTypeTable()[stroke.type].writtenBy;
+        stroke.writtenBy = models.writerOf(static_cast<StrokeClass>(stroke.type));
         // One stream per (seed, character, stroke): composing one character never shifts
         // another's samples.
         const std::uint64_t strokeSeed =
@@ -52,7 +52,8 @@ ComposedCharacter composeCharacter(const StrokeDataset& dataset, std::uint32_t c
         const std::vector<TrajectoryPoint> model =
             modelStroke(models.model(stroke.writtenBy), settings.style, strokeSeed);
         PlacementSettings placement = settings.placement;
-        if (!strokeTypeTable()[stroke.type].learned && placement.prefixes.size() == 1) {
+        if (static_cast<std::size_t>(stroke.writtenBy) != stroke.type &&
+            placement.prefixes.size() == 1) {
             // A stand-in class may have more to it than the type (a hook the type lacks).
             placement.prefixes = kStandInPrefixes;
         }

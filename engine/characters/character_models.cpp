@@ -4,8 +4,12 @@
 
 namespace calligraphy {
 
+StrokeClass CharacterModels::writerOf(StrokeClass type) const {
+    return byType[static_cast<std::size_t>(type)] ? type : strokeClassInfo(type).writtenBy;
+}
+
 const LearnedModel& CharacterModels::model(StrokeClass stroke) const {
-    const auto& found = byClass[static_cast<std::size_t>(stroke)];
+    const auto& found = byType[static_cast<std::size_t>(stroke)];
     if (!found) {
         const StrokeClassInfo& info = strokeClassInfo(stroke);
         throw InputError(run.string() + ": no learned model for class " + std::string(info.id) +
@@ -23,9 +27,9 @@ CharacterModels readCharacterModels(const std::filesystem::path& run) {
     CharacterModels models;
     models.run = run;
     bool any = false;
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         if (std::filesystem::exists(learnedModelPath(run, info.stroke))) {
-            models.byClass[static_cast<std::size_t>(info.stroke)] =
+            models.byType[static_cast<std::size_t>(info.stroke)] =
                 readLearnedModel(run, info.stroke);
             any = true;
         }

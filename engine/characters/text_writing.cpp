@@ -66,7 +66,7 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
     types << "type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels\n";
     for (const TypeSummary& t : result.types) {
         const StrokeTypeInfo& info = strokeTypeTable()[t.type];
-        types << info.id << "," << info.hanzi << "," << strokeClassInfo(info.writtenBy).id << ","
+        types << info.id << "," << info.hanzi << "," << strokeClassInfo(t.writtenBy).id << ","
               << summaryColumns(t.ink) << "\n";
     }
     summary << "what,count,iou,chamfer_units,xor_pixels\n"
@@ -138,6 +138,7 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     std::vector<const GrayImage*> inkCells, glyphCells;
     std::vector<InkComparison> written, roundPen;
     std::map<std::size_t, std::vector<InkComparison>> byType;
+    std::map<std::size_t, StrokeClass> writerOfType;  // one run's models: one writer per type
     for (std::size_t i = 0; i < count; ++i) {
         inkCells.push_back(&sheetInk[i]);
         glyphCells.push_back(&sheetGlyph[i]);
@@ -145,12 +146,13 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
         roundPen.push_back(result.measures[i].roundPen);
         for (const StrokeMeasure& stroke : result.measures[i].strokes) {
             byType[stroke.type].push_back(stroke.ink);
+            writerOfType[stroke.type] = stroke.writtenBy;
         }
     }
     result.written = summarise(written);
     result.roundPen = summarise(roundPen);
     for (const auto& [type, comparisons] : byType) {
-        result.types.push_back({type, summarise(comparisons)});
+        result.types.push_back({type, writerOfType[type], summarise(comparisons)});
     }
     writeColorPngFile(characterSheet(inkCells, glyphCells, job.columns), job.out / "sheet.png");
     writeCsvFiles(dataset, job, result);

@@ -35,6 +35,7 @@ InkSummary summarise(const std::vector<InkComparison>& comparisons);
 /// Per stroke type: how its strokes matched their outlines.
 struct TypeSummary {
     std::size_t type = 0;
+    StrokeClass writtenBy{};  ///< whose model wrote it: the type's own, or its stand-in class
     InkSummary ink;
 };
 

@@ -50,7 +50,13 @@ StrokeTypeClassifier::StrokeTypeClassifier(std::vector<std::string> labels)
 }
 
 int StrokeTypeClassifier::labelOf(StrokeClass stroke) const {
-    return labelOf(std::string(strokeClassInfo(stroke).id));
+    const StrokeClassInfo& info = strokeClassInfo(stroke);
+    if (isPaperClass(stroke)) {
+        return labelOf(std::string(info.id));
+    }
+    // The other types are labelled by their cnchar name (strokeTypeLabelOf), a compound name
+    // for both its parts; the medium 撇 has no label of its own (-1).
+    return stroke == StrokeClass::Pie ? -1 : labelOf(std::string(info.cncharName));
 }
 
 int StrokeTypeClassifier::labelOf(const std::string& name) const {

@@ -43,7 +43,8 @@ class StrokeTypeClassifier {
 
     const std::vector<std::string>& labels() const { return labels_; }
     int labelCount() const { return static_cast<int>(labels_.size()); }
-    /// The label index of a class of the nine, or of a name; -1 when absent.
+    /// The label index of a class or type (a type beyond the nine by its cnchar name), or of a
+    /// name; -1 when absent.
     int labelOf(StrokeClass stroke) const;
     int labelOf(const std::string& name) const;
     int rejectLabel() const { return rejectLabel_; }

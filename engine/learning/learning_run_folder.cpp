@@ -110,7 +110,7 @@ LearningQuality judgeGallery(const std::vector<GrayImage>& gallery,
         recognised += reading.accepted && reading.label == own ? 1 : 0;
     }
     quality.recognisedAsClass = recognised / count;
-    if (judge.knn != nullptr) {
+    if (judge.knn != nullptr && isPaperClass(stroke)) {  // its references are the nine's
         quality.knnRecognised = judge.knn->recognitionRate(gallery, stroke);
     }
     quality.galleryPairwiseDifference = meanPairwiseDifference(gallery);

@@ -1,12 +1,15 @@
 # The main job (`--batch run`): configuration, steps, figures and the report. No Qt: the studio
 # reuses it.
 
-# The shipped presets are compiled in, so `--preset quick|paper` needs no files beside the binary.
+# The shipped presets are compiled in, so `--preset quick|paper|characters` needs no files
+# beside the binary.
 set(_presets ${PROJECT_SOURCE_DIR}/resources/config/quick.json
-             ${PROJECT_SOURCE_DIR}/resources/config/paper.json)
+             ${PROJECT_SOURCE_DIR}/resources/config/paper.json
+             ${PROJECT_SOURCE_DIR}/resources/config/characters.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_presets})
 file(READ ${PROJECT_SOURCE_DIR}/resources/config/quick.json CALLIGRAPHY_PRESET_QUICK)
 file(READ ${PROJECT_SOURCE_DIR}/resources/config/paper.json CALLIGRAPHY_PRESET_PAPER)
+file(READ ${PROJECT_SOURCE_DIR}/resources/config/characters.json CALLIGRAPHY_PRESET_CHARACTERS)
 configure_file(run_config_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/run_config_presets.cpp @ONLY)
 
 calligraphy_engine_module(SOURCES

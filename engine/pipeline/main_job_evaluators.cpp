@@ -103,6 +103,13 @@ void loadDatasetStep(MainJobContext& job) {
     job.dataset = config.dataset == "embedded" ? &defaultDataset() : &job.storage;
     job.results.dataset = identifyDataset(config.dataset);
     job.results.datasetProvenance = provenanceLine(*job.dataset);
+    for (const StrokeClass stroke : config.classes) {
+        try {  // a type too rare to learn is the configuration's error, too
+            requireLearnable(*job.dataset, stroke);
+        } catch (const InputError& error) {
+            throw InputError(std::string("config classes: ") + error.what());
+        }
+    }
     if (config.characters.enabled) {
         // A showcase text the data cannot write is the configuration's error: say so now, not
         // after an hour of learning.

@@ -44,8 +44,9 @@ std::string typeTable(const TextJobResult& benchmark) {
         const StrokeTypeInfo& info = strokeTypeTable()[type.type];
         html << "<tr><td class=\"name\"><span class=\"hanzi\">" << info.hanzi << "</span>"
              << escape(std::string(info.english)) << "</td><td>"
-             << (info.learned ? std::string("its own model")
-                              : std::string(strokeClassInfo(info.writtenBy).hanzi))
+             << (static_cast<std::size_t>(type.writtenBy) == type.type
+                     ? std::string("its own model")
+                     : std::string(strokeClassInfo(type.writtenBy).hanzi))
              << "</td><td>" << type.ink.count << "</td><td"
              << (type.ink.iou < 0.5 ? " class=\"miss\"" : "") << ">" << fixed(type.ink.iou, 2)
              << "</td></tr>\n";

@@ -211,15 +211,16 @@ std::vector<StrokeClass> readClasses(Section& top) {
         return all;
     }
     std::string ids;
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         ids += (ids.empty() ? "" : ", ") + std::string(info.id);
     }
     const std::string expectation =
-        "\"all\" or a non-empty array of distinct class ids (" + ids + ")";
+        "\"all\" (the nine classes) or a non-empty array of distinct class or stroke type ids (" +
+        ids + ")";
     if (!value->is_array() || value->empty()) {
         top.fail("classes", expectation, *value);
     }
-    std::vector<bool> chosen(kStrokeClassCount, false);
+    std::vector<bool> chosen(kStrokeTypeCount, false);
     for (const Json& item : *value) {
         const auto stroke = item.is_string() ? strokeClassFromId(item.get<std::string>())
                                              : std::optional<StrokeClass>{};
@@ -228,10 +229,10 @@ std::vector<StrokeClass> readClasses(Section& top) {
         }
         chosen[static_cast<std::size_t>(*stroke)] = true;
     }
-    std::vector<StrokeClass> classes;  // the paper's order, whatever order the file lists
-    for (const StrokeClass stroke : all) {
-        if (chosen[static_cast<std::size_t>(stroke)]) {
-            classes.push_back(stroke);
+    std::vector<StrokeClass> classes;  // the table's order, whatever order the file lists
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
+        if (chosen[static_cast<std::size_t>(info.stroke)]) {
+            classes.push_back(info.stroke);
         }
     }
     return classes;
@@ -345,7 +346,7 @@ RunConfig loadRunConfig(const fs::path& file) {
 }
 
 std::vector<std::string> presetNames() {
-    return {"quick", "paper"};
+    return {"quick", "paper", "characters"};
 }
 
 std::string presetRunConfigText(std::string_view name) {
@@ -355,7 +356,11 @@ std::string presetRunConfigText(std::string_view name) {
     if (name == "paper") {
         return kPaperPresetText;
     }
-    throw InputError("unknown preset '" + std::string(name) + "' (known: quick, paper)");
+    if (name == "characters") {
+        return kCharactersPresetText;
+    }
+    throw InputError("unknown preset '" + std::string(name) +
+                     "' (known: quick, paper, characters)");
 }
 
 RunConfig presetRunConfig(std::string_view name) {

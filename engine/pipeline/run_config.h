@@ -94,7 +94,7 @@ struct ReportConfig {
 
 struct RunConfig {
     std::string description;
-    std::vector<StrokeClass> classes;  ///< in the paper's order; never empty
+    std::vector<StrokeClass> classes;  ///< classes or types, in the table's order; never empty
     std::uint64_t seed = static_cast<std::uint64_t>(settings::kSeed.integerDefault);
     /// "embedded" or an absolute path (a relative one is resolved when the file is read).
     std::string dataset = "embedded";
@@ -118,7 +118,8 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
 /// Reads FILE; InputError naming it when it is missing or bad.
 RunConfig loadRunConfig(const std::filesystem::path& file);
 
-/// The presets shipped in resources/config/ (compiled in): "quick" and "paper".
+/// The presets shipped in resources/config/ (compiled in): "quick", "paper" and "characters"
+/// (every learnable stroke type at the quick settings, issue 15).
 /// InputError listing them for another name.
 RunConfig presetRunConfig(std::string_view name);
 std::vector<std::string> presetNames();

@@ -43,7 +43,7 @@ fs::path evaluatorFolder(const fs::path& folder) {
 
 std::vector<LearnState> readRuns(const fs::path& runFolder) {
     std::vector<LearnState> runs;
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         if (auto state = readLearningCheckpoint(learningClassFolder(runFolder, info.stroke))) {
             runs.push_back(std::move(*state));
         }
@@ -62,7 +62,7 @@ RunFolderContents readRunFolder(const fs::path& folder) {
     contents.runs = readRuns(mainJob ? folder / "run" : folder);
     if (mainJob) {
         const fs::path models = evaluatorFolder(folder);
-        for (const StrokeClassInfo& info : strokeClassTable()) {
+        for (const StrokeClassInfo& info : strokeTypeTable()) {
             const fs::path file = models / (std::string(info.id) + ".cae");
             if (!models.empty() && fs::exists(file)) {
                 contents.evaluators[info.stroke] = file;

@@ -1,5 +1,7 @@
 #include "strokes/dataset_checks.h"
 
+#include "strokes/training_sets.h"
+
 #include "core/errors.h"
 
 namespace calligraphy {
@@ -7,6 +9,9 @@ namespace calligraphy {
 void requireClassStrokes(const StrokeDataset& dataset, const std::vector<StrokeClass>& classes,
                          const std::string& source) {
     for (const StrokeClass stroke : classes) {
+        if (!isPaperClass(stroke)) {
+            requireLearnable(dataset, stroke);  // a rare type: say what writes it instead
+        }
         const StrokeClassInfo& info = strokeClassInfo(stroke);
         for (const Split split : {Split::Train, Split::Test}) {
             if (dataset.strokesOf(stroke, split).empty()) {

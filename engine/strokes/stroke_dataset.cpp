@@ -19,11 +19,22 @@ StrokeDataset::StrokeDataset(std::map<std::string, std::string> provenance,
       strokeNames_(std::move(strokeNames)),
       characters_(std::move(characters)) {
     for (std::uint32_t c = 0; c < characters_.size(); ++c) {
-        const CharacterRecord& character = characters_[c];
+        CharacterRecord& character = characters_[c];
         for (std::uint16_t s = 0; s < character.strokes.size(); ++s) {
-            if (const auto stroke = character.strokes[s].stroke) {
-                index_[static_cast<std::size_t>(*stroke)][static_cast<std::size_t>(character.split)]
-                    .push_back({c, s});
+            StrokeRecord& stroke = character.strokes[s];
+            // A stroke in a class has that type; the others are typed by name and median —
+            // never as one of the nine, which the data's own class field decides.
+            stroke.type = stroke.stroke;
+            if (!stroke.type && stroke.nameIndex < strokeNames_.size()) {
+                const auto type = strokeTypeOfStroke(strokeNames_[stroke.nameIndex], stroke.median);
+                if (type && !isPaperClass(*type)) {
+                    stroke.type = type;
+                }
+            }
+            if (stroke.type) {
+                index_[static_cast<std::size_t>(*stroke.type)]
+                      [static_cast<std::size_t>(character.split)]
+                          .push_back({c, s});
             }
         }
     }

@@ -24,6 +24,10 @@ struct StrokeRecord {
     Polyline median;                    ///< its centre line, in writing order
     std::uint16_t nameIndex = 0;        ///< into StrokeDataset::strokeNames() (cnchar's name)
     std::optional<StrokeClass> stroke;  ///< its class, if it is in one of the nine
+    /// Its type (strokeTypeOfStroke): its class if it has one, else by name and median (one
+    /// of the types beyond the nine); set by StrokeDataset. Unset for a cnchar name the type
+    /// table does not know, and for a stroke the data leaves out of the class its name has.
+    std::optional<StrokeClass> type;
 };
 
 /// A source character with all its strokes in writing order, whether classified or not, so
@@ -67,7 +71,8 @@ class StrokeDataset {
         return strokeNames_[stroke(ref).nameIndex];
     }
 
-    /// Every stroke of a class on one side of the split, in character order then stroke order.
+    /// Every stroke of a class or type on one side of the split, in character order then stroke
+    /// order.
     const std::vector<StrokeRef>& strokesOf(StrokeClass stroke, Split split) const {
         return index_[static_cast<std::size_t>(stroke)][static_cast<std::size_t>(split)];
     }
@@ -81,7 +86,7 @@ class StrokeDataset {
     std::map<std::string, std::string> provenance_;
     std::vector<std::string> strokeNames_;
     std::vector<CharacterRecord> characters_;
-    std::array<std::array<std::vector<StrokeRef>, 2>, kStrokeClassCount> index_;
+    std::array<std::array<std::vector<StrokeRef>, 2>, kStrokeTypeCount> index_;
 };
 
 /// UTF-8 encoding of one code point.

@@ -1,5 +1,7 @@
 #include "strokes/training_sets.h"
 
+#include "core/errors.h"
+
 #include <algorithm>
 
 #include "core/parallel.h"
@@ -34,8 +36,36 @@ std::vector<StrokeRef> drawWithoutReplacement(std::vector<StrokeRef> pool, std::
 
 }  // namespace
 
+bool isLearnable(const StrokeDataset& dataset, StrokeClass stroke) {
+    return dataset.strokesOf(stroke, Split::Train).size() >= kMinimumLearningStrokes;
+}
+
+void requireLearnable(const StrokeDataset& dataset, StrokeClass stroke) {
+    if (isLearnable(dataset, stroke)) {
+        return;
+    }
+    const StrokeClassInfo& info = strokeClassInfo(stroke);
+    const std::size_t count = dataset.strokesOf(stroke, Split::Train).size();
+    throw InputError("stroke type " + std::string(info.id) + " (" + std::string(info.hanzi) +
+                     ") has " + std::to_string(count) + " real training stroke" +
+                     (count == 1 ? "" : "s") + ", too few to learn from (at least " +
+                     std::to_string(kMinimumLearningStrokes) + "): characters write it with " +
+                     std::string(strokeClassInfo(info.writtenBy).id) + "'s model");
+}
+
+std::vector<StrokeClass> learnableStrokeTypes(const StrokeDataset& dataset) {
+    std::vector<StrokeClass> types;
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
+        if (isLearnable(dataset, info.stroke)) {
+            types.push_back(info.stroke);
+        }
+    }
+    return types;
+}
+
 ClassSelection selectClassSamples(const StrokeDataset& dataset, StrokeClass stroke,
                                   const SelectionOptions& options) {
+    requireLearnable(dataset, stroke);
     ClassSelection selection;
     selection.stroke = stroke;
     const std::vector<StrokeRef>& trainPool = dataset.strokesOf(stroke, Split::Train);

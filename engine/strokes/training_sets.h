@@ -36,12 +36,25 @@ struct ClassSelection {
     std::size_t augmentedTrainCount() const;
 };
 
+/// The fewest real training-side strokes a class or type is learned from (the stroke-type
+/// classifier's minimum for a label too): below it, augmented copies of a handful of strokes
+/// would only teach the evaluator those few.
+inline constexpr std::size_t kMinimumLearningStrokes = 20;
+
+/// Whether the dataset has enough real strokes of a type to learn it (kMinimumLearningStrokes).
+bool isLearnable(const StrokeDataset& dataset, StrokeClass stroke);
+/// InputError unless isLearnable: naming the type, its count and the class that stands in.
+void requireLearnable(const StrokeDataset& dataset, StrokeClass stroke);
+/// The types the dataset can learn, the nine classes first, in the table's order.
+std::vector<StrokeClass> learnableStrokeTypes(const StrokeDataset& dataset);
+
 /// Chooses a class's training and test samples, deterministically for a seed:
 ///  - training: `trainSize` real strokes drawn without replacement from the training side when
 ///    there are enough; otherwise every real one plus augmented copies of uniformly drawn real
 ///    training strokes (drawAugmentation) up to `trainSize`;
 ///  - test: up to `testSize` real strokes drawn from the test side, never augmented.
-/// No test character ever contributes to training (the split is by character).
+/// No test character ever contributes to training (the split is by character). InputError for a
+/// type too rare to learn (requireLearnable).
 ClassSelection selectClassSamples(const StrokeDataset& dataset, StrokeClass stroke,
                                   const SelectionOptions& options = {});
 

@@ -29,7 +29,7 @@ inline CharacterModels medianModels(const StrokeDataset& dataset, const char* ow
         learned.order = PointOrder::AsGiven;
         learned.model.mean = trajectoryAlongMedian(dataset.stroke(ref).median, 6, 2.0).points;
         learned.model.spread.assign(6, TrajectoryPoint{0.01, 0.01, 0.2});
-        models.byClass[static_cast<std::size_t>(info.stroke)] = learned;
+        models.byType[static_cast<std::size_t>(info.stroke)] = learned;
     }
     return models;
 }

@@ -22,8 +22,7 @@ TEST(StrokeTypes, NineClassesFirstWithTheirIds) {
         const StrokeTypeInfo& type = table[static_cast<std::size_t>(info.stroke)];
         EXPECT_EQ(type.id, info.id);
         EXPECT_EQ(type.hanzi, info.hanzi);
-        ASSERT_TRUE(type.learned.has_value());
-        EXPECT_EQ(*type.learned, info.stroke);
+        EXPECT_TRUE(isPaperClass(type.stroke));
         EXPECT_EQ(type.writtenBy, info.stroke);
     }
     std::set<std::string_view> ids;
@@ -49,7 +48,7 @@ TEST(StrokeTypes, EveryStrokeOfTheDatasetHasOne) {
             if (stroke.stroke) {
                 EXPECT_EQ(type, static_cast<std::size_t>(*stroke.stroke));
             } else {
-                EXPECT_FALSE(info.learned.has_value());
+                EXPECT_FALSE(isPaperClass(info.stroke));
                 const std::string& name = dataset.strokeNames()[stroke.nameIndex];
                 EXPECT_EQ(info.cncharName, name) << characters[c].utf8() << " " << s;
             }

@@ -95,7 +95,7 @@ TEST(BatchCli, BadInputExitsWithStatusTwoAndOneLineReason) {
         {"--batch frobnicate", "unknown batch command 'frobnicate'"},
         {"--batch dataset info --colour", "unknown option --colour"},
         {"--batch dataset export", "missing required option --out"},
-        {"--batch dataset export --out x --class pie", "unknown stroke class 'pie'"},
+        {"--batch dataset export --out x --class bogus", "unknown stroke class or type 'bogus'"},
         {"--batch dataset info --dataset '" + (folder / "corrupt.csds").string() + "'",
          "corrupt.csds"},
         {"--batch dataset info --dataset /nonexistent.csds", "/nonexistent.csds: no such file"},

@@ -1,6 +1,7 @@
 // `--batch write-text` and `character-benchmark` through the real binary, with models that a
 // tiny real learning run makes (heng only: 一二三 and 十 need no other class, since 竖 is
-// written by heng's model), and bad input: text, models, box.
+// written by heng's model; then 竖 learnt as a type of its own, which takes over), and bad
+// input: text, models, box.
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,47 @@ const fs::path& run() {
         return path;
     }();
     return folder;
+}
+
+// A stroke type beyond the nine goes through the same pipeline as a class (issue 15): its own
+// evaluator and its own learnt model, which then writes its strokes instead of the stand-in.
+TEST(BatchWriteText, ATypeLearntOfItsOwnWritesItsStrokes) {
+    const fs::path models = workFolder() / "shu-models", withShu = workFolder() / "run-shu";
+    fs::create_directories(withShu);
+    fs::copy(run() / "heng", withShu / "heng", fs::copy_options::recursive);
+    const auto trained =
+        runStudio("--batch train-evaluator --class shu --epochs 1 --out " + quoted(models));
+    ASSERT_EQ(trained.status, 0) << trained.err;
+    EXPECT_TRUE(fs::exists(models / "shu.cae"));
+    const auto classifier = runStudio(
+        "--batch train-classifier --per-type 10 --fakes 60 --epochs 1 --out " + quoted(models));
+    ASSERT_EQ(classifier.status, 0) << classifier.err;
+    const auto learnt =
+        runStudio("--batch learn --models " + quoted(models) + " --out " + quoted(withShu) +
+                  " --class shu --generations 6 --population 6 --samples 2 "
+                  "--fitness paper --seed 2");
+    ASSERT_EQ(learnt.status, 0) << learnt.err;
+    EXPECT_TRUE(fs::exists(withShu / "shu" / "model.json"));
+
+    const fs::path out = workFolder() / "text-shu";
+    const auto result = runStudio("--batch write-text --models " + quoted(withShu) +
+                                  " --text 十 --pixels 128 --out " + quoted(out));
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto strokes = readLines(out / "strokes.csv");
+    ASSERT_EQ(strokes.size(), 3u);
+    EXPECT_EQ(strokes[1].rfind("十,U+5341,1,heng,heng,", 0), 0u) << strokes[1];
+    EXPECT_EQ(strokes[2].rfind("十,U+5341,2,shu,shu,", 0), 0u) << strokes[2];
+    const auto types = readLines(out / "types.csv");
+    ASSERT_EQ(types.size(), 3u);
+    EXPECT_EQ(types[2].rfind("shu,竖,shu,", 0), 0u) << types[2];
+
+    // A type too rare to learn is refused, naming it, its count and its stand-in.
+    const auto rare = runStudio("--batch train-evaluator --class hengzhezhezhe --epochs 1 --out " +
+                                quoted(workFolder() / "rare"));
+    EXPECT_EQ(rare.status, 2);
+    EXPECT_NE(rare.err.find("hengzhezhezhe (横折折折) has 1 real training stroke,"),
+              std::string::npos)
+        << rare.err;
 }
 
 TEST(BatchWriteText, WritesImagesSheetAndMetrics) {

@@ -8,6 +8,8 @@
 
 #include "core/errors.h"
 #include "pipeline/run_config.h"
+#include "strokes/dataset_file.h"
+#include "strokes/training_sets.h"
 #include "support/test_files.h"
 
 using namespace calligraphy;
@@ -47,8 +49,22 @@ TEST(RunConfig, TheQuickPresetIsTheSamePipelineSmaller) {
     EXPECT_DOUBLE_EQ(quick.learning.Cr, paper.learning.Cr);
     EXPECT_LT(quick.learning.generations * quick.learning.population * quick.learning.samples,
               paper.learning.generations * paper.learning.population * paper.learning.samples / 10);
-    EXPECT_NE(errorMessage<InputError>([] { presetRunConfig("slow"); }).find("quick, paper"),
-              std::string::npos);
+    EXPECT_NE(
+        errorMessage<InputError>([] { presetRunConfig("slow"); }).find("quick, paper, characters"),
+        std::string::npos);
+}
+
+// The characters preset learns every stroke type the shipped data can teach (issue 15), at the
+// quick preset's settings: the list in characters.json is exactly the learnable types.
+TEST(RunConfig, TheCharactersPresetLearnsEveryLearnableTypeQuickly) {
+    const RunConfig characters = presetRunConfig("characters");
+    const RunConfig quick = presetRunConfig("quick");
+    EXPECT_EQ(characters.classes, learnableStrokeTypes(defaultDataset()));
+    EXPECT_GT(characters.classes.size(), 25u);
+    EXPECT_EQ(characters.learning.generations, quick.learning.generations);
+    EXPECT_EQ(characters.learning.population, quick.learning.population);
+    EXPECT_EQ(characters.evaluator.epochs, quick.evaluator.epochs);
+    EXPECT_TRUE(characters.characters.enabled);
 }
 
 TEST(RunConfig, AnEmptyObjectTakesEveryDefault) {
@@ -106,7 +122,7 @@ TEST(RunConfig, EachBadValueNamesItsKey) {
         {R"({"report": {"colour": "red"}})", "\"report.colour\" is not a known key"},
         {R"({"seed": -1})", "\"seed\""},
         {R"({"seed": 18446744073709551615})", "\"seed\""},
-        {R"({"classes": ["heng", "nosuch"]})", "\"classes\" must be \"all\" or"},
+        {R"({"classes": ["heng", "nosuch"]})", "\"classes\" must be \"all\" (the nine classes) or"},
         {R"({"classes": ["heng", "heng"]})", "\"classes\""},
         {R"({"classes": []})", "\"classes\""},
         {R"({"classes": "some"})", "\"classes\""},

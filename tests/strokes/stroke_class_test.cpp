@@ -94,3 +94,54 @@ TEST(StrokeClass, ShippedStrokesCarryTheClassTheRulesGive) {
     }
     EXPECT_EQ(checked, dataset.strokeCount());
 }
+
+// Every stroke type (issue 15): the nine classes first, then the others with ids of their own;
+// a stroke in no class gets its type from its name, split by the median where it is compound.
+TEST(StrokeType, TheTableExtendsTheNineClasses) {
+    const auto& types = strokeTypeTable();
+    ASSERT_EQ(types.size(), static_cast<std::size_t>(kStrokeTypeCount));
+    for (std::size_t i = 0; i < types.size(); ++i) {
+        EXPECT_EQ(static_cast<std::size_t>(types[i].stroke), i);
+        EXPECT_EQ(strokeClassFromId(types[i].id), types[i].stroke) << types[i].id;
+        EXPECT_EQ(isPaperClass(types[i].stroke), i < 9u);
+        EXPECT_TRUE(isPaperClass(types[i].writtenBy)) << types[i].id;
+        if (i < 9u) {
+            EXPECT_EQ(types[i].id, strokeClassTable()[i].id);
+            EXPECT_EQ(types[i].writtenBy, types[i].stroke);
+        }
+    }
+}
+
+TEST(StrokeType, NamesAndMediansGiveTheType) {
+    const Polyline any = verticalLine(300);
+    EXPECT_EQ(strokeTypeOfStroke("横", any), StrokeClass::Heng);  // a class is its own type
+    EXPECT_EQ(strokeTypeOfStroke("撇", verticalLine(300)), StrokeClass::Pie);
+    EXPECT_EQ(strokeTypeOfStroke("撇", verticalLine(500)), StrokeClass::ChangPie);
+    EXPECT_EQ(strokeTypeOfStroke("横撇|横钩", verticalLine(100)), StrokeClass::HengGou);
+    EXPECT_EQ(strokeTypeOfStroke("横撇|横钩", verticalLine(300)), StrokeClass::HengPie);
+    EXPECT_EQ(strokeTypeOfStroke("斜钩|卧钩", verticalLine(400)), StrokeClass::XieGou);
+    EXPECT_EQ(strokeTypeOfStroke("斜钩|卧钩", verticalLine(200)), StrokeClass::WoGou);
+    const Polyline wide{{100, 500}, {500, 500}}, narrow{{100, 500}, {300, 500}};
+    EXPECT_EQ(strokeTypeOfStroke("横折折折钩|横撇弯钩", wide), StrokeClass::HengZheZheZheGou);
+    EXPECT_EQ(strokeTypeOfStroke("横折折折钩|横撇弯钩", narrow), StrokeClass::HengPieWanGou);
+    EXPECT_EQ(strokeTypeOfStroke("竖", any), StrokeClass::Shu);
+    EXPECT_EQ(strokeTypeOfStroke("点2", any), StrokeClass::ZuoDian);
+    EXPECT_EQ(strokeTypeOfStroke("横折折|横折弯", any), StrokeClass::HengZheZhe);
+    EXPECT_EQ(strokeTypeOfStroke("not a stroke", any), std::nullopt);
+}
+
+// The dataset indexes every stroke by its type, so a type's strokes are found as a class's are.
+TEST(StrokeType, TheShippedDatasetIndexesEveryStrokeByType) {
+    const StrokeDataset& dataset = defaultDataset();
+    std::size_t indexed = 0;
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
+        for (const Split split : {Split::Train, Split::Test}) {
+            for (const StrokeRef& ref : dataset.strokesOf(info.stroke, split)) {
+                ASSERT_EQ(dataset.stroke(ref).type, info.stroke);
+                ++indexed;
+            }
+        }
+    }
+    EXPECT_EQ(indexed, dataset.strokeCount());
+    EXPECT_GT(dataset.strokesOf(StrokeClass::Shu, Split::Train).size(), 10000u);
+}

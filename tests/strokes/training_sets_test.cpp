@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "core/errors.h"
 #include "strokes/dataset_builder.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
@@ -120,4 +121,35 @@ TEST(TrainingSets, AugmentedImageDiffersFromItsSourceButStaysClose) {
     }
     EXPECT_GT(difference, 0.05 * ink) << "augmentation changed nothing";
     EXPECT_LT(difference, 1.5 * ink) << "augmentation destroyed the stroke";
+}
+
+// A stroke type is learned from its real strokes like a class (issue 15): 竖 has thousands,
+// 横钩 (the short part of 横撇|横钩) hundreds; one too rare to learn from is refused with what
+// stands in for it.
+TEST(TrainingSets, TypesBeyondTheNineHaveSetsAndTheRareOnesAreRefused) {
+    const StrokeDataset& dataset = defaultDataset();
+    for (const StrokeClass type : {StrokeClass::Shu, StrokeClass::HengGou, StrokeClass::WoGou}) {
+        const ClassSelection selection = selectClassSamples(dataset, type);
+        EXPECT_EQ(selection.train.size(), 500u) << strokeClassId(type);
+        EXPECT_GT(selection.test.size(), 0u) << strokeClassId(type);
+        for (const SampleSpec& sample : selection.train) {
+            ASSERT_EQ(dataset.stroke(sample.source).type, type);
+            ASSERT_EQ(dataset.character(sample.source).split, Split::Train);
+        }
+    }
+    EXPECT_TRUE(isLearnable(dataset, StrokeClass::Shu));
+    EXPECT_FALSE(isLearnable(dataset, StrokeClass::HengZheZheZhe));
+    try {
+        selectClassSamples(dataset, StrokeClass::HengZheZheZhe);
+        ADD_FAILURE() << "a type with one stroke in all was learned from";
+    } catch (const InputError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("hengzhezhezhe (横折折折)"), std::string::npos) << message;
+        EXPECT_NE(message.find("changpie's model"), std::string::npos) << message;
+    }
+    const std::vector<StrokeClass> learnable = learnableStrokeTypes(dataset);
+    ASSERT_GE(learnable.size(), 9u);
+    for (std::size_t i = 0; i < 9; ++i) {
+        EXPECT_EQ(learnable[i], strokeClassTable()[i].stroke);  // the nine classes first
+    }
 }

@@ -35,7 +35,7 @@ const StrokeDataset& dataset() {
 std::size_t expectedCount(std::optional<StrokeClass> stroke, std::optional<Split> split,
                           const std::set<char32_t>& characters = {}) {
     std::size_t count = 0;
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         for (const Split side : {Split::Train, Split::Test}) {
             if ((stroke && info.stroke != *stroke) || (split && side != *split)) {
                 continue;
@@ -82,30 +82,25 @@ class DatasetBrowserTest : public ::testing::Test {
     QLineEdit* search_ = nullptr;
 };
 
-TEST_F(DatasetBrowserTest, ShowsEveryClassifiedStroke) {
-    std::size_t classified = 0;
-    for (const CharacterRecord& character : dataset().characters()) {
-        for (const StrokeRecord& stroke : character.strokes) {
-            classified += stroke.stroke.has_value() ? 1 : 0;
-        }
-    }
+TEST_F(DatasetBrowserTest, ShowsEveryStrokeOfEveryType) {
     EXPECT_EQ(rows(), expectedCount(std::nullopt, std::nullopt));
-    EXPECT_EQ(rows(), classified);
-    EXPECT_GT(rows(), 30000u);  // DESIGN.md: ≈33,600 classified strokes
+    EXPECT_EQ(rows(), dataset().strokeCount());  // every stroke of the shipped data has a type
     EXPECT_EQ(view_->viewMode(), QListView::IconMode);
     EXPECT_TRUE(view_->uniformItemSizes());
 }
 
-TEST_F(DatasetBrowserTest, ClassComboListsAllClassesThenTheNine) {
-    ASSERT_EQ(classFilter_->count(), 1 + kStrokeClassCount);
-    EXPECT_EQ(classFilter_->itemText(0), QStringLiteral("All classes"));
+TEST_F(DatasetBrowserTest, TypeComboListsAllThenTheNineClassesThenTheOtherTypes) {
+    ASSERT_EQ(classFilter_->count(), 1 + kStrokeTypeCount);
+    EXPECT_EQ(classFilter_->itemText(0), QStringLiteral("All types"));
+    EXPECT_TRUE(classFilter_->itemText(1 + static_cast<int>(StrokeClass::Shu))
+                    .startsWith(QStringLiteral("竖")));
     EXPECT_TRUE(classFilter_->itemText(7).startsWith(QStringLiteral("横折钩")));
     EXPECT_TRUE(classFilter_->itemText(7).contains(QStringLiteral("horizontal, fold and hook")));
     EXPECT_EQ(splitFilter_->count(), 3);
 }
 
 TEST_F(DatasetBrowserTest, ClassAndSplitFiltersKeepExactlyTheirStrokes) {
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         classFilter_->setCurrentIndex(1 + static_cast<int>(info.stroke));
         splitFilter_->setCurrentIndex(0);
         EXPECT_EQ(rows(), expectedCount(info.stroke, std::nullopt)) << info.id;
@@ -183,7 +178,7 @@ TEST_F(DatasetBrowserTest, SelectStrokeClearsFiltersThatHideIt) {
 }
 
 TEST(DisplayNamesTest, EnglishSourcesMatchTheEngine) {
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         EXPECT_EQ(std::string(strokeClassEnglishSource(info.stroke)), std::string(info.english));
     }
 }

@@ -245,9 +245,11 @@ void CharactersPanel::showCharacter(int index) {
         auto* type = new QTableWidgetItem(typeLabel(stroke.type));
         type->setToolTip(fromView(info.english));
         strokes_->setItem(row, 1, type);
-        strokes_->setItem(row, 2,
-                          new QTableWidgetItem(info.learned ? tr("its own model")
-                                                            : strokeClassLabel(stroke.writtenBy)));
+        strokes_->setItem(
+            row, 2,
+            new QTableWidgetItem(static_cast<std::size_t>(stroke.writtenBy) == stroke.type
+                                     ? tr("its own model")
+                                     : strokeClassLabel(stroke.writtenBy)));
         strokes_->setItem(row, 3, new QTableWidgetItem(QString::number(stroke.ink.iou, 'f', 2)));
     }
 }

@@ -63,8 +63,9 @@ DatasetBrowser::DatasetBrowser(const StrokeDataset& dataset, QWidget* parent) : 
 QWidget* DatasetBrowser::createFilterBar() {
     classFilter_ = new QComboBox;
     classFilter_->setObjectName(QStringLiteral("classFilter"));
-    classFilter_->addItem(tr("All classes"), kAny);
-    for (const StrokeClassInfo& info : strokeClassTable()) {
+    //: Every stroke type: the nine classes and the others (竖, 点, …).
+    classFilter_->addItem(tr("All types"), kAny);
+    for (const StrokeClassInfo& info : strokeTypeTable()) {
         classFilter_->addItem(strokeClassLabel(info.stroke), static_cast<int>(info.stroke));
     }
 

@@ -10,7 +10,7 @@ namespace {
 
 // The engine has no Qt and so no tr(): its English names are repeated here, marked for
 // lupdate, and looked up by class (stroke_class_names_test checks they match the engine).
-constexpr std::array<const char*, kStrokeClassCount> kEnglishNames{{
+constexpr std::array<const char*, kStrokeTypeCount> kEnglishNames{{
     QT_TRANSLATE_NOOP("StrokeClass", "horizontal"),
     QT_TRANSLATE_NOOP("StrokeClass", "short left-falling"),
     QT_TRANSLATE_NOOP("StrokeClass", "long left-falling"),
@@ -20,6 +20,28 @@ constexpr std::array<const char*, kStrokeClassCount> kEnglishNames{{
     QT_TRANSLATE_NOOP("StrokeClass", "horizontal, fold and hook"),
     QT_TRANSLATE_NOOP("StrokeClass", "vertical, fold and curved hook"),
     QT_TRANSLATE_NOOP("StrokeClass", "horizontal and curved hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "vertical"),
+    QT_TRANSLATE_NOOP("StrokeClass", "left-falling, medium (250–450 units)"),
+    QT_TRANSLATE_NOOP("StrokeClass", "dot"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal and fold"),
+    QT_TRANSLATE_NOOP("StrokeClass", "rising"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal and hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "vertical and hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "left dot"),
+    QT_TRANSLATE_NOOP("StrokeClass", "left-falling and fold"),
+    QT_TRANSLATE_NOOP("StrokeClass", "vertical and rising"),
+    QT_TRANSLATE_NOOP("StrokeClass", "vertical and bend"),
+    QT_TRANSLATE_NOOP("StrokeClass", "slanting hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "lying hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "left-falling and dot"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal, three folds and hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal, left-falling, bend and hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal, two folds and left-falling"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal, fold and rising"),
+    QT_TRANSLATE_NOOP("StrokeClass", "curved hook"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal and two folds, or fold and bend"),
+    QT_TRANSLATE_NOOP("StrokeClass", "vertical, fold and left-falling, or two folds"),
+    QT_TRANSLATE_NOOP("StrokeClass", "horizontal and three folds"),
 }};
 
 QString fromView(std::string_view text) {

@@ -78,12 +78,12 @@ void StrokeDetailPanel::showStroke(StrokeRef ref) {
     stroke_ = ref;
     image_->setImage(toQImage(renderStrokeImage(record.outline)));
     character_->setCharacter(character, ref.stroke);
-    if (record.stroke) {
-        className_->setText(strokeClassHanzi(*record.stroke));
-        pinyin_->setText(strokeClassPinyin(*record.stroke));
-        english_->setText(strokeClassEnglish(*record.stroke));
+    if (record.type) {
+        className_->setText(strokeClassHanzi(*record.type));
+        pinyin_->setText(strokeClassPinyin(*record.type));
+        english_->setText(strokeClassEnglish(*record.type));
     } else {
-        //: The stroke is in none of the nine classes (e.g. a dot or a plain vertical).
+        //: The stroke's cnchar name is none the studio knows (a dataset built from other data).
         className_->setText(tr("(unclassified)"));
         pinyin_->clear();
         english_->clear();

@@ -22,7 +22,7 @@ StrokeListModel::StrokeListModel(const StrokeDataset& dataset, QObject* parent)
     for (std::size_t c = 0; c < characters.size(); ++c) {
         const auto& strokes = characters[c].strokes;
         for (std::size_t s = 0; s < strokes.size(); ++s) {
-            if (strokes[s].stroke.has_value()) {
+            if (strokes[s].type.has_value()) {
                 strokes_.push_back({static_cast<std::uint32_t>(c), static_cast<std::uint16_t>(s)});
             }
         }
@@ -64,7 +64,7 @@ QVariant StrokeListModel::data(const QModelIndex& index, int role) const {
         case Qt::ToolTipRole:
             return toolTip(ref);
         case StrokeClassRole:
-            return static_cast<int>(*dataset_.stroke(ref).stroke);
+            return static_cast<int>(*dataset_.stroke(ref).type);
         case SplitRole:
             return static_cast<int>(character.split);
         case CodepointRole:

@@ -29,6 +29,7 @@
 #include "dataset/display_names.h"
 #include "dataset/gray_image_conversion.h"
 #include "session/studio_session.h"
+#include "strokes/training_sets.h"
 #include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
 #include "widgets/setting_spin_box.h"
@@ -176,10 +177,12 @@ QWidget* EvaluatorPanel::createTrainingBox() {
     auto* box = new QGroupBox(tr("Training"));
     classes_ = new QListWidget;
     classes_->setObjectName(QStringLiteral("trainClasses"));
-    classes_->setToolTip(tr("The classes to train an evaluator for"));
-    for (const StrokeClassInfo& info : strokeClassTable()) {
-        auto* item = new QListWidgetItem(strokeClassLabel(info.stroke), classes_);
-        item->setData(Qt::UserRole, static_cast<int>(info.stroke));
+    classes_->setToolTip(
+        tr("The classes and stroke types to train an evaluator for (every type with enough "
+           "real strokes to learn from)"));
+    for (const StrokeClass stroke : learnableStrokeTypes(session_.dataset())) {
+        auto* item = new QListWidgetItem(strokeClassLabel(stroke), classes_);
+        item->setData(Qt::UserRole, static_cast<int>(stroke));
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(Qt::Unchecked);
     }

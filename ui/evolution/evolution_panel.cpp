@@ -17,6 +17,7 @@
 #include "dataset/gray_image_conversion.h"
 #include "evolution/fitness_chart.h"
 #include "session/studio_session.h"
+#include "strokes/training_sets.h"
 #include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
 #include "widgets/setting_spin_box.h"
@@ -190,10 +191,10 @@ QWidget* EvolutionPanel::createSettingsForm() {
     auto* form = new QFormLayout(box);
     stroke_ = new QComboBox;
     stroke_->setObjectName(QStringLiteral("learnClass"));
-    for (const StrokeClassInfo& info : strokeClassTable()) {
-        stroke_->addItem(strokeClassLabel(info.stroke), static_cast<int>(info.stroke));
+    for (const StrokeClass stroke : learnableStrokeTypes(session_.dataset())) {
+        stroke_->addItem(strokeClassLabel(stroke), static_cast<int>(stroke));
     }
-    stroke_->setToolTip(tr("The stroke class to learn; it needs a trained evaluator"));
+    stroke_->setToolTip(tr("The stroke class or type to learn; it needs a trained evaluator"));
     points_ = settingSpinBox(settings::kPoints, tr("T: points of the trajectory (the paper: 6)"));
     population_ = settingSpinBox(settings::kPopulation, tr("Np: population size (the paper: 60)"));
     generations_ = settingSpinBox(settings::kGenerations, tr("G: generations (the paper: 2000)"));

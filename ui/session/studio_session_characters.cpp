@@ -22,7 +22,7 @@ CharacterModels StudioSession::sessionCharacterModels() const {
         // Through model.json's own text, so a session's model composes exactly as the file
         // `learn` writes for it would.
         const StrokeClass stroke = run.state.settings.stroke;
-        models.byClass[static_cast<std::size_t>(stroke)] = parseLearnedModelJson(
+        models.byType[static_cast<std::size_t>(stroke)] = parseLearnedModelJson(
             trajectoryModelJson(run.state), "the session's " + strokeClassId(stroke) + " run");
     }
     return models;
