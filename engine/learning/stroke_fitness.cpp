@@ -210,6 +210,11 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
             const StrokeTypeReading reading = guide_.classifier->reading(probabilities[s]);
             m.readAsClass = written[s] && reading.accepted && reading.label == label;
             m.quality = classSampleQuality(m, *guide_.priors);
+        } else if (guided) {
+            // A type the classifier has no label for (the medium 撇): the real strokes' size,
+            // direction and motion still shape it, the evaluator alone says what it is.
+            m.classProbability = written[s] ? 1.0 : 0.0;
+            m.quality = classSampleQuality(m, *guide_.priors);
         } else {
             m.quality = m.score;
         }

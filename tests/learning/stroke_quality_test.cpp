@@ -443,3 +443,28 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     EXPECT_GE(quality.extentInRange, 0.0);
     EXPECT_GT(quality.meanLengthMm, 0.0);
 }
+
+// A type the classifier has no label for (the medium 撇, issue 15) is still learnt by the class
+// fitness: every written sample counts as of the type, and the real strokes' size, direction
+// and motion grade it — its quality is not merely the evaluator's score.
+TEST(ClassFitness, ATypeWithoutALabelIsStillShapedByItsRealStrokes) {
+    ASSERT_EQ(tinyClassifier().labelOf(StrokeClass::Pie), -1);
+    const auto writer = makeStrokeWriter(WriterKind::Kinematic);
+    const StrokePriors pie = measureStrokePriors(defaultDataset(), StrokeClass::Pie);
+    StrokeFitness fitness(*writer, hengEvaluator(), 6, 6, PointOrder::AsGiven, FitnessKind::Class);
+    fitness.setGuide({&tinyClassifier(), &pie});
+    Random random(5);
+    const std::vector<double> member = fitness.initialMember(random);
+    fitness.fitnessFrom({member}, 6, 9);
+    int graded = 0, below = 0;
+    for (const SampleMeasure& m : fitness.lastMeasuresOf(0)) {
+        if (m.score > 0) {
+            ++graded;
+            EXPECT_EQ(m.classProbability, 1.0);
+            EXPECT_LE(m.quality, m.score + 1e-12);
+            below += m.quality < m.score - 1e-9 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(graded, 0);
+    EXPECT_GT(below, 0);  // its direction and size count
+}
