@@ -45,7 +45,7 @@ std::string historyCsv(const TrainingRecord& record) {
 int trainEvaluators(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--out", "MODELS", "folder for MODELS/<class>.cae and MODELS/<class>.history.csv"},
-        {"--class", "ID", "train only this class (default: all nine)", true},
+        {"--class", "ID", "train only this class or stroke type (default: the nine classes)", true},
         settingOption(settings::kEvaluatorEpochs),
         settingOption(settings::kEvaluatorBatch),
         settingOption(settings::kEvaluatorPatience),
@@ -240,7 +240,7 @@ int evaluateEvaluators(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
         {"--out", "DIR", "folder for the scores, summary and box plots"},
-        {"--class", "ID", "only this class (default: all nine)", true},
+        {"--class", "ID", "only this class or stroke type (default: the nine classes)", true},
         {"--seed", "S", "seed of the graded-stroke distortions (default 20190610)"},
         kDatasetOption};
     const std::optional<ParsedOptions> parsed = parseCommandLine(

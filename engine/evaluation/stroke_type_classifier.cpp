@@ -59,6 +59,37 @@ int StrokeTypeClassifier::labelOf(StrokeClass stroke) const {
     return stroke == StrokeClass::Pie ? -1 : labelOf(std::string(info.cncharName));
 }
 
+std::vector<int> StrokeTypeClassifier::labelsOf(StrokeClass stroke) const {
+    std::vector<int> labels;
+    const auto add = [&](int label) {
+        if (label >= 0) {
+            labels.push_back(label);
+        }
+    };
+    if (stroke == StrokeClass::Pie) {
+        add(labelOf(StrokeClass::DuanPie));
+        add(labelOf(StrokeClass::ChangPie));
+    } else {
+        add(labelOf(stroke));
+    }
+    return labels;
+}
+
+bool StrokeTypeClassifier::readsAs(const StrokeTypeReading& reading,
+                                   const std::vector<int>& labels) {
+    return reading.accepted &&
+           std::find(labels.begin(), labels.end(), reading.label) != labels.end();
+}
+
+double StrokeTypeClassifier::probabilityOf(const std::vector<double>& probabilities,
+                                           const std::vector<int>& labels) {
+    double sum = 0;
+    for (const int label : labels) {
+        sum += probabilities.at(static_cast<std::size_t>(label));
+    }
+    return sum;
+}
+
 int StrokeTypeClassifier::labelOf(const std::string& name) const {
     const auto it = std::find(labels_.begin(), labels_.end(), name);
     return it == labels_.end() ? -1 : static_cast<int>(it - labels_.begin());

@@ -47,6 +47,15 @@ class StrokeTypeClassifier {
     /// name; -1 when absent.
     int labelOf(StrokeClass stroke) const;
     int labelOf(const std::string& name) const;
+    /// The labels a stroke of a class or type is read as: its own (labelOf), or for the medium
+    /// 撇, which has none (its strokes train no label), the short and the long 撇's. Empty when
+    /// the classifier has none of them.
+    std::vector<int> labelsOf(StrokeClass stroke) const;
+    /// Whether a reading is of a class or type: accepted, with one of its labels (labelsOf).
+    static bool readsAs(const StrokeTypeReading& reading, const std::vector<int>& labels);
+    /// The probability of a class or type: the sum of its labels' probabilities.
+    static double probabilityOf(const std::vector<double>& probabilities,
+                                const std::vector<int>& labels);
     int rejectLabel() const { return rejectLabel_; }
 
     /// He-initialised weights from `seed`.

@@ -25,10 +25,10 @@ double recognisedShare(StrokeTypeClassifier& classifier, const std::vector<GrayI
     if (images.empty()) {
         return 0;
     }
-    const int own = classifier.labelOf(stroke);
+    const std::vector<int> own = classifier.labelsOf(stroke);
     int recognised = 0;
     for (const StrokeTypeReading& reading : classifier.read(images)) {
-        recognised += reading.accepted && reading.label == own ? 1 : 0;
+        recognised += StrokeTypeClassifier::readsAs(reading, own) ? 1 : 0;
     }
     return static_cast<double>(recognised) / static_cast<double>(images.size());
 }

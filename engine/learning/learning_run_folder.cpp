@@ -98,7 +98,7 @@ LearningQuality judgeGallery(const std::vector<GrayImage>& gallery,
     quality.realAspectLow = priors.aspectLow;
     quality.realAspectHigh = priors.aspectHigh;
     quality.extentInRange = inRange / count;
-    const int own = judge.classifier->labelOf(stroke);
+    const std::vector<int> own = judge.classifier->labelsOf(stroke);
     quality.readAs[std::string(strokeClassInfo(stroke).id)] = 0;  // always listed, even when 0
     int recognised = 0;
     for (const StrokeTypeReading& reading : judge.classifier->read(gallery)) {
@@ -107,7 +107,7 @@ LearningQuality judgeGallery(const std::vector<GrayImage>& gallery,
                 ? judge.classifier->labels()[static_cast<std::size_t>(reading.label)]
                 : "unrecognised";
         ++quality.readAs[name];
-        recognised += reading.accepted && reading.label == own ? 1 : 0;
+        recognised += StrokeTypeClassifier::readsAs(reading, own) ? 1 : 0;
     }
     quality.recognisedAsClass = recognised / count;
     if (judge.knn != nullptr && isPaperClass(stroke)) {  // its references are the nine's

@@ -196,24 +196,27 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
     const auto scoreStart = std::chrono::steady_clock::now();
     const std::vector<double> scores = evaluator_.score(images);
     std::vector<std::vector<double>> probabilities;
-    int label = -1;
+    std::vector<int> labels;  // what the class reads as; none: a classifier of other data
     if (guided) {
         probabilities = guide_.classifier->probabilities(images);
-        label = guide_.classifier->labelOf(guide_.priors->stroke);
+        labels = guide_.classifier->labelsOf(guide_.priors->stroke);
     }
     scoringSeconds_ += secondsSince(scoreStart);
     for (std::size_t s = 0; s < total; ++s) {
         SampleMeasure& m = measures[s];
         m.score = written[s] ? scores[s] : 0.0;
-        if (guided && label >= 0) {
-            m.classProbability = written[s] ? probabilities[s][static_cast<std::size_t>(label)] : 0;
-            const StrokeTypeReading reading = guide_.classifier->reading(probabilities[s]);
-            m.readAsClass = written[s] && reading.accepted && reading.label == label;
-            m.quality = classSampleQuality(m, *guide_.priors);
-        } else if (guided) {
-            // A type the classifier has no label for (the medium 撇): the real strokes' size,
-            // direction and motion still shape it, the evaluator alone says what it is.
-            m.classProbability = written[s] ? 1.0 : 0.0;
+        if (guided) {
+            if (!labels.empty()) {
+                m.classProbability =
+                    written[s] ? StrokeTypeClassifier::probabilityOf(probabilities[s], labels) : 0;
+                m.readAsClass =
+                    written[s] && StrokeTypeClassifier::readsAs(
+                                      guide_.classifier->reading(probabilities[s]), labels);
+            } else {
+                // The real strokes' size, direction and motion still shape it; the evaluator
+                // says what it is.
+                m.classProbability = written[s] ? 1.0 : 0.0;
+            }
             m.quality = classSampleQuality(m, *guide_.priors);
         } else {
             m.quality = m.score;

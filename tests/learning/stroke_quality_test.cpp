@@ -444,27 +444,39 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     EXPECT_GT(quality.meanLengthMm, 0.0);
 }
 
-// A type the classifier has no label for (the medium 撇, issue 15) is still learnt by the class
-// fitness: every written sample counts as of the type, and the real strokes' size, direction
-// and motion grade it — its quality is not merely the evaluator's score.
-TEST(ClassFitness, ATypeWithoutALabelIsStillShapedByItsRealStrokes) {
-    ASSERT_EQ(tinyClassifier().labelOf(StrokeClass::Pie), -1);
+// The medium 撇 (issue 15) has no classifier label of its own — its strokes are neither short
+// nor long, so they train none — and is read as a 撇 when read as the short or the long one:
+// its class probability is theirs together, and the real strokes' size, direction and motion
+// grade it as they grade a class.
+TEST(ClassFitness, TheMediumPieIsReadAsTheShortOrTheLongOne) {
+    const StrokeTypeClassifier& classifier = tinyClassifier();
+    ASSERT_EQ(classifier.labelOf(StrokeClass::Pie), -1);
+    const std::vector<int> labels = classifier.labelsOf(StrokeClass::Pie);
+    ASSERT_EQ(labels, (std::vector<int>{classifier.labelOf(StrokeClass::DuanPie),
+                                        classifier.labelOf(StrokeClass::ChangPie)}));
+    EXPECT_EQ(classifier.labelsOf(StrokeClass::Heng),
+              std::vector<int>{classifier.labelOf(StrokeClass::Heng)});
+
     const auto writer = makeStrokeWriter(WriterKind::Kinematic);
     const StrokePriors pie = measureStrokePriors(defaultDataset(), StrokeClass::Pie);
     StrokeFitness fitness(*writer, hengEvaluator(), 6, 6, PointOrder::AsGiven, FitnessKind::Class);
     fitness.setGuide({&tinyClassifier(), &pie});
     Random random(5);
-    const std::vector<double> member = fitness.initialMember(random);
-    fitness.fitnessFrom({member}, 6, 9);
-    int graded = 0, below = 0;
-    for (const SampleMeasure& m : fitness.lastMeasuresOf(0)) {
+    fitness.fitnessFrom({fitness.initialMember(random)}, 6, 9);
+    const std::vector<SampleMeasure> measures = fitness.lastMeasuresOf(0);
+    const std::vector<std::vector<double>> probabilities =
+        tinyClassifier().probabilities(fitness.lastSamplesOf(0));
+    int graded = 0;
+    for (std::size_t i = 0; i < measures.size(); ++i) {
+        const SampleMeasure& m = measures[i];
         if (m.score > 0) {
             ++graded;
-            EXPECT_EQ(m.classProbability, 1.0);
-            EXPECT_LE(m.quality, m.score + 1e-12);
-            below += m.quality < m.score - 1e-9 ? 1 : 0;
+            const double both = probabilities[i][static_cast<std::size_t>(labels[0])] +
+                                probabilities[i][static_cast<std::size_t>(labels[1])];
+            EXPECT_NEAR(m.classProbability, both, 1e-12);
+            EXPECT_GT(m.classProbability, 0.0);
+            EXPECT_NEAR(m.quality, classSampleQuality(m, pie), 1e-12);
         }
     }
     EXPECT_GT(graded, 0);
-    EXPECT_GT(below, 0);  // its direction and size count
 }
