@@ -22,23 +22,30 @@ const fs::path& workFolder() {
     return folder;
 }
 
-// A heng model learnt for real, at tiny settings (one evaluator epoch, six generations, the
-// paper's fitness).
+// Learns one class or type for real into `run`, at tiny settings (one evaluator epoch, six
+// generations, the paper's fitness), its evaluator and a tiny classifier in `models`.
+void learnTiny(const std::string& id, const fs::path& models, const fs::path& run) {
+    const auto trained =
+        runStudio("--batch train-evaluator --class " + id + " --epochs 1 --out " + quoted(models));
+    ASSERT_EQ(trained.status, 0) << trained.err;
+    EXPECT_TRUE(fs::exists(models / (id + ".cae")));
+    // `learn` judges its gallery with the stroke-type classifier: a tiny one.
+    const auto classifier = runStudio(
+        "--batch train-classifier --per-type 10 --fakes 60 --epochs 1 --out " + quoted(models));
+    ASSERT_EQ(classifier.status, 0) << classifier.err;
+    const auto learnt = runStudio("--batch learn --models " + quoted(models) + " --out " +
+                                  quoted(run) + " --class " + id +
+                                  " --generations 6 --population 6 --samples 2 "
+                                  "--fitness paper --seed 2");
+    ASSERT_EQ(learnt.status, 0) << learnt.err;
+    EXPECT_TRUE(fs::exists(run / id / "model.json"));
+}
+
+// A heng model learnt for real.
 const fs::path& run() {
     static const fs::path folder = [] {
-        const fs::path models = workFolder() / "models", path = workFolder() / "run";
-        const auto trained =
-            runStudio("--batch train-evaluator --class heng --epochs 1 --out " + quoted(models));
-        EXPECT_EQ(trained.status, 0) << trained.err;
-        // `learn` judges its gallery with the stroke-type classifier: a tiny one.
-        const auto classifier = runStudio(
-            "--batch train-classifier --per-type 10 --fakes 60 --epochs 1 --out " + quoted(models));
-        EXPECT_EQ(classifier.status, 0) << classifier.err;
-        const auto learnt =
-            runStudio("--batch learn --models " + quoted(models) + " --out " + quoted(path) +
-                      " --class heng --generations 6 --population 6 --samples 2 "
-                      "--fitness paper --seed 2");
-        EXPECT_EQ(learnt.status, 0) << learnt.err;
+        const fs::path path = workFolder() / "run";
+        learnTiny("heng", workFolder() / "models", path);
         return path;
     }();
     return folder;
@@ -47,22 +54,10 @@ const fs::path& run() {
 // A stroke type beyond the nine goes through the same pipeline as a class (issue 15): its own
 // evaluator and its own learnt model, which then writes its strokes instead of the stand-in.
 TEST(BatchWriteText, ATypeLearntOfItsOwnWritesItsStrokes) {
-    const fs::path models = workFolder() / "shu-models", withShu = workFolder() / "run-shu";
+    const fs::path withShu = workFolder() / "run-shu";
     fs::create_directories(withShu);
     fs::copy(run() / "heng", withShu / "heng", fs::copy_options::recursive);
-    const auto trained =
-        runStudio("--batch train-evaluator --class shu --epochs 1 --out " + quoted(models));
-    ASSERT_EQ(trained.status, 0) << trained.err;
-    EXPECT_TRUE(fs::exists(models / "shu.cae"));
-    const auto classifier = runStudio(
-        "--batch train-classifier --per-type 10 --fakes 60 --epochs 1 --out " + quoted(models));
-    ASSERT_EQ(classifier.status, 0) << classifier.err;
-    const auto learnt =
-        runStudio("--batch learn --models " + quoted(models) + " --out " + quoted(withShu) +
-                  " --class shu --generations 6 --population 6 --samples 2 "
-                  "--fitness paper --seed 2");
-    ASSERT_EQ(learnt.status, 0) << learnt.err;
-    EXPECT_TRUE(fs::exists(withShu / "shu" / "model.json"));
+    learnTiny("shu", workFolder() / "shu-models", withShu);
 
     const fs::path out = workFolder() / "text-shu";
     const auto result = runStudio("--batch write-text --models " + quoted(withShu) +
