@@ -440,7 +440,7 @@
         <translation>左为机械臂的墨迹，右为字体的字形。与字形的 IoU 为 %1，Chamfer 距离 %2 字体单位，XOR %3 像素（沿中线的圆笔：IoU %4）。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>its own model</source>
         <translation>其自身的模型</translation>
     </message>
@@ -471,8 +471,8 @@
     </message>
     <message>
         <location line="+13"/>
-        <source>&amp;Class:</source>
-        <translation>类别(&amp;C)：</translation>
+        <source>&amp;Type:</source>
+        <translation>笔画(&amp;T)：</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -850,7 +850,7 @@
         <translation>设置</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>T: points of the trajectory (the paper: 6)</source>
         <translation>T：轨迹的点数（论文：6）</translation>
     </message>
@@ -980,8 +980,8 @@
         <translation>点的顺序</translation>
     </message>
     <message>
-        <location line="-87"/>
-        <location line="+144"/>
+        <location line="-86"/>
+        <location line="+143"/>
         <location line="+27"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
@@ -1645,7 +1645,7 @@
         <translation>正在打开运行文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/character_writing/characters_panel.cpp" line="-102"/>
+        <location filename="../ui/character_writing/characters_panel.cpp" line="-103"/>
         <location filename="../ui/session/studio_session_characters.cpp" line="+32"/>
         <source>Writing characters</source>
         <translation>书写汉字</translation>

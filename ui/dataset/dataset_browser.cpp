@@ -95,7 +95,7 @@ QWidget* DatasetBrowser::createFilterBar() {
     auto* bar = new QWidget;
     auto* row = new QHBoxLayout(bar);
     row->setContentsMargins(0, 0, 0, 0);
-    auto* classLabel = new QLabel(tr("&Class:"));
+    auto* classLabel = new QLabel(tr("&Type:"));
     classLabel->setBuddy(classFilter_);
     auto* splitLabel = new QLabel(tr("S&plit:"));
     splitLabel->setBuddy(splitFilter_);
