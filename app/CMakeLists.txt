@@ -15,6 +15,7 @@ add_library(calligraphy_batch STATIC
   batch/learn_command.cpp
   batch/render_commands.cpp
   batch/run_command.cpp
+  batch/stop_on_signals.cpp
   batch/write_command.cpp
 )
 calligraphy_target(calligraphy_batch)
@@ -30,3 +31,19 @@ if(CALLIGRAPHY_BUILD_UI)
   target_compile_definitions(calligraphy-studio PRIVATE CALLIGRAPHY_HAVE_UI)
 endif()
 set_target_properties(calligraphy-studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# calligraphy-mpi: the main job on Open MPI ranks (app/mpi/main.cpp says why it is its own
+# executable).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(calligraphy-mpi
+  mpi/local_worker.cpp
+  mpi/main.cpp
+  mpi/mpi_channel.cpp
+  mpi/task_messages.cpp
+  mpi/task_scheduler.cpp
+  mpi/task_worker.cpp
+)
+calligraphy_target(calligraphy-mpi)
+target_include_directories(calligraphy-mpi PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(calligraphy-mpi PRIVATE calligraphy_batch MPI::MPI_CXX nlohmann_json::nlohmann_json)
+set_target_properties(calligraphy-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

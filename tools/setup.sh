@@ -13,6 +13,7 @@ DEBIAN_PACKAGES=(
   xvfb xauth fonts-noto-cjk nodejs npm
   libcairo2-dev poppler-utils libexpat1-dev
   desktop-file-utils appstream dpkg-dev file
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -7,7 +7,6 @@
 // Ctrl-C): the run stopped at the next epoch or generation boundary, left a checkpoint, and
 // `--resume` continues it.
 
-#include <atomic>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +16,8 @@
 #include "batch/batch_main.h"
 #include "batch/command_line.h"
 #include "batch/common_options.h"
+#include "batch/run_command.h"
+#include "batch/stop_on_signals.h"
 #include "core/errors.h"
 #include "core/folder_lock.h"
 #include "learning/learn_memory.h"
@@ -32,38 +33,9 @@ namespace {
 
 constexpr int kExitInterrupted = 130;
 
-// Set by the signal handler (a lock-free atomic is async-signal-safe), read by the job at
-// its epoch and generation boundaries.
-std::atomic<bool> stopRequested{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
+}  // namespace
 
-extern "C" void requestStop(int signal) {
-    stopRequested.store(true);
-    // A second Ctrl-C ends the process at once, for when the next boundary is too far away.
-    std::signal(signal, SIG_DFL);
-}
-
-// Installs the handlers for the job's duration and restores the previous ones after.
-class StopOnSignals {
-  public:
-    StopOnSignals() {
-        stopRequested.store(false);
-        previousInt_ = std::signal(SIGINT, requestStop);
-        previousTerm_ = std::signal(SIGTERM, requestStop);
-    }
-    ~StopOnSignals() {
-        std::signal(SIGINT, previousInt_);
-        std::signal(SIGTERM, previousTerm_);
-    }
-    StopOnSignals(const StopOnSignals&) = delete;
-    StopOnSignals& operator=(const StopOnSignals&) = delete;
-
-  private:
-    void (*previousInt_)(int) = SIG_DFL;
-    void (*previousTerm_)(int) = SIG_DFL;
-};
-
-int runMainJobCommand(const std::vector<std::string>& arguments) {
+int runMainJobCommand(const std::vector<std::string>& arguments, const MainJobRunner& runner) {
     const std::vector<OptionSpec> specs{
         {"--config", "FILE", "the run configuration (JSON; keys in the README, \"The main job\")"},
         {"--preset", "NAME",
@@ -125,7 +97,7 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
     removeStaleTemporaries(job.out);
     job.cache = options.value("--cache", "");
     job.progress = &std::cerr;
-    job.stop = &stopRequested;
+    job.stop = &stopRequestedBySignal();
     const long interruptAfter = options.integer("--interrupt-after-generations", 0, 1, 1000000000);
     if (interruptAfter > 0) {
         job.onGeneration = [interruptAfter](int generations) {
@@ -135,9 +107,9 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
         };
     }
     const StopOnSignals handlers;
-    const MainJobResult result = runMainJob(config, job);
+    const MainJobResult result = runner.run(config, job);
     if (result.outcome == MainJobOutcome::Interrupted) {
-        std::cerr << "run: interrupted; continue with --batch run --resume --out "
+        std::cerr << "run: interrupted; continue with " << runner.command << " --resume --out "
                   << job.out.string()
                   << (options.has("--config") ? " --config " + options.required("--config")
                                               : " --preset " + options.value("--preset", "quick"))
@@ -158,11 +130,11 @@ int runMainJobCommand(const std::vector<std::string>& arguments) {
     return kExitSuccess;
 }
 
-}  // namespace
-
 std::vector<BatchCommand> pipelineCommands() {
     return {{"run", "the main job: every step for all nine classes, with a report (report.html)",
-             runMainJobCommand}};
+             [](const std::vector<std::string>& arguments) {
+                 return runMainJobCommand(arguments, {"--batch run", runMainJob});
+             }}};
 }
 
 }  // namespace calligraphy::batch

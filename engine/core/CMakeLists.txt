@@ -4,6 +4,7 @@ calligraphy_engine_module(SOURCES
   atomic_file.cpp
   byte_stream.cpp
   csv_number.cpp
+  file_bundle.cpp
   folder_lock.cpp
   image_grid.cpp
   json_reading.cpp

@@ -27,36 +27,47 @@ std::string threeDigits(double value) {
     return text.str();
 }
 
+// The note, or one that says nothing.
+StrokeTypeCacheNote tellOf(const StrokeTypeCacheNote& note) {
+    return note ? note : [](const std::string&) {};
+}
+
 }  // namespace
+
+std::optional<StrokeTypeClassifier> findCachedStrokeTypeClassifier(
+    const fs::path& folder, const StrokeTypeTrainingOptions& options,
+    const StrokeTypeCacheNote& note) {
+    const fs::path path = strokeTypeClassifierPath(folder);
+    const fs::path keyPath = folder / "stroke-types.key";
+    if (!fs::exists(path) || !fs::exists(keyPath)) {
+        return std::nullopt;
+    }
+    const std::vector<std::uint8_t> bytes = readFileBytes(keyPath);
+    if (std::string(bytes.begin(), bytes.end()) != keyOf(options)) {
+        tellOf(note)(
+            "stroke-type classifier: the cached one was trained with other settings; "
+            "training it again");
+        return std::nullopt;
+    }
+    try {
+        return loadStrokeTypeClassifier(path);
+    } catch (const InputError& error) {
+        tellOf(note)(std::string("stroke-type classifier: ") + error.what() +
+                     "; training it again");
+        return std::nullopt;
+    }
+}
 
 StrokeTypeClassifier cachedStrokeTypeClassifier(const fs::path& folder,
                                                 const StrokeDataset& dataset,
                                                 const StrokeTypeTrainingOptions& options,
                                                 const StrokeTypeCacheNote& note,
                                                 const std::atomic<bool>* stop) {
-    const auto tell = [&note](const std::string& text) {
-        if (note) {
-            note(text);
-        }
-    };
-    const fs::path path = strokeTypeClassifierPath(folder);
-    const fs::path keyPath = folder / "stroke-types.key";
-    const std::string key = keyOf(options);
-    if (fs::exists(path) && fs::exists(keyPath)) {
-        const std::vector<std::uint8_t> bytes = readFileBytes(keyPath);
-        if (std::string(bytes.begin(), bytes.end()) == key) {
-            try {
-                return loadStrokeTypeClassifier(path);
-            } catch (const InputError& error) {
-                tell(std::string("stroke-type classifier: ") + error.what() +
-                     "; training it again");
-            }
-        } else {
-            tell(
-                "stroke-type classifier: the cached one was trained with other settings; "
-                "training it again");
-        }
+    if (std::optional<StrokeTypeClassifier> cached =
+            findCachedStrokeTypeClassifier(folder, options, note)) {
+        return std::move(*cached);
     }
+    const auto tell = tellOf(note);
     tell("stroke-type classifier: training on every stroke type and generated fakes");
     StrokeTypeClassifier classifier = trainStrokeTypeClassifier(
         dataset, options,
@@ -67,8 +78,8 @@ StrokeTypeClassifier cachedStrokeTypeClassifier(const fs::path& folder,
         stop);
     if (stop == nullptr || !stop->load()) {
         fs::create_directories(folder);
-        saveStrokeTypeClassifier(classifier, path);
-        writeFileAtomically(keyPath, key);
+        saveStrokeTypeClassifier(classifier, strokeTypeClassifierPath(folder));
+        writeFileAtomically(folder / "stroke-types.key", keyOf(options));
     }
     return classifier;
 }

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "evaluation/stroke_type_classifier.h"
@@ -21,6 +22,12 @@ using StrokeTypeCacheNote = std::function<void(const std::string&)>;
 /// trained with other options, or damaged (`note` says which) — trains it on `dataset` (≈ 17 s
 /// on two cores) and saves both atomically, so that an interrupted save never leaves a file
 /// that loads. A training stopped by `stop` is returned as it stands and not saved.
+/// The classifier cached in `folder` for these options, or nothing (absent, trained with other
+/// options, or damaged: `note` says which of the last two).
+std::optional<StrokeTypeClassifier> findCachedStrokeTypeClassifier(
+    const std::filesystem::path& folder, const StrokeTypeTrainingOptions& options,
+    const StrokeTypeCacheNote& note = {});
+
 StrokeTypeClassifier cachedStrokeTypeClassifier(const std::filesystem::path& folder,
                                                 const StrokeDataset& dataset,
                                                 const StrokeTypeTrainingOptions& options,

@@ -19,6 +19,8 @@ calligraphy_engine_module(SOURCES
   main_job_characters.cpp
   main_job_evaluators.cpp
   main_job_learning.cpp
+  main_job_tasks.cpp
+  learning_timings.cpp
   main_job_outputs.cpp
   main_job_verification.cpp
   progress_reporter.cpp

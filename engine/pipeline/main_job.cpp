@@ -12,15 +12,7 @@ namespace calligraphy {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Discards what a progress stream would say when the caller wants silence.
-class NullBuffer : public std::streambuf {
-  protected:
-    int overflow(int c) override { return c; }
-};
-
-void prepareFolder(const RunConfig& config, const MainJobOptions& options) {
+void prepareMainJobFolder(const RunConfig& config, const MainJobOptions& options) {
     const fs::path& out = options.out;
     const fs::path stored = out / "config.json";
     if (options.resume) {
@@ -48,8 +40,6 @@ void prepareFolder(const RunConfig& config, const MainJobOptions& options) {
     writeFileAtomically(stored, runConfigJson(config));
 }
 
-}  // namespace
-
 std::string fixedDigits(double value, int digits) {
     std::ostringstream text;
     text << std::fixed << std::setprecision(digits) << value;
@@ -72,10 +62,8 @@ void MainJobContext::fail(ClassRunResult& result, const std::string& step,
 }
 
 MainJobResult runMainJob(const RunConfig& config, const MainJobOptions& options) {
-    NullBuffer nullBuffer;
-    std::ostream silent(&nullBuffer);
-    ProgressReporter progress(options.progress != nullptr ? *options.progress : silent);
-    prepareFolder(config, options);
+    ProgressReporter progress(options.progress != nullptr ? *options.progress : discardedOutput());
+    prepareMainJobFolder(config, options);
 
     MainJobContext job(config, options, progress);
     job.results.config = config;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "learning/differential_evolution.h"
 #include "pipeline/run_config.h"
 
 namespace calligraphy {
@@ -20,7 +21,13 @@ struct MainJobOptions {
     /// Called after each learning generation with the number run so far in this session (the
     /// command's test-only --interrupt-after-generations hooks in here).
     std::function<void(int generationsThisSession)> onGeneration;
+    /// Called after each learning generation of a class, once its checkpoint (if this
+    /// generation writes one) is on disk (calligraphy-mpi's ranks report and ship from here).
+    std::function<void(StrokeClass, const DeLogLine&)> onLearningGeneration;
     std::ostream* progress = nullptr;  ///< progress lines (stderr); nullptr = silent
+    /// The classes whose evaluator this run trained before runMainJob (calligraphy-mpi's
+    /// ranks): found in the cache, they are still reported as trained, not cached.
+    std::vector<StrokeClass> evaluatorsTrainedElsewhere;
 };
 
 enum class MainJobOutcome { Finished, Interrupted };
@@ -68,5 +75,11 @@ struct MainJobResult {
 /// configuration, an unreadable timings.json; any error training the stroke-type classifier
 /// (no class could learn without it) ends the job.
 MainJobResult runMainJob(const RunConfig& config, const MainJobOptions& options);
+
+/// What runMainJob does first: with options.resume, checks that options.out holds a run of this
+/// configuration (InputError otherwise); without, removes an earlier run's outputs (never the
+/// evaluator cache) and writes config.json. calligraphy-mpi's rank 0 calls it before handing
+/// out the tasks, then runMainJob with resume = true.
+void prepareMainJobFolder(const RunConfig& config, const MainJobOptions& options);
 
 }  // namespace calligraphy

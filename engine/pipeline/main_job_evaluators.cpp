@@ -125,15 +125,22 @@ void loadDatasetStep(MainJobContext& job) {
                       job.results.datasetProvenance + ")");
 }
 
-bool trainEvaluatorsStep(MainJobContext& job) {
-    const RunConfig& config = job.config;
-    job.training = trainingOptions(config);
+fs::path evaluatorCacheRoot(const RunConfig& config, const MainJobOptions& options) {
+    return !options.cache.empty()            ? options.cache
+           : !config.evaluator.cache.empty() ? fs::path(config.evaluator.cache)
+                                             : options.out / "evaluators";
+}
+
+void openEvaluatorCache(MainJobContext& job) {
+    job.training = trainingOptions(job.config);
     job.results.cacheKey = evaluatorCacheKey(job.results.dataset, job.training);
-    const fs::path cacheRoot = !job.options.cache.empty()        ? job.options.cache
-                               : !config.evaluator.cache.empty() ? fs::path(config.evaluator.cache)
-                                                                 : job.options.out / "evaluators";
-    job.cache = std::make_unique<EvaluatorCache>(cacheRoot, job.results.cacheKey);
+    job.cache = std::make_unique<EvaluatorCache>(evaluatorCacheRoot(job.config, job.options),
+                                                 job.results.cacheKey);
     job.results.cacheFolder = job.cache->folder();
+}
+
+bool trainEvaluatorsStep(MainJobContext& job) {
+    openEvaluatorCache(job);
     const std::size_t classCount = job.results.classes.size();
     job.cached.resize(classCount);
     std::vector<std::size_t> toTrain;
@@ -172,20 +179,28 @@ bool trainEvaluatorsStep(MainJobContext& job) {
             job.trained.push_back(job.results.classes[toTrain[k]].stroke);
         }
     }
+    // Trained in this run, by calligraphy-mpi's ranks before this step: not the cache's.
+    for (const StrokeClass stroke : job.options.evaluatorsTrainedElsewhere) {
+        job.trained.push_back(stroke);
+    }
     return true;
 }
 
 // The stroke-type classifier: the class fitness learns with it and every gallery is judged by
 // it. Cached beside the evaluators (the same data and seed make the same classifier). Not a
 // class's failure: without it no class can learn, so an error here ends the job.
-bool trainClassifierStep(MainJobContext& job) {
+StrokeTypeTrainingOptions classifierTrainingOptions(const RunConfig& config) {
     StrokeTypeTrainingOptions options;
-    options.seed = job.config.seed;
-    options.epochs = job.config.classifier.epochs;
-    options.perLabel = static_cast<std::size_t>(job.config.classifier.perType);
-    options.fakes = static_cast<std::size_t>(job.config.classifier.fakes);
+    options.seed = config.seed;
+    options.epochs = config.classifier.epochs;
+    options.perLabel = static_cast<std::size_t>(config.classifier.perType);
+    options.fakes = static_cast<std::size_t>(config.classifier.fakes);
+    return options;
+}
+
+bool trainClassifierStep(MainJobContext& job) {
     job.classifier = cachedStrokeTypeClassifier(
-        job.cache->folder(), *job.dataset, options,
+        job.cache->folder(), *job.dataset, classifierTrainingOptions(job.config),
         [&](const std::string& text) { job.progress.note(text); }, job.options.stop);
     return !job.stopRequested();
 }

@@ -1,19 +1,15 @@
 // Step 4 of the main job: Algorithm 1 for each class, with checkpoints, resumable.
 
 #include <chrono>
-#include <map>
 
-#include <nlohmann/json.hpp>
-
-#include "core/atomic_file.h"
 #include "core/errors.h"
-#include "core/json_reading.h"
 #include "evaluation/model_file.h"
 #include "learning/learned_styles.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
 #include "learning/stroke_type_check.h"
+#include "pipeline/learning_timings.h"
 #include "pipeline/main_job_steps.h"
 #include "robot/stroke_writer.h"
 
@@ -38,42 +34,6 @@ LearnSettings learnSettings(const RunConfig& config, StrokeClass stroke) {
     settings.fitness = config.learning.fitness;
     return settings;
 }
-
-// Learning seconds per class, kept in DIR/timings.json across the sessions of a resumed run.
-class Timings {
-  public:
-    explicit Timings(fs::path file) : file_(std::move(file)) {}
-
-    void load() {
-        if (!fs::exists(file_)) {
-            return;
-        }
-        const auto json = readOutsideJson(file_, file_.string());
-        try {
-            for (auto it = json.begin(); it != json.end(); ++it) {
-                seconds_[it.key()] = it->at("learning_seconds").get<double>();
-            }
-        } catch (const nlohmann::json::exception& error) {
-            throw InputError(file_.string() + ": unreadable (" + error.what() + ")");
-        }
-    }
-    double get(const std::string& id) const {
-        const auto it = seconds_.find(id);
-        return it == seconds_.end() ? 0.0 : it->second;
-    }
-    void add(const std::string& id, double seconds) {
-        seconds_[id] += seconds;
-        nlohmann::ordered_json json = nlohmann::ordered_json::object();
-        for (const auto& [key, value] : seconds_) {
-            json[key] = {{"learning_seconds", value}};
-        }
-        writeFileAtomically(file_, json.dump(2) + "\n");
-    }
-
-  private:
-    fs::path file_;
-    std::map<std::string, double> seconds_;
-};
 
 void takeLearnState(const LearnState& state, ClassRunResult& result) {
     result.history = state.history;
@@ -108,7 +68,7 @@ double generationsLeft(const MainJobContext& job, const fs::path& runFolder) {
 
 // What a finished class of a resumed run left, read back.
 void keepFinished(MainJobContext& job, ClassRunResult& result, const fs::path& folder,
-                  const Timings& timings) {
+                  const LearningTimings& timings) {
     const auto state = readLearningCheckpoint(folder);
     if (!state || !state->finished()) {
         throw InputError(folder.string() +
@@ -127,7 +87,7 @@ void keepFinished(MainJobContext& job, ClassRunResult& result, const fs::path& f
 struct LearningSession {
     std::unique_ptr<StrokeWriter> writer;
     std::unique_ptr<StrokeTypeCheck> typeCheck;  // built when the first class finishes
-    Timings timings;
+    LearningTimings timings;
     double generationsDone = 0;
     int generationsThisSession = 0;
 };
@@ -168,6 +128,9 @@ Learnt learnOne(MainJobContext& job, LearningSession& session, ClassRunResult& r
         if (job.options.onGeneration) {
             job.options.onGeneration(session.generationsThisSession);
         }
+        if (job.options.onLearningGeneration) {
+            job.options.onLearningGeneration(result.stroke, line);
+        }
     };
     const bool finished = runLearningGenerations(folder, learner, loop);
     const double seconds =
@@ -184,7 +147,10 @@ Learnt learnOne(MainJobContext& job, LearningSession& session, ClassRunResult& r
     }
     result.quality =
         writeLearningResults(folder, learner, {&*job.classifier, session.typeCheck.get(), &priors},
-                             config.gallery.count, &result.gallery);
+                             config.gallery.count, nullptr);
+    // The gallery and styles as the folder keeps them (8-bit PNGs), as a resumed run reads a
+    // finished class back: the figures of the two are then the same, byte for byte.
+    result.gallery = readLearningGallery(folder);
     result.learnedStyles = readLearnedStyles(folder);
     session.timings.add(id, seconds);
     takeLearnState(learner.state(), result);
@@ -202,7 +168,7 @@ bool learnClassesStep(MainJobContext& job) {
     const RunConfig& config = job.config;
     const fs::path runFolder = job.options.out / "run";
     LearningSession session{makeStrokeWriter(config.learning.writer), nullptr,
-                            Timings(job.options.out / "timings.json")};
+                            LearningTimings(job.options.out / "timings.json")};
     if (job.options.resume) {
         session.timings.load();
     }

@@ -13,6 +13,7 @@
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_evaluator.h"
 #include "evaluation/stroke_type_classifier.h"
+#include "learning/stroke_type_training.h"
 #include "pipeline/evaluator_cache.h"
 #include "pipeline/main_job.h"
 #include "pipeline/progress_reporter.h"
@@ -51,6 +52,15 @@ struct MainJobContext {
 
 /// "0.9055": `digits` decimals.
 std::string fixedDigits(double value, int digits);
+
+/// Where the evaluator cache lives: options.cache, else config.evaluator.cache, else
+/// DIR/evaluators.
+std::filesystem::path evaluatorCacheRoot(const RunConfig& config, const MainJobOptions& options);
+/// Step 2's start: the training options, the cache key and the cache (job.cache).
+void openEvaluatorCache(MainJobContext& job);
+
+/// The stroke-type classifier's training options of a configuration.
+StrokeTypeTrainingOptions classifierTrainingOptions(const RunConfig& config);
 
 void loadDatasetStep(MainJobContext& job);       // 1
 bool trainEvaluatorsStep(MainJobContext& job);   // 2

@@ -61,4 +61,21 @@ std::string ProgressReporter::formatDuration(double seconds) {
     return text;
 }
 
+namespace {
+
+// Discards what a progress stream would say when the caller wants silence.
+class NullBuffer : public std::streambuf {
+  protected:
+    int overflow(int c) override { return c; }
+};
+
+}  // namespace
+
+std::ostream& discardedOutput() {
+    // One per thread: a stream's state (its flags) is not safe to share between writers.
+    thread_local NullBuffer buffer;
+    thread_local std::ostream stream(&buffer);
+    return stream;
+}
+
 }  // namespace calligraphy

@@ -45,4 +45,7 @@ class ProgressReporter {
     bool printedOnce_ = false;
 };
 
+/// A stream that discards what it is told: the progress of a job run silently.
+std::ostream& discardedOutput();
+
 }  // namespace calligraphy

@@ -9,3 +9,6 @@ calligraphy_add_test(NAME report_parts_test LABELS unit
 
 calligraphy_add_test(NAME settings_table_test LABELS unit
   SOURCES settings_table_test.cpp LIBS calligraphy_engine nlohmann_json::nlohmann_json)
+
+calligraphy_add_test(NAME main_job_tasks_test LABELS unit
+  SOURCES main_job_tasks_test.cpp LIBS calligraphy_engine nlohmann_json::nlohmann_json)

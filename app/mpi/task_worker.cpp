@@ -1,0 +1,75 @@
+#include "task_worker.h"
+
+#include <cstdlib>
+#include <iostream>
+
+#include <unistd.h>
+
+#include "mpi_channel.h"
+#include "pipeline/main_job_tasks.h"
+#include "pipeline/run_config.h"
+#include "task_messages.h"
+
+namespace calligraphy::mpi {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string hostName() {
+    char name[256] = {};
+    return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("?");
+}
+
+MainJobTaskResult runOrder(const TaskOrder& order, const fs::path& scratch,
+                           std::atomic<bool>& stop) {
+    const RunConfig config =
+        parseRunConfig(order.configJson, "the configuration from rank 0", fs::path("/"));
+    MainJobTaskHooks hooks;
+    hooks.stop = &stop;
+    hooks.onGeneration = [&stop](const DeLogLine& line) {
+        send(0, kTagProgress, encodeGeneration(line));
+        if (poll(0, kTagStop)) {
+            stop.store(true);
+        }
+    };
+    hooks.onCheckpoint = [](const FileBundle& files) {
+        send(0, kTagCheckpoint, encodeBundle(files));
+    };
+    return runMainJobTask(config, order.task, scratch, order.inputs, hooks);
+}
+
+}  // namespace
+
+fs::path scratchFolder(int rank) {
+    const char* tmp = std::getenv("TMPDIR");
+    const fs::path base = tmp != nullptr && *tmp != '\0' ? fs::path(tmp) : fs::path("/tmp");
+    return base / ("calligraphy-mpi-" + std::to_string(rank) + "-" + std::to_string(getpid()));
+}
+
+int runWorkerRank(std::atomic<bool>& stop) {
+    send(0, kTagHello, std::to_string(getpid()) + " " + hostName());
+    const fs::path scratch = scratchFolder(worldRank());
+    for (;;) {
+        const Message message = receive(0);
+        if (message.tag == kTagQuit) {
+            break;
+        }
+        if (message.tag != kTagTask) {
+            continue;  // a stop that came after its task ended
+        }
+        MainJobTaskResult result;
+        try {
+            result = runOrder(decodeTaskOrder(message.bytes), scratch / "task", stop);
+        } catch (const std::exception& error) {
+            result.failure =
+                std::string("rank ") + std::to_string(worldRank()) + ": " + error.what();
+        }
+        send(0, kTagDone, encodeTaskResult(result));
+        std::error_code ignored;
+        fs::remove_all(scratch, ignored);
+    }
+    return 0;
+}
+
+}  // namespace calligraphy::mpi

@@ -1,0 +1,147 @@
+// The main job's tasks (pipeline/main_job_tasks.h), as calligraphy-mpi's ranks run them, in
+// this process: each in a scratch folder of its own, its files carried back and placed, then
+// the rest of the job. The run must come out the same as runMainJob's, file for file.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/errors.h"
+#include "evaluation/model_file.h"
+#include "pipeline/main_job.h"
+#include "pipeline/main_job_tasks.h"
+#include "support/run_folders.h"
+#include "support/test_files.h"
+
+namespace fs = std::filesystem;
+using namespace calligraphy;
+namespace support = calligraphy::testing;
+
+namespace {
+
+RunConfig tinyConfig() {
+    return parseRunConfig(R"({
+          "description": "tasks test",
+          "classes": ["heng", "duanpie"],
+          "evaluator": {"epochs": 1},
+          "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
+          "verification": {"strokes_per_grade": 5},
+          "learning": {"population": 6, "generations": 6, "samples": 2, "checkpoint_every": 2},
+          "render": {"width": 192, "height": 108}
+        })",
+                          "test config", fs::path("/"));
+}
+
+MainJobOptions optionsFor(const fs::path& out) {
+    MainJobOptions options;
+    options.out = out;
+    return options;
+}
+
+// What runs see alike: everything but durations (timings.json, the report's text) and the
+// evaluator files, whose training record holds the seconds they took (compared by weights).
+std::map<std::string, std::string> comparableFiles(const fs::path& out) {
+    return support::filesUnder(
+        out, {"timings.json", "tasks.json", "report.html", "summary.json", "evaluators"});
+}
+
+void expectSameEvaluators(const fs::path& a, const fs::path& b, const RunConfig& config) {
+    for (const StrokeClass stroke : config.classes) {
+        StrokeEvaluator x = loadEvaluatorFor(evaluatorPath(a, stroke), stroke);
+        StrokeEvaluator y = loadEvaluatorFor(evaluatorPath(b, stroke), stroke);
+        const auto p = x.autoEncoder().network().parameters();
+        const auto q = y.autoEncoder().network().parameters();
+        ASSERT_EQ(p.size(), q.size());
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            EXPECT_TRUE(*p[i].value == *q[i].value) << strokeClassId(stroke) << " parameter " << i;
+        }
+    }
+}
+
+}  // namespace
+
+TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorAndLearning) {
+    const RunConfig config = tinyConfig();
+    const fs::path out = support::freshFolder("tasks-plan");
+    prepareMainJobFolder(config, optionsFor(out));
+    const MainJobTaskPlan plan = planMainJobTasks(config, optionsFor(out));
+    std::vector<std::string> names;
+    for (const MainJobTask& task : plan.tasks) {
+        names.push_back(task.name());
+        EXPECT_GT(task.expectedSeconds, 0) << task.name();
+    }
+    std::vector<std::string> sorted = names;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(sorted, (std::vector<std::string>{"classifier", "evaluator duanpie", "evaluator heng",
+                                                "learning duanpie", "learning heng"}));
+    // A learning task waits for its evaluator and the classifier, and for nothing else.
+    const auto find = [&](const std::string& name) {
+        return *std::find_if(plan.tasks.begin(), plan.tasks.end(),
+                             [&](const MainJobTask& t) { return t.name() == name; });
+    };
+    EXPECT_TRUE(find("learning heng").needs(find("evaluator heng")));
+    EXPECT_TRUE(find("learning heng").needs(find("classifier")));
+    EXPECT_FALSE(find("learning heng").needs(find("evaluator duanpie")));
+    EXPECT_FALSE(find("evaluator heng").needs(find("classifier")));
+    EXPECT_EQ(plan.cacheFolder.parent_path(), out / "evaluators");
+}
+
+TEST(MainJobTasks, RunInScratchFoldersAndPlacedTheyMakeTheSameRunAsTheMainJob) {
+    const RunConfig config = tinyConfig();
+    const fs::path direct = support::freshFolder("tasks-direct");
+    ASSERT_EQ(runMainJob(config, optionsFor(direct)).outcome, MainJobOutcome::Finished);
+
+    const fs::path out = support::freshFolder("tasks-placed");
+    const MainJobOptions options = optionsFor(out);
+    prepareMainJobFolder(config, options);
+    MainJobTaskPlan plan = planMainJobTasks(config, options);
+    // In an order the dependencies allow: classifier and evaluators first.
+    std::stable_sort(plan.tasks.begin(), plan.tasks.end(), [](const auto& a, const auto& b) {
+        return a.kind != MainJobTaskKind::Learning && b.kind == MainJobTaskKind::Learning;
+    });
+    int checkpoints = 0;
+    for (const MainJobTask& task : plan.tasks) {
+        MainJobTaskHooks hooks;
+        hooks.onCheckpoint = [&](const FileBundle& files) {
+            ++checkpoints;
+            placeMainJobTaskFiles(plan, files);
+        };
+        // The round trip a rank's message makes.
+        const MainJobTask sent = decodeMainJobTask(encodeMainJobTask(task));
+        EXPECT_EQ(sent.name(), task.name());
+        const MainJobTaskResult result =
+            runMainJobTask(config, sent, support::freshFolder("tasks-scratch"),
+                           mainJobTaskInputs(plan, sent), hooks);
+        ASSERT_TRUE(result.finished) << task.name() << ": " << result.failure;
+        placeMainJobTaskResult(plan, options, task, result);
+    }
+    EXPECT_EQ(checkpoints, 2 * 2);  // generations 2 and 4 of each class (6 is the result)
+    MainJobOptions rest = options;
+    rest.resume = true;
+    EXPECT_TRUE(planMainJobTasks(config, rest).tasks.empty());
+    rest.evaluatorsTrainedElsewhere = config.classes;  // by the tasks: not "from the cache"
+    ASSERT_EQ(runMainJob(config, rest).outcome, MainJobOutcome::Finished);
+    const auto a = comparableFiles(direct), b = comparableFiles(out);
+    EXPECT_GT(a.size(), 20u);
+    for (const auto& [path, bytes] : a) {
+        const auto it = b.find(path);
+        ASSERT_NE(it, b.end()) << path << " is missing";
+        EXPECT_TRUE(it->second == bytes) << path << " differs";
+    }
+    EXPECT_EQ(a.size(), b.size());
+    EXPECT_EQ(support::summaryWithoutTimings(direct), support::summaryWithoutTimings(out));
+    expectSameEvaluators(plan.cacheFolder, direct / "evaluators" / plan.cacheFolder.filename(),
+                         config);
+}
+
+TEST(MainJobTasks, ATaskThatCannotRunSaysWhyInsteadOfThrowing) {
+    RunConfig config = tinyConfig();
+    config.dataset = "/nonexistent/strokes.json";
+    const MainJobTask task{MainJobTaskKind::Evaluator, StrokeClass::Heng, 1};
+    const MainJobTaskResult result =
+        runMainJobTask(config, task, support::freshFolder("tasks-bad"), {}, {});
+    EXPECT_FALSE(result.finished);
+    EXPECT_NE(result.failure.find("/nonexistent/strokes.json"), std::string::npos)
+        << result.failure;
+    EXPECT_THROW(decodeMainJobTask("not a task"), InputError);
+}
