@@ -28,7 +28,7 @@ phase "package" env RUN=tiny bash tools/test-deb.sh
 # same checks. The exhaustive all-characters test runs in the release build only.
 phase "asan configure" cmake --preset asan
 phase "asan build" cmake --build --preset asan
-phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude exhaustive
+phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude 'exhaustive|mpi'
 
 # Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
 # replaying the saved regression inputs (README.md, "Reliability").

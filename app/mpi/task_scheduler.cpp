@@ -133,7 +133,7 @@ class Scheduler {
     }
 
     void beginStopping() {
-        std::string line = "stopping:";
+        std::string line = "stopping (interrupted, or mpirun is ending the job because a rank died):";
         for (const auto& [rank, running] : running_) {
             line += " " + names_[static_cast<std::size_t>(rank)] + " was running " +
                     running.task.name() + ";";

@@ -1,5 +1,6 @@
 #include "task_worker.h"
 
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 
@@ -21,6 +22,21 @@ std::string hostName() {
     return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("?");
 }
 
+// For the tests of a rank that dies: CALLIGRAPHY_TEST_KILL_RANK=R:N kills rank R with SIGKILL
+// after its N-th learning generation, as the kernel's OOM killer or a failed machine would.
+int generationsBeforeDeath() {
+    const char* setting = std::getenv("CALLIGRAPHY_TEST_KILL_RANK");
+    if (setting == nullptr) {
+        return 0;
+    }
+    const std::string text(setting);
+    const std::size_t colon = text.find(':');
+    if (colon == std::string::npos || std::atoi(text.substr(0, colon).c_str()) != worldRank()) {
+        return 0;
+    }
+    return std::atoi(text.substr(colon + 1).c_str());
+}
+
 MainJobTaskResult runOrder(const TaskOrder& order, const fs::path& scratch,
                            std::atomic<bool>& stop) {
     const RunConfig config =
@@ -28,6 +44,11 @@ MainJobTaskResult runOrder(const TaskOrder& order, const fs::path& scratch,
     MainJobTaskHooks hooks;
     hooks.stop = &stop;
     hooks.onGeneration = [&stop](const DeLogLine& line) {
+        static const int dieAfter = generationsBeforeDeath();
+        static int generations = 0;
+        if (++generations == dieAfter) {
+            std::raise(SIGKILL);
+        }
         send(0, kTagProgress, encodeGeneration(line));
         if (poll(0, kTagStop)) {
             stop.store(true);

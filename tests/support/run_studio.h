@@ -17,16 +17,15 @@ struct ProcessResult {
     std::string err;  ///< stderr
 };
 
-/// Runs `calligraphy-studio <arguments>` through the shell (quote arguments yourself).
-inline ProcessResult runStudio(const std::string& arguments) {
+/// Runs a shell command line (quote arguments yourself) and captures what it says.
+inline ProcessResult runCommand(const std::string& commandLine) {
     // Unique per process and call: CTest runs several test executables in one folder at once.
     static int counter = 0;
     const std::string errFile = (std::filesystem::temp_directory_path() /
                                  ("calligraphy-stderr-" + std::to_string(::getpid()) + "-" +
                                   std::to_string(++counter) + ".txt"))
                                     .string();
-    const std::string command =
-        std::string("'") + CALLIGRAPHY_STUDIO + "' " + arguments + " 2>" + errFile;
+    const std::string command = commandLine + " 2>" + errFile;
     ProcessResult result;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) {
@@ -46,6 +45,11 @@ inline ProcessResult runStudio(const std::string& arguments) {
         std::remove(errFile.c_str());
     }
     return result;
+}
+
+/// Runs `calligraphy-studio <arguments>` through the shell (quote arguments yourself).
+inline ProcessResult runStudio(const std::string& arguments) {
+    return runCommand(std::string("'") + CALLIGRAPHY_STUDIO + "' " + arguments);
 }
 
 }  // namespace calligraphy::testing

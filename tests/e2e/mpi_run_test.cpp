@@ -1,0 +1,154 @@
+// calligraphy-mpi through mpirun, on a tiny two-class configuration: on 1, 2 and 3 ranks it
+// writes the files of the single-process `--batch run`; a rank killed with SIGKILL ends the
+// job naming the rank and its task, and --resume keeps the finished tasks and ends with the same
+// files again.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "evaluation/model_file.h"
+#include "support/run_folders.h"
+#include "support/run_studio.h"
+#include "support/test_files.h"
+
+namespace fs = std::filesystem;
+namespace support = calligraphy::testing;
+using support::contains;
+using support::quoted;
+
+namespace {
+
+const fs::path& workFolder() {
+    static const fs::path folder = support::freshFolder("mpi-run");
+    return folder;
+}
+
+const fs::path& tinyConfig() {
+    static const fs::path file = [] {
+        const fs::path path = workFolder() / "two.json";
+        std::ofstream(path) << R"({
+          "description": "mpi e2e test",
+          "classes": ["heng", "duanpie"],
+          "evaluator": {"epochs": 1},
+          "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
+          "verification": {"strokes_per_grade": 5},
+          "learning": {"population": 6, "generations": 12, "samples": 2, "checkpoint_every": 2},
+          "render": {"width": 192, "height": 108},
+          "characters": {"enabled": false}
+        })";
+        return path;
+    }();
+    return file;
+}
+
+// CI runs as root, which mpirun refuses unless told; one thread per rank, as on a cluster node
+// shared by several ranks.
+support::ProcessResult runOnRanks(int ranks, const fs::path& out, const std::string& extra = "",
+                                  const std::string& environment = "") {
+    return support::runCommand(environment + " mpirun --allow-run-as-root --oversubscribe -np " +
+                               std::to_string(ranks) + " -x CALLIGRAPHY_THREADS=1 " +
+                               quoted(CALLIGRAPHY_MPI) + " run --config " + quoted(tinyConfig()) +
+                               " --out " + quoted(out) + extra + " </dev/null");
+}
+
+const fs::path& singleProcessRun() {
+    static const fs::path out = [] {
+        const fs::path path = workFolder() / "single";
+        const auto result = support::runStudio("--batch run --config " + quoted(tinyConfig()) +
+                                               " --out " + quoted(path));
+        EXPECT_EQ(result.status, 0) << result.err;
+        return path;
+    }();
+    return out;
+}
+
+std::string cacheKey(const fs::path& out) {
+    return support::summaryWithoutTimings(out)["evaluator_cache"]["key"];
+}
+
+// The same run as the single-process one: every file (durations apart), the summary, and the
+// evaluators' weights (their files also hold the seconds training took). In a resumed run the
+// evaluators an earlier session trained count as cached, as in a resumed `--batch run`.
+void expectSameRun(const fs::path& out, bool resumed = false) {
+    const fs::path reference = singleProcessRun();
+    const std::set<std::string> skipped{"timings.json", "tasks.json", "report.html", "summary.json",
+                                        "evaluators"};
+    const auto a = support::filesUnder(reference, skipped), b = support::filesUnder(out, skipped);
+    EXPECT_GT(a.size(), 20u);
+    for (const auto& [path, bytes] : a) {
+        const auto it = b.find(path);
+        ASSERT_NE(it, b.end()) << out << ": " << path << " is missing";
+        EXPECT_TRUE(it->second == bytes) << out << ": " << path << " differs";
+    }
+    EXPECT_EQ(a.size(), b.size());
+    nlohmann::json expected = support::summaryWithoutTimings(reference);
+    for (nlohmann::json& entry : expected["classes"]) {
+        entry["evaluator"]["from_cache"] = resumed;
+    }
+    EXPECT_EQ(expected, support::summaryWithoutTimings(out));
+    for (const auto stroke : {calligraphy::StrokeClass::Heng, calligraphy::StrokeClass::DuanPie}) {
+        auto x = calligraphy::loadEvaluatorFor(
+            calligraphy::evaluatorPath(reference / "evaluators" / cacheKey(reference), stroke),
+            stroke);
+        auto y = calligraphy::loadEvaluatorFor(
+            calligraphy::evaluatorPath(out / "evaluators" / cacheKey(out), stroke), stroke);
+        const auto p = x.autoEncoder().network().parameters();
+        const auto q = y.autoEncoder().network().parameters();
+        ASSERT_EQ(p.size(), q.size());
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            EXPECT_TRUE(*p[i].value == *q[i].value) << "parameter " << i;
+        }
+    }
+}
+
+// mpirun may return before the rank 0 it killed has fully gone; the run folder's lock (which
+// names rank 0's process) is free once it has.
+void waitForTheLockHolderToEnd(const fs::path& out) {
+    std::ifstream lock(out / ".calligraphy-lock");
+    long pid = 0;
+    if (!(lock >> pid)) {
+        return;
+    }
+    for (int i = 0; i < 300 && fs::exists("/proc/" + std::to_string(pid)); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+}
+
+}  // namespace
+
+TEST(MpiRun, OnOneTwoOrThreeRanksItWritesTheFilesOfTheSingleProcessRun) {
+    for (const int ranks : {1, 2, 3}) {
+        const fs::path out = workFolder() / ("np" + std::to_string(ranks));
+        const auto result = runOnRanks(ranks, out);
+        ASSERT_EQ(result.status, 0) << result.err;
+        EXPECT_TRUE(contains(result.err, "tasks: 5 on " + std::to_string(ranks) + " rank"))
+            << result.err;
+        EXPECT_TRUE(contains(result.out, "run: finished")) << result.out;
+        expectSameRun(out);
+        // Where each task ran.
+        const auto log = nlohmann::json::parse(support::fileBytes(out / "tasks.json"));
+        EXPECT_EQ(log["ranks"], ranks);
+        EXPECT_EQ(log["tasks"].size(), 5u);
+    }
+}
+
+TEST(MpiRun, ARankKilledMidTaskEndsTheJobNamingItAndResumeRerunsOnlyTheRest) {
+    const fs::path out = workFolder() / "killed";
+    const auto killed = runOnRanks(2, out, "", "CALLIGRAPHY_TEST_KILL_RANK=1:5");
+    EXPECT_NE(killed.status, 0);
+    EXPECT_TRUE(contains(killed.err, "rank 1 (pid ")) << killed.err;
+    EXPECT_TRUE(contains(killed.err, "was running learning ")) << killed.err;
+    EXPECT_FALSE(fs::exists(out / "report.html"));
+    waitForTheLockHolderToEnd(out);
+
+    const auto resumed = runOnRanks(2, out, " --resume");
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    // The evaluators and the classifier were finished before the kill: not run again.
+    EXPECT_FALSE(contains(resumed.err, ": evaluator ")) << resumed.err;
+    EXPECT_FALSE(contains(resumed.err, ": classifier")) << resumed.err;
+    EXPECT_TRUE(contains(resumed.err, ": learning ")) << resumed.err;
+    expectSameRun(out, true);
+}
