@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/parallel.h"
 #include "local_worker.h"
 #include "mpi_channel.h"
 #include "pipeline/main_job_tasks.h"
@@ -133,7 +134,8 @@ class Scheduler {
     }
 
     void beginStopping() {
-        std::string line = "stopping (interrupted, or mpirun is ending the job because a rank died):";
+        std::string line =
+            "stopping (interrupted, or mpirun is ending the job because a rank died):";
         for (const auto& [rank, running] : running_) {
             line += " " + names_[static_cast<std::size_t>(rank)] + " was running " +
                     running.task.name() + ";";
@@ -229,6 +231,7 @@ class Scheduler {
             }
             finishedUnits_ += running.task.expectedSeconds;
             log_.push_back({{"task", running.task.name()},
+                            {"kind", mainJobTaskKindName(running.task.kind)},
                             {"rank", rank},
                             {"seconds", seconds},
                             {"expected_seconds", running.task.expectedSeconds}});
@@ -258,6 +261,8 @@ class Scheduler {
         }
         nlohmann::ordered_json json;
         json["ranks"] = ranks_;
+        json["threads_on_rank_0"] = workerThreadCount();
+        json["task_phase_seconds"] = secondsSince(started_);
         json["tasks"] = log_;
         writeFileAtomically(options_.out / "tasks.json", json.dump(2) + "\n");
     }
@@ -274,6 +279,7 @@ class Scheduler {
     std::map<int, RunningTask> running_;
     std::vector<nlohmann::ordered_json> log_;
     std::vector<StrokeClass> trainedEvaluators_;
+    Clock::time_point started_ = Clock::now();
     double totalUnits_ = 0, finishedUnits_ = 0;
     int generations_ = 0;
 };

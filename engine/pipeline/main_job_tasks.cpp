@@ -26,18 +26,6 @@ constexpr double kSecondsPerClassifierImageEpoch = 1.0e-3;
 
 constexpr std::uint32_t kTaskMagic = 0x4b544a4d;  // "MJTK"
 
-const char* kindName(MainJobTaskKind kind) {
-    switch (kind) {
-        case MainJobTaskKind::Classifier:
-            return "classifier";
-        case MainJobTaskKind::Evaluator:
-            return "evaluator";
-        case MainJobTaskKind::Learning:
-            return "learning";
-    }
-    return "?";
-}
-
 // A job over a copy of the configuration reduced to one class, silent.
 struct SingleClassJob {
     SingleClassJob(const RunConfig& full, StrokeClass stroke, const MainJobOptions& o)
@@ -101,10 +89,22 @@ double expectedSeconds(const MainJobContext& job, const MainJobTask& task) {
 
 }  // namespace
 
+const char* mainJobTaskKindName(MainJobTaskKind kind) {
+    switch (kind) {
+        case MainJobTaskKind::Classifier:
+            return "classifier";
+        case MainJobTaskKind::Evaluator:
+            return "evaluator";
+        case MainJobTaskKind::Learning:
+            return "learning";
+    }
+    return "?";
+}
+
 std::string MainJobTask::name() const {
     return kind == MainJobTaskKind::Classifier
-               ? std::string(kindName(kind))
-               : std::string(kindName(kind)) + " " + strokeClassId(stroke);
+               ? std::string(mainJobTaskKindName(kind))
+               : std::string(mainJobTaskKindName(kind)) + " " + strokeClassId(stroke);
 }
 
 bool MainJobTask::needs(const MainJobTask& other) const {

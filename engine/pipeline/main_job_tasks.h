@@ -23,6 +23,9 @@ namespace calligraphy {
 
 enum class MainJobTaskKind { Classifier, Evaluator, Learning };
 
+/// "classifier", "evaluator", "learning".
+const char* mainJobTaskKindName(MainJobTaskKind kind);
+
 struct MainJobTask {
     MainJobTaskKind kind = MainJobTaskKind::Classifier;
     StrokeClass stroke = StrokeClass::Heng;  ///< unused by the classifier's task
