@@ -1,6 +1,7 @@
 # What `cmake --install` installs, and the Debian package (cpack -G DEB) made from it.
 # Paths follow GNUInstallDirs and Debian's layout:
 #   bin/calligraphy-studio                                   the studio and --batch (Runtime)
+#   bin/calligraphy-mpi                                      the main job on Open MPI (Runtime)
 #   bin/calligraphy-benchmarks                               with CALLIGRAPHY_INSTALL_BENCHMARKS
 #   share/applications/<id>.desktop, share/metainfo/<id>.metainfo.xml,
 #   share/icons/hicolor/scalable/apps/<id>.svg               the menu entry (freedesktop)
@@ -20,7 +21,8 @@ set(CALLIGRAPHY_APP_ID "io.github.calligraphystudio.CalligraphyStudio")
 set(CALLIGRAPHY_DATA_DIR "${CMAKE_INSTALL_DATADIR}/calligraphy-studio")
 set(CALLIGRAPHY_DOC_DIR "${CMAKE_INSTALL_DATADIR}/doc/calligraphy-studio")
 
-install(TARGETS calligraphy-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
+install(TARGETS calligraphy-studio calligraphy-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        COMPONENT Runtime)
 option(CALLIGRAPHY_INSTALL_BENCHMARKS "Install calligraphy-benchmarks beside the studio" OFF)
 if(CALLIGRAPHY_INSTALL_BENCHMARKS)
   if(NOT TARGET calligraphy-benchmarks)
@@ -106,5 +108,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # OpenBLAS comes through the libblas.so.3/libopenblas alternatives; name the pthread build
 # the backend is tuned for (engine/nn/CMakeLists.txt).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libopenblas0-pthread")
+# calligraphy-mpi links Open MPI's library (found by dpkg-shlibdeps); mpirun is its launcher.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openmpi-bin")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -57,6 +57,7 @@ cp "$deb" "$scratch/"
 [[ "$(command -v calligraphy-studio)" == /usr/bin/calligraphy-studio ]] ||
   fail "calligraphy-studio is not /usr/bin/calligraphy-studio after installing"
 /usr/bin/calligraphy-studio --version
+/usr/bin/calligraphy-mpi --version || fail "/usr/bin/calligraphy-mpi --version failed"
 desktop-file-validate "/usr/share/applications/$app_id.desktop"
 appstreamcli validate --no-net "/usr/share/metainfo/$app_id.metainfo.xml" >/dev/null
 [[ -s "/usr/share/icons/hicolor/scalable/apps/$app_id.svg" ]] || fail "no icon installed"

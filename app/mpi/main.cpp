@@ -31,9 +31,9 @@ const char* const kUsage =
     "Usage: mpirun [-np N] calligraphy-mpi run [--config FILE | --preset NAME] --out DIR "
     "[--resume] [--cache DIR]\n"
     "       calligraphy-mpi --version\n"
-    "The options of `calligraphy-studio --batch run` (calligraphy-mpi run --help); the "
-    "classifier, each class's evaluator and each class's learning run on the ranks, rank 0\n"
-    "writes DIR. CALLIGRAPHY_THREADS sets each rank's threads.\n";
+    "The options of `calligraphy-studio --batch run` (calligraphy-mpi run --help). The\n"
+    "classifier, each class's evaluator and each class's learning run on the ranks, one task\n"
+    "a rank at a time; rank 0 writes DIR. CALLIGRAPHY_THREADS sets each rank's threads.\n";
 
 int runRankZero(const std::vector<std::string>& arguments) {
     try {
@@ -41,10 +41,13 @@ int runRankZero(const std::vector<std::string>& arguments) {
             std::cout << "calligraphy-mpi " << kVersion << "\n";
             return batch::kExitSuccess;
         }
-        if (arguments.empty() || arguments[0] != "run") {
-            std::cerr << kUsage;
-            return arguments.empty() || arguments[0] == "--help" ? batch::kExitSuccess
-                                                                 : batch::kExitBadInput;
+        if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h") {
+            std::cout << kUsage;
+            return batch::kExitSuccess;
+        }
+        if (arguments[0] != "run") {
+            throw InputError("unknown command '" + arguments[0] + "' (the one command is run)\n" +
+                             kUsage);
         }
         return batch::runMainJobCommand({arguments.begin() + 1, arguments.end()},
                                         {"mpirun … calligraphy-mpi run", mpi::runMainJobOnRanks});
