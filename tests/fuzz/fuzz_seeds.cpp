@@ -12,6 +12,7 @@
 
 #include "calibration/brush_profile_file.h"
 #include "core/atomic_file.h"
+#include "core/file_bundle.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
 #include "learning/learned_model.h"
@@ -57,6 +58,11 @@ int main(int argc, char** argv) {
     learner.step();
     writeFileAtomically(out / "checkpoint" / "finished", encodeCheckpoint(learner.state()));
     writeFileAtomically(out / "learned_model" / "model.json", trajectoryModelJson(learner.state()));
+    // A learning checkpoint as calligraphy-mpi's ranks send it: the class folder's files.
+    const FileBundle bundle{{"run/heng/checkpoint", std::string(80, 'c')},
+                            {"run/heng/gallery/000.png", "png"},
+                            {"cache/key.txt", "epochs=1\n"}};
+    writeFileAtomically(out / "file_bundle" / "checkpoint", encodeFileBundle(bundle));
 
     // Studio projects, saved by the studio's own writer (what Save Project runs): one holding
     // the evaluator and two runs, one empty with other settings. Only their project.json is a
