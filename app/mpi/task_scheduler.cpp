@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/parallel.h"
+#include "learning/learning_run_folder.h"
 #include "local_worker.h"
 #include "mpi_channel.h"
 #include "pipeline/main_job_tasks.h"
@@ -124,8 +125,17 @@ class Scheduler {
 
     void start(int rank, const MainJobTask& task) {
         FileBundle inputs = mainJobTaskInputs(plan_, task);
-        running_[rank] = {task, Clock::now(), 0};
-        progress_.note(names_[static_cast<std::size_t>(rank)] + ": " + task.name());
+        int resumedAt = 0;
+        if (task.kind == MainJobTaskKind::Learning) {
+            if (const auto saved =
+                    readLearningCheckpoint(learningClassFolder(plan_.runFolder, task.stroke))) {
+                resumedAt = saved->population.generation;
+            }
+        }
+        running_[rank] = {task, Clock::now(), resumedAt};
+        progress_.note(names_[static_cast<std::size_t>(rank)] + ": " + task.name() +
+                       (resumedAt > 0 ? " (from generation " + std::to_string(resumedAt) + ")"
+                                      : ""));
         if (rank == 0) {
             local_.start(config_, task, std::move(inputs));
         } else {

@@ -152,3 +152,25 @@ TEST(MpiRun, ARankKilledMidTaskEndsTheJobNamingItAndResumeRerunsOnlyTheRest) {
     EXPECT_TRUE(contains(resumed.err, ": learning ")) << resumed.err;
     expectSameRun(out, true);
 }
+
+TEST(MpiRun, CtrlCStopsEveryRankWithItsCheckpointAndResumeEndsTheSame) {
+    const fs::path out = workFolder() / "interrupted";
+    // SIGINT raised in rank 0 (through its real handler, as Ctrl-C would) after 14 learning
+    // generations of the two ranks together: both classes are mid-learning.
+    const auto stopped = runOnRanks(2, out, " --interrupt-after-generations 14");
+    EXPECT_NE(stopped.status, 0);
+    EXPECT_TRUE(contains(stopped.err, "stopped after generation")) << stopped.err;
+    EXPECT_TRUE(contains(stopped.err, "continue with mpirun")) << stopped.err;
+    int checkpoints = 0;
+    for (const char* id : {"heng", "duanpie"}) {
+        checkpoints += fs::exists(out / "run" / id / "checkpoint") ? 1 : 0;
+    }
+    EXPECT_GE(checkpoints, 1);
+    EXPECT_FALSE(fs::exists(out / "report.html"));
+    waitForTheLockHolderToEnd(out);
+
+    const auto resumed = runOnRanks(2, out, " --resume");
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    EXPECT_TRUE(contains(resumed.err, " (from generation ")) << resumed.err;
+    expectSameRun(out, true);
+}
