@@ -33,9 +33,10 @@ def ours(batch):
     raise RuntimeError("calligraphy-benchmarks reported no median")
 
 
-def torch(batch, environment):
+def torch(batch, environment, threads):
     result = subprocess.run(
-        [sys.executable, TORCH, "--batches", str(batch), "--no-training"],
+        [sys.executable, TORCH, "--batches", str(batch), "--no-training", "--threads",
+         str(threads)],
         check=True, capture_output=True, text=True, env=environment)
     match = re.search(r"score batch\s+\d+:\s+([\d.]+) images/s", result.stdout)
     if not match:
@@ -49,6 +50,7 @@ def main():
     parser.add_argument("--rounds", type=int, default=6)
     parser.add_argument("--torch-coretype", default=None,
                         help="OPENBLAS_CORETYPE for PyTorch (default: the environment's)")
+    parser.add_argument("--torch-threads", type=int, default=2, choices=[1, 2])
     arguments = parser.parse_args()
     if not os.access(OURS, os.X_OK):
         sys.exit(f"{OURS} not found: build the release preset first")
@@ -59,7 +61,7 @@ def main():
     print(f"batch {arguments.batch}: images/s per round")
     print(f"{'round':>5} {'PyTorch':>10} {'ours':>10} {'ratio':>7}")
     for round_number in range(1, arguments.rounds + 1):
-        theirs = torch(arguments.batch, environment)
+        theirs = torch(arguments.batch, environment, arguments.torch_threads)
         mine = ours(arguments.batch)
         ratios.append(mine / theirs)
         print(f"{round_number:>5} {theirs:>10.1f} {mine:>10.1f} {ratios[-1]:>6.1f}x", flush=True)

@@ -16,7 +16,6 @@ import time
 import torch
 from torch import nn
 
-THREADS = 2
 
 
 def autoencoder():
@@ -59,8 +58,9 @@ def main():
     parser.add_argument("--batches", type=int, nargs="+", default=[1, 60, 480],
                         help="batch sizes to score (default: 1 60 480)")
     parser.add_argument("--no-training", action="store_true", help="skip the training epoch")
+    parser.add_argument("--threads", type=int, default=2, help="PyTorch's threads (default 2)")
     arguments = parser.parse_args()
-    torch.set_num_threads(THREADS)
+    torch.set_num_threads(arguments.threads)
     torch.manual_seed(1)
     net = autoencoder()
     parameters = sum(p.numel() for p in net.parameters())
