@@ -133,9 +133,9 @@ class Scheduler {
             }
         }
         running_[rank] = {task, Clock::now(), resumedAt};
-        progress_.note(names_[static_cast<std::size_t>(rank)] + ": " + task.name() +
-                       (resumedAt > 0 ? " (from generation " + std::to_string(resumedAt) + ")"
-                                      : ""));
+        progress_.note(
+            names_[static_cast<std::size_t>(rank)] + ": " + task.name() +
+            (resumedAt > 0 ? " (from generation " + std::to_string(resumedAt) + ")" : ""));
         if (rank == 0) {
             local_.start(config_, task, std::move(inputs));
         } else {
