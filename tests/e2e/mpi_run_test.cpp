@@ -9,7 +9,6 @@
 #include <fstream>
 #include <thread>
 
-#include "evaluation/model_file.h"
 #include "support/run_folders.h"
 #include "support/run_studio.h"
 #include "support/test_files.h"
@@ -90,17 +89,9 @@ void expectSameRun(const fs::path& out, bool resumed = false) {
     }
     EXPECT_EQ(expected, support::summaryWithoutTimings(out));
     for (const auto stroke : {calligraphy::StrokeClass::Heng, calligraphy::StrokeClass::DuanPie}) {
-        auto x = calligraphy::loadEvaluatorFor(
-            calligraphy::evaluatorPath(reference / "evaluators" / cacheKey(reference), stroke),
-            stroke);
-        auto y = calligraphy::loadEvaluatorFor(
-            calligraphy::evaluatorPath(out / "evaluators" / cacheKey(out), stroke), stroke);
-        const auto p = x.autoEncoder().network().parameters();
-        const auto q = y.autoEncoder().network().parameters();
-        ASSERT_EQ(p.size(), q.size());
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            EXPECT_TRUE(*p[i].value == *q[i].value) << "parameter " << i;
-        }
+        EXPECT_TRUE(support::sameEvaluatorWeights(reference / "evaluators" / cacheKey(reference),
+                                                  out / "evaluators" / cacheKey(out), stroke))
+            << calligraphy::strokeClassId(stroke);
     }
 }
 

@@ -7,7 +7,6 @@
 #include <algorithm>
 
 #include "core/errors.h"
-#include "evaluation/model_file.h"
 #include "pipeline/main_job.h"
 #include "pipeline/main_job_tasks.h"
 #include "support/run_folders.h"
@@ -43,19 +42,6 @@ MainJobOptions optionsFor(const fs::path& out) {
 std::map<std::string, std::string> comparableFiles(const fs::path& out) {
     return support::filesUnder(
         out, {"timings.json", "tasks.json", "report.html", "summary.json", "evaluators"});
-}
-
-void expectSameEvaluators(const fs::path& a, const fs::path& b, const RunConfig& config) {
-    for (const StrokeClass stroke : config.classes) {
-        StrokeEvaluator x = loadEvaluatorFor(evaluatorPath(a, stroke), stroke);
-        StrokeEvaluator y = loadEvaluatorFor(evaluatorPath(b, stroke), stroke);
-        const auto p = x.autoEncoder().network().parameters();
-        const auto q = y.autoEncoder().network().parameters();
-        ASSERT_EQ(p.size(), q.size());
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            EXPECT_TRUE(*p[i].value == *q[i].value) << strokeClassId(stroke) << " parameter " << i;
-        }
-    }
 }
 
 }  // namespace
@@ -130,8 +116,11 @@ TEST(MainJobTasks, RunInScratchFoldersAndPlacedTheyMakeTheSameRunAsTheMainJob) {
     }
     EXPECT_EQ(a.size(), b.size());
     EXPECT_EQ(support::summaryWithoutTimings(direct), support::summaryWithoutTimings(out));
-    expectSameEvaluators(plan.cacheFolder, direct / "evaluators" / plan.cacheFolder.filename(),
-                         config);
+    for (const StrokeClass stroke : config.classes) {
+        EXPECT_TRUE(support::sameEvaluatorWeights(
+            plan.cacheFolder, direct / "evaluators" / plan.cacheFolder.filename(), stroke))
+            << strokeClassId(stroke);
+    }
 }
 
 TEST(MainJobTasks, ATaskThatCannotRunSaysWhyInsteadOfThrowing) {

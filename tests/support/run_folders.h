@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/model_file.h"
+
 namespace calligraphy::testing {
 
 inline std::string fileBytes(const std::filesystem::path& file) {
@@ -58,6 +60,25 @@ inline nlohmann::json summaryWithoutTimings(const std::filesystem::path& runFold
     };
     strip(strip, summary);
     return summary;
+}
+
+/// Whether the evaluators of `stroke` in two cache folders have the same weights, bit for bit
+/// (their files also hold the seconds their training took, which differ between any two runs).
+inline bool sameEvaluatorWeights(const std::filesystem::path& a, const std::filesystem::path& b,
+                                 StrokeClass stroke) {
+    StrokeEvaluator x = loadEvaluatorFor(evaluatorPath(a, stroke), stroke);
+    StrokeEvaluator y = loadEvaluatorFor(evaluatorPath(b, stroke), stroke);
+    const auto p = x.autoEncoder().network().parameters();
+    const auto q = y.autoEncoder().network().parameters();
+    if (p.size() != q.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!(*p[i].value == *q[i].value)) {
+            return false;
+        }
+    }
+    return true;
 }
 
 }  // namespace calligraphy::testing
