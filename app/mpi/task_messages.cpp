@@ -1,7 +1,5 @@
 #include "task_messages.h"
 
-#include <cstring>
-
 #include "core/byte_stream.h"
 #include "core/errors.h"
 
@@ -15,16 +13,6 @@ std::string asString(const std::vector<std::uint8_t>& bytes) {
 
 ByteReader readerOf(const std::string& bytes, const std::string& source) {
     return ByteReader(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), source);
-}
-
-void writeDouble(ByteWriter& out, double value) {
-    out.raw(&value, sizeof value);
-}
-
-double readDouble(ByteReader& in) {
-    double value = 0;
-    std::memcpy(&value, in.take(sizeof value), sizeof value);
-    return value;
 }
 
 void expectEnd(const ByteReader& in, const std::string& source) {
@@ -65,8 +53,8 @@ TaskOrder decodeTaskOrder(const std::string& bytes) {
 std::string encodeGeneration(const DeLogLine& line) {
     ByteWriter out;
     out.varint(static_cast<std::uint64_t>(line.generation));
-    writeDouble(out, line.best);
-    writeDouble(out, line.mean);
+    out.f64(line.best);
+    out.f64(line.mean);
     return asString(out.take());
 }
 
@@ -74,8 +62,8 @@ DeLogLine decodeGeneration(const std::string& bytes) {
     ByteReader in = readerOf(bytes, "a progress message");
     DeLogLine line;
     line.generation = static_cast<int>(in.bounded(1u << 30, "generation"));
-    line.best = readDouble(in);
-    line.mean = readDouble(in);
+    line.best = in.f64();
+    line.mean = in.f64();
     expectEnd(in, "a progress message");
     return line;
 }
@@ -84,8 +72,9 @@ std::string encodeTaskResult(const MainJobTaskResult& result) {
     ByteWriter out;
     out.u8(result.finished ? 1 : 0);
     out.string(result.failure);
-    writeDouble(out, result.learningSeconds);
+    out.f64(result.learningSeconds);
     out.string(encodeBundle(result.files));
+    out.string(result.refinedCharacters);
     return asString(out.take());
 }
 
@@ -94,8 +83,9 @@ MainJobTaskResult decodeTaskResult(const std::string& bytes) {
     MainJobTaskResult result;
     result.finished = in.u8() != 0;
     result.failure = in.string();
-    result.learningSeconds = readDouble(in);
+    result.learningSeconds = in.f64();
     result.files = decodeBundle(in.string(), "a task's result files");
+    result.refinedCharacters = in.string();
     expectEnd(in, "a task's result");
     return result;
 }

@@ -62,6 +62,10 @@ class Scheduler {
 
     /// The classes whose evaluator a rank trained.
     const std::vector<StrokeClass>& trainedEvaluators() const { return trainedEvaluators_; }
+    /// The classes whose render a rank made.
+    const std::vector<StrokeClass>& madeRenders() const { return madeRenders_; }
+    /// Per text, the characters the ranks refined.
+    const std::map<CharacterText, RefinedCharacters>& refinedCharacters() const { return refined_; }
 
     /// Runs every task; false when stopped.
     bool run() {
@@ -236,9 +240,7 @@ class Scheduler {
         placeMainJobTaskResult(plan_, options_, running.task, result);
         const double seconds = secondsSince(running.start);
         if (result.finished) {
-            if (running.task.kind == MainJobTaskKind::Evaluator) {
-                trainedEvaluators_.push_back(running.task.stroke);
-            }
+            keepResult(running.task, result, who);
             finishedUnits_ += running.task.expectedSeconds;
             log_.push_back({{"task", running.task.name()},
                             {"kind", mainJobTaskKindName(running.task.kind)},
@@ -256,6 +258,27 @@ class Scheduler {
                                 ? " after generation " + std::to_string(running.generation) +
                                       " with a checkpoint"
                                 : ""));
+        }
+    }
+
+    // What the job's own steps take from a finished task beyond its files.
+    void keepResult(const MainJobTask& task, const MainJobTaskResult& result,
+                    const std::string& who) {
+        switch (task.kind) {
+            case MainJobTaskKind::Evaluator:
+                trainedEvaluators_.push_back(task.stroke);
+                break;
+            case MainJobTaskKind::Render:
+                madeRenders_.push_back(task.stroke);
+                break;
+            case MainJobTaskKind::Refinement:
+                for (auto& [character, refined] :
+                     decodeRefinedCharacters(result.refinedCharacters, who + "'s refinement")) {
+                    refined_[task.text][character] = std::move(refined);
+                }
+                break;
+            default:
+                break;
         }
     }
 
@@ -288,7 +311,8 @@ class Scheduler {
     std::vector<MainJobTask> pending_;
     std::map<int, RunningTask> running_;
     std::vector<nlohmann::ordered_json> log_;
-    std::vector<StrokeClass> trainedEvaluators_;
+    std::vector<StrokeClass> trainedEvaluators_, madeRenders_;
+    std::map<CharacterText, RefinedCharacters> refined_;
     Clock::time_point started_ = Clock::now();
     double totalUnits_ = 0, finishedUnits_ = 0;
     int generations_ = 0;
@@ -306,6 +330,8 @@ MainJobResult runMainJobOnRanks(const RunConfig& config, const MainJobOptions& o
             return {};  // Interrupted
         }
         rest.evaluatorsTrainedElsewhere = scheduler.trainedEvaluators();
+        rest.rendersMadeElsewhere = scheduler.madeRenders();
+        rest.charactersRefinedElsewhere = scheduler.refinedCharacters();
     }
     rest.resume = true;  // the tasks' results are in DIR: the job keeps them
     rest.onGeneration = nullptr;

@@ -13,6 +13,7 @@ calligraphy_engine_module(SOURCES
   ink_metrics.cpp
   outline_width.cpp
   procrustes.cpp
+  refined_character.cpp
   round_pen.cpp
   stroke_placement.cpp
   stroke_refinement.cpp

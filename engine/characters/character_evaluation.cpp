@@ -8,12 +8,15 @@ namespace calligraphy {
 EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
                                      const CharacterModels& models, const WritingSetup& setup,
                                      const CompositionSettings& settings, int pixels,
-                                     const RefinementSettings& refinement, WriterKind writer) {
+                                     const RefinementSettings& refinement, WriterKind writer,
+                                     const RefinedCharacter* refinedElsewhere) {
     const CharacterRecord& record = dataset.characters().at(character);
     EvaluatedCharacter result;
     result.composed = composeCharacter(dataset, character, models, setup, settings);
     if (refinement.enabled) {
-        result.refinement = refineCharacter(record, result.composed, setup, refinement);
+        result.refinement = refinedElsewhere != nullptr
+                                ? applyRefinement(*refinedElsewhere, result.composed)
+                                : refineCharacter(record, result.composed, setup, refinement);
     }
     result.written = writeCharacter(setup, result.composed, pixels, writer);
     result.glyph = glyphImage(record, pixels);

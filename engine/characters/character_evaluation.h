@@ -6,6 +6,7 @@
 
 #include "characters/character_writer.h"
 #include "characters/ink_metrics.h"
+#include "characters/refined_character.h"
 #include "characters/stroke_refinement.h"
 
 namespace calligraphy {
@@ -37,11 +38,14 @@ struct EvaluatedCharacter {
 };
 
 /// Composes, refines when refinement.enabled (stroke_refinement.h, against the kinematic
-/// writer's ink), writes with `writer` and measures one character at `pixels` per em square.
+/// writer's ink; with `refinedElsewhere`, the refinement that refineComposedCharacter made of
+/// it with the same settings, in place of the search), writes with `writer` and measures one
+/// character at `pixels` per em square.
 EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t character,
                                      const CharacterModels& models, const WritingSetup& setup,
                                      const CompositionSettings& settings, int pixels = 256,
                                      const RefinementSettings& refinement = {},
-                                     WriterKind writer = WriterKind::Kinematic);
+                                     WriterKind writer = WriterKind::Kinematic,
+                                     const RefinedCharacter* refinedElsewhere = nullptr);
 
 }  // namespace calligraphy

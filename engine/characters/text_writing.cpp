@@ -5,12 +5,14 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 #include "characters/character_sheet.h"
 #include "characters/character_text.h"
 #include "characters/stroke_types.h"
 #include "core/atomic_file.h"
 #include "core/csv_number.h"
+#include "core/errors.h"
 #include "core/parallel.h"
 #include "io/color_image_file.h"
 
@@ -118,9 +120,14 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     std::mutex progressLock;
     std::size_t done = 0;
     parallelFor(count, [&](std::size_t i) {
+        const RefinedCharacter* refined = nullptr;
+        if (job.refinedElsewhere != nullptr) {
+            const auto found = job.refinedElsewhere->find(job.characters[i]);
+            refined = found != job.refinedElsewhere->end() ? &found->second : nullptr;
+        }
         const EvaluatedCharacter evaluated =
             evaluateCharacter(dataset, job.characters[i], models, setup, job.composition,
-                              job.pixels, job.refinement, job.writer);
+                              job.pixels, job.refinement, job.writer, refined);
         if (job.characterImages) {
             writeColorPngFile(characterBesideGlyph(evaluated.written.ink, evaluated.glyph),
                               job.out / (codepointLabel(evaluated.measure.codepoint) + ".png"));
@@ -156,6 +163,30 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     }
     writeColorPngFile(characterSheet(inkCells, glyphCells, job.columns), job.out / "sheet.png");
     writeCsvFiles(dataset, job, result);
+    return result;
+}
+
+RefinedCharacters refineTextCharacters(const StrokeDataset& dataset, const TextJob& job,
+                                       std::size_t first, std::size_t count) {
+    if (!job.refinement.enabled) {
+        throw std::invalid_argument("refineTextCharacters: the job's refinement is off");
+    }
+    if (first > job.characters.size() || count > job.characters.size() - first) {
+        throw InputError("characters " + std::to_string(first) + "–" +
+                         std::to_string(first + count) + " of a text of " +
+                         std::to_string(job.characters.size()) + " were asked to be refined");
+    }
+    const CharacterModels models = readCharacterModels(job.models);
+    const WritingSetup setup = characterWritingSetup(job.boxMm);
+    std::vector<RefinedCharacter> refined(count);
+    parallelFor(count, [&](std::size_t i) {
+        refined[i] = refineComposedCharacter(dataset, job.characters[first + i], models, setup,
+                                             job.composition, job.refinement);
+    });
+    RefinedCharacters result;
+    for (std::size_t i = 0; i < count; ++i) {
+        result.emplace(job.characters[first + i], std::move(refined[i]));
+    }
     return result;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "characters/character_evaluation.h"
+#include "characters/refined_character.h"
 #include "characters/stroke_refinement.h"
 
 namespace calligraphy {
@@ -23,6 +24,9 @@ struct TextJob {
     int pixels = 256;             ///< per em square, for the images and the figures
     int columns = 10;             ///< of the sheet
     bool characterImages = true;  ///< write OUT/<U+XXXX>.png for each character
+    /// Refinements another process made of some of the characters with this job's settings
+    /// (refineTextCharacters): those are not refined again. Not owned; may be null.
+    const RefinedCharacters* refinedElsewhere = nullptr;
 };
 
 /// The mean figures of a set of characters (or strokes).
@@ -63,5 +67,11 @@ using TextProgress = std::function<void(std::size_t, std::size_t)>;
 /// character whose class has no model.
 TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
                          const TextProgress& progress = {});
+
+/// The refinement search of job.characters[first, first + count) alone (job.refinement must be
+/// enabled), what runTextJob would do for them, to hand it back as job.refinedElsewhere. Needs
+/// only job.models; writes nothing. InputError as runTextJob.
+RefinedCharacters refineTextCharacters(const StrokeDataset& dataset, const TextJob& job,
+                                       std::size_t first, std::size_t count);
 
 }  // namespace calligraphy

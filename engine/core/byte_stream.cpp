@@ -1,5 +1,7 @@
 #include "core/byte_stream.h"
 
+#include <cstring>
+
 #include "core/errors.h"
 
 namespace calligraphy {
@@ -45,6 +47,12 @@ void ByteReader::need(std::size_t count) const {
 std::uint8_t ByteReader::u8() {
     need(1);
     return data_[position_++];
+}
+
+double ByteReader::f64() {
+    double value = 0;
+    std::memcpy(&value, take(sizeof value), sizeof value);
+    return value;
 }
 
 std::uint32_t ByteReader::u32() {

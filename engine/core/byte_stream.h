@@ -17,6 +17,9 @@ class ByteWriter {
     void svarint(std::int64_t value);
     void string(std::string_view value);
     void raw(const void* data, std::size_t size);
+    /// A double's IEEE 754 bytes as they are (x86-64 and AArch64: little-endian), so it reads
+    /// back bit for bit.
+    void f64(double value) { raw(&value, sizeof value); }
 
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
     std::vector<std::uint8_t> take() { return std::move(bytes_); }
@@ -37,6 +40,7 @@ class ByteReader {
     std::uint64_t varint();
     std::int64_t svarint();
     std::string string();
+    double f64();
     /// A varint that must not exceed `limit` (a count or an index); names `what` otherwise.
     std::uint64_t bounded(std::uint64_t limit, const char* what);
 

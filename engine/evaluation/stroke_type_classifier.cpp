@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
@@ -151,8 +150,7 @@ std::vector<std::uint8_t> encodeStrokeTypeClassifier(StrokeTypeClassifier& class
     for (const std::string& label : classifier.labels()) {
         payload.string(label);
     }
-    const double threshold = classifier.rejectThreshold();
-    payload.raw(&threshold, sizeof threshold);
+    payload.f64(classifier.rejectThreshold());
     payload.string(classifier.trainingRecord);
     nn::writeArchitecture(payload, classifier.network());
     nn::writeTensors(payload, classifier.network());
@@ -171,8 +169,7 @@ StrokeTypeClassifier decodeStrokeTypeClassifier(const std::vector<std::uint8_t>&
     for (std::string& label : labels) {
         label = in.string();
     }
-    double threshold = 0;
-    std::memcpy(&threshold, in.take(sizeof threshold), sizeof threshold);
+    const double threshold = in.f64();
     if (!(threshold > 0 && threshold < 1)) {
         in.fail("has a rejection threshold outside (0, 1)");
     }

@@ -29,16 +29,8 @@ constexpr std::uint64_t kMaxSamples = kMaxStoredSamples;
 constexpr std::uint64_t kMaxPoints = kMaxStoredPoints;
 constexpr int kImageSide = AutoEncoder::kImageSize;
 
-void putDouble(ByteWriter& out, double value) {
-    out.raw(&value, sizeof value);  // IEEE 754 little-endian (x86-64, AArch64)
-}
-double getDouble(ByteReader& in) {
-    double value = 0;
-    std::memcpy(&value, in.take(sizeof value), sizeof value);
-    return value;
-}
 double getFinite(ByteReader& in, const std::string& what) {
-    const double value = getDouble(in);
+    const double value = in.f64();
     if (!std::isfinite(value)) {
         in.fail("has a non-finite " + what);
     }
@@ -47,7 +39,7 @@ double getFinite(ByteReader& in, const std::string& what) {
 void putVector(ByteWriter& out, const std::vector<double>& values) {
     out.varint(values.size());
     for (const double v : values) {
-        putDouble(out, v);
+        out.f64(v);
     }
 }
 // A vector of exactly `size` finite values (its count is checked before it is allocated).
@@ -113,7 +105,7 @@ void putElites(ByteWriter& out, const std::vector<StyleElite>& elites) {
         out.varint(static_cast<std::uint64_t>(elite.cell));
         for (const double v :
              {elite.fitness, elite.style.lengthMm, elite.style.widthMm, elite.style.slant}) {
-            putDouble(out, v);
+            out.f64(v);
         }
         putVector(out, elite.model);
     }
@@ -163,8 +155,8 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
     out.varint(static_cast<std::uint64_t>(s.populationSize));
     out.varint(static_cast<std::uint64_t>(s.samples));
     out.varint(static_cast<std::uint64_t>(s.points));
-    putDouble(out, s.F);
-    putDouble(out, s.Cr);
+    out.f64(s.F);
+    out.f64(s.Cr);
     out.varint(s.seed);
     out.string(pointOrderName(s.order));
     out.string(writerKindName(s.writer));
@@ -179,7 +171,7 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
     }
     putVector(out, p.fitness);
     putVector(out, p.bestEver);
-    putDouble(out, p.bestEverFitness);
+    out.f64(p.bestEverFitness);
     out.varint(static_cast<std::uint64_t>(p.bestEverGeneration));
 
     out.varint(state.history.size());
@@ -187,7 +179,7 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
         out.varint(static_cast<std::uint64_t>(line.generation));
         out.varint(line.evaluations);
         for (const double v : {line.best, line.mean, line.min, line.max, line.spread}) {
-            putDouble(out, v);
+            out.f64(v);
         }
     }
     putImages(out, state.bestSamples);
@@ -232,8 +224,8 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
     s.populationSize = static_cast<int>(in.bounded(kMaxPopulation, "population size"));
     s.samples = static_cast<int>(in.bounded(kMaxSamples, "samples"));
     s.points = static_cast<int>(in.bounded(kMaxPoints, "points"));
-    s.F = getDouble(in);
-    s.Cr = getDouble(in);
+    s.F = in.f64();
+    s.Cr = in.f64();
     s.seed = in.varint();
     try {
         s.order = pointOrderFromName(in.string());

@@ -3,14 +3,23 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "characters/refined_character.h"
 #include "learning/differential_evolution.h"
 #include "pipeline/run_config.h"
 
 namespace calligraphy {
+
+/// The texts the characters step writes, each into DIR/characters/<folder>.
+enum class CharacterText { ShowcasePlaced, ShowcaseRefined, Benchmark };
+inline constexpr CharacterText kCharacterTexts[] = {
+    CharacterText::ShowcasePlaced, CharacterText::ShowcaseRefined, CharacterText::Benchmark};
+/// "showcase-placed", "showcase-refined", "benchmark".
+const char* characterTextFolder(CharacterText text);
 
 /// How the main job is run (beyond its configuration).
 struct MainJobOptions {
@@ -28,6 +37,12 @@ struct MainJobOptions {
     /// The classes whose evaluator this run trained before runMainJob (calligraphy-mpi's
     /// ranks): found in the cache, they are still reported as trained, not cached.
     std::vector<StrokeClass> evaluatorsTrainedElsewhere;
+    /// The classes whose render (DIR/renders/<id>.png) calligraphy-mpi's ranks made: the
+    /// renders step keeps them.
+    std::vector<StrokeClass> rendersMadeElsewhere;
+    /// Per text, the characters calligraphy-mpi's ranks refined (refineTextCharacters): the
+    /// characters step writes them without refining them again.
+    std::map<CharacterText, RefinedCharacters> charactersRefinedElsewhere;
 };
 
 enum class MainJobOutcome { Finished, Interrupted };

@@ -30,6 +30,42 @@ std::string missingClasses(const RunResults& results) {
 
 }  // namespace
 
+const char* characterTextFolder(CharacterText text) {
+    switch (text) {
+        case CharacterText::ShowcasePlaced:
+            return "showcase-placed";
+        case CharacterText::ShowcaseRefined:
+            return "showcase-refined";
+        case CharacterText::Benchmark:
+            return "benchmark";
+    }
+    return "?";
+}
+
+TextJob characterTextJob(const MainJobContext& job, CharacterText text) {
+    const CharactersRunResult& characters = job.results.characters;
+    TextJob textJob;
+    textJob.models = job.options.out / "run";
+    textJob.out = job.options.out / "characters" / characterTextFolder(text);
+    textJob.composition.seed = job.config.seed;
+    textJob.refinement.seed = job.config.seed;
+    if (text == CharacterText::Benchmark) {
+        textJob.characters = characterBenchmarkSet(*job.dataset);
+        textJob.columns = 10;
+        textJob.characterImages = false;
+        textJob.refinement.enabled = job.config.characters.refine;
+    } else {
+        textJob.characters = characters.showcase;
+        textJob.columns = static_cast<int>(std::min<std::size_t>(10, characters.showcase.size()));
+        textJob.refinement.enabled = text == CharacterText::ShowcaseRefined;
+    }
+    const auto found = job.options.charactersRefinedElsewhere.find(text);
+    if (found != job.options.charactersRefinedElsewhere.end()) {
+        textJob.refinedElsewhere = &found->second;
+    }
+    return textJob;
+}
+
 void writeCharactersStep(MainJobContext& job) {
     const CharactersConfig& config = job.config.characters;
     CharactersRunResult& characters = job.results.characters;
@@ -49,38 +85,23 @@ void writeCharactersStep(MainJobContext& job) {
         return;
     }
     characters.folder = job.options.out / "characters";
-    const std::vector<std::uint32_t> benchmark = characterBenchmarkSet(*job.dataset);
+    const TextJob benchmark = characterTextJob(job, CharacterText::Benchmark);
     job.progress.beginStep(7, kMainJobSteps, "characters",
                            config.text + " placed and refined, " +
-                               std::to_string(benchmark.size()) + " benchmark characters" +
-                               (config.refine ? " refined" : "") + " → " +
+                               std::to_string(benchmark.characters.size()) +
+                               " benchmark characters" + (config.refine ? " refined" : "") + " → " +
                                characters.folder.string(),
                            3);
-
-    TextJob base;
-    base.models = job.options.out / "run";
-    base.composition.seed = job.config.seed;
-    base.refinement.seed = job.config.seed;
-    base.columns = static_cast<int>(std::min<std::size_t>(10, characters.showcase.size()));
-    const auto run = [&](TextJob text, const std::string& folder, bool refine) {
-        text.out = characters.folder / folder;
-        text.refinement.enabled = refine;
-        return runTextJob(*job.dataset, text);
-    };
     try {
-        TextJob showcase = base;
-        showcase.characters = characters.showcase;
-        characters.showcasePlaced = run(showcase, "showcase-placed", false);
+        characters.showcasePlaced =
+            runTextJob(*job.dataset, characterTextJob(job, CharacterText::ShowcasePlaced));
         job.progress.update(
             1, "showcase placed: IoU " + fixedDigits(characters.showcasePlaced->written.iou, 3));
-        characters.showcaseRefined = run(showcase, "showcase-refined", true);
+        characters.showcaseRefined =
+            runTextJob(*job.dataset, characterTextJob(job, CharacterText::ShowcaseRefined));
         job.progress.update(
             2, "showcase refined: IoU " + fixedDigits(characters.showcaseRefined->written.iou, 3));
-        TextJob set = base;
-        set.characters = benchmark;
-        set.columns = 10;
-        set.characterImages = false;
-        characters.benchmark = run(set, "benchmark", config.refine);
+        characters.benchmark = runTextJob(*job.dataset, benchmark);
         characters.benchmarkRefined = config.refine;
         job.progress.update(
             3, "benchmark: IoU " + fixedDigits(characters.benchmark->written.iou, 3) +

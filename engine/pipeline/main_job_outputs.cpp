@@ -1,5 +1,7 @@
 // Steps 5, 6 and 8 of the main job: style variants, renders of the arm writing, the report.
 
+#include <algorithm>
+
 #include "io/color_image_file.h"
 #include "pipeline/main_job_steps.h"
 #include "pipeline/run_report.h"
@@ -49,6 +51,13 @@ void renderClassesStep(MainJobContext& job) {
         }
         const std::string id = strokeClassId(result.stroke);
         const fs::path png = job.options.out / "renders" / (id + ".png");
+        const std::vector<StrokeClass>& elsewhere = job.options.rendersMadeElsewhere;
+        if (std::find(elsewhere.begin(), elsewhere.end(), result.stroke) != elsewhere.end() &&
+            fs::exists(png)) {
+            result.render = png;
+            job.progress.update(static_cast<double>(i + 1), id + " → " + png.string());
+            continue;
+        }
         try {
             writeColorPngFile(
                 render::renderLearnedStroke(runFolder, result.stroke, render.moment, options), png);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "characters/text_writing.h"
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_evaluator.h"
 #include "evaluation/stroke_type_classifier.h"
@@ -61,6 +62,10 @@ void openEvaluatorCache(MainJobContext& job);
 
 /// The stroke-type classifier's training options of a configuration.
 StrokeTypeTrainingOptions classifierTrainingOptions(const RunConfig& config);
+
+/// Step 7's writing of `text`: its characters and settings, the models in DIR/run, and the
+/// refinements job.options has of it.
+TextJob characterTextJob(const MainJobContext& job, CharacterText text);
 
 void loadDatasetStep(MainJobContext& job);       // 1
 bool trainEvaluatorsStep(MainJobContext& job);   // 2

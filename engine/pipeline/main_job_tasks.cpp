@@ -1,11 +1,13 @@
 #include "pipeline/main_job_tasks.h"
 
 #include <algorithm>
-#include <cstring>
 
+#include "characters/refined_character.h"
+#include "characters/stroke_types.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
 #include "evaluation/model_file.h"
+#include "learning/learned_model.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_type_cache.h"
 #include "pipeline/learning_timings.h"
@@ -23,6 +25,12 @@ namespace {
 constexpr double kSecondsPerTrainingImageEpoch = 1.2e-3;
 constexpr double kSecondsPerWrittenStroke = 2.6e-4;
 constexpr double kSecondsPerClassifierImageEpoch = 1.0e-3;
+constexpr double kSecondsPerRefinementEvaluation = 1.2e-4;  // at 128 pixels a side
+constexpr double kSecondsPerRenderedPixel = 3.0e-6;
+
+// Few enough that the benchmark set's 200 make work for many ranks, enough that a task's
+// start-up (the dataset, the models) stays small beside its search.
+constexpr std::uint32_t kCharactersPerRefinementTask = 4;
 
 constexpr std::uint32_t kTaskMagic = 0x4b544a4d;  // "MJTK"
 
@@ -41,22 +49,54 @@ struct SingleClassJob {
     MainJobContext job;
 };
 
-// Bundle paths "cache/X" and "run/X" under their folders.
-void placeFiles(const FileBundle& files, const fs::path& cacheFolder, const fs::path& runFolder,
-                const std::string& last = "") {
-    FileBundle cache, run;
+// Bundle paths "cache/X", "run/X" and "renders/X" under their folders.
+struct TaskFolders {
+    fs::path cache, run, renders;
+};
+
+void placeFiles(const FileBundle& files, const TaskFolders& folders, const std::string& last = "") {
+    FileBundle cache, run, renders;
     for (const BundledFile& file : files) {
         if (file.path.rfind("cache/", 0) == 0) {
             cache.push_back({file.path.substr(6), file.bytes});
         } else if (file.path.rfind("run/", 0) == 0) {
             run.push_back({file.path.substr(4), file.bytes});
+        } else if (file.path.rfind("renders/", 0) == 0) {
+            renders.push_back({file.path.substr(8), file.bytes});
         } else {
             throw InputError("a task's file \"" + file.path +
-                             "\" is neither under cache/ nor run/; nothing was written");
+                             "\" is under none of cache/, run/ and renders/; nothing was written");
         }
     }
-    writeBundle(cache, cacheFolder);
-    writeBundle(run, runFolder, last);
+    writeBundle(cache, folders.cache);
+    writeBundle(renders, folders.renders);
+    writeBundle(run, folders.run, last);
+}
+
+TaskFolders foldersOf(const MainJobTaskPlan& plan) {
+    return {plan.cacheFolder, plan.runFolder, plan.rendersFolder};
+}
+
+bool hasTheNineClasses(const RunConfig& config) {
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        if (std::find(config.classes.begin(), config.classes.end(), info.stroke) ==
+            config.classes.end()) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// The texts of the characters step that refine, and so are split into refinement tasks.
+std::vector<CharacterText> refinedTexts(const RunConfig& config) {
+    if (!config.characters.enabled || !hasTheNineClasses(config)) {
+        return {};
+    }
+    std::vector<CharacterText> texts = {CharacterText::ShowcaseRefined};
+    if (config.characters.refine) {
+        texts.push_back(CharacterText::Benchmark);
+    }
+    return texts;
 }
 
 FileBundle prefixed(FileBundle files, const std::string& prefix) {
@@ -83,6 +123,18 @@ double expectedSeconds(const MainJobContext& job, const MainJobTask& task) {
         case MainJobTaskKind::Learning:
             return kSecondsPerWrittenStroke * config.learning.generations *
                    config.learning.population * config.learning.samples;
+        case MainJobTaskKind::Render:
+            return kSecondsPerRenderedPixel * config.render.width * config.render.height;
+        case MainJobTaskKind::Refinement: {
+            const TextJob text = characterTextJob(job, task.text);
+            std::size_t strokes = 0;
+            for (std::uint32_t i = task.first; i < task.first + task.count; ++i) {
+                strokes += job.dataset->characters().at(text.characters.at(i)).strokes.size();
+            }
+            const double side = text.refinement.pixels / 128.0;
+            return kSecondsPerRefinementEvaluation * side * side * static_cast<double>(strokes) *
+                   text.refinement.population * (text.refinement.generations + 1);
+        }
     }
     return 0;
 }
@@ -97,20 +149,39 @@ const char* mainJobTaskKindName(MainJobTaskKind kind) {
             return "evaluator";
         case MainJobTaskKind::Learning:
             return "learning";
+        case MainJobTaskKind::Render:
+            return "render";
+        case MainJobTaskKind::Refinement:
+            return "refinement";
     }
     return "?";
 }
 
 std::string MainJobTask::name() const {
-    return kind == MainJobTaskKind::Classifier
-               ? std::string(mainJobTaskKindName(kind))
-               : std::string(mainJobTaskKindName(kind)) + " " + strokeClassId(stroke);
+    const std::string kindName = mainJobTaskKindName(kind);
+    switch (kind) {
+        case MainJobTaskKind::Classifier:
+            return kindName;
+        case MainJobTaskKind::Refinement:
+            return kindName + " " + characterTextFolder(text) + " " + std::to_string(first + 1) +
+                   "-" + std::to_string(first + count);
+        default:
+            return kindName + " " + strokeClassId(stroke);
+    }
 }
 
 bool MainJobTask::needs(const MainJobTask& other) const {
-    return kind == MainJobTaskKind::Learning &&
-           (other.kind == MainJobTaskKind::Classifier ||
-            (other.kind == MainJobTaskKind::Evaluator && other.stroke == stroke));
+    switch (kind) {
+        case MainJobTaskKind::Learning:
+            return other.kind == MainJobTaskKind::Classifier ||
+                   (other.kind == MainJobTaskKind::Evaluator && other.stroke == stroke);
+        case MainJobTaskKind::Render:
+            return other.kind == MainJobTaskKind::Learning && other.stroke == stroke;
+        case MainJobTaskKind::Refinement:
+            return other.kind == MainJobTaskKind::Learning;
+        default:
+            return false;
+    }
 }
 
 MainJobTaskPlan planMainJobTasks(const RunConfig& config, const MainJobOptions& options) {
@@ -124,40 +195,75 @@ MainJobTaskPlan planMainJobTasks(const RunConfig& config, const MainJobOptions& 
     MainJobTaskPlan plan;
     plan.cacheFolder = job.cache->folder();
     plan.runFolder = options.out / "run";
+    plan.rendersFolder = options.out / "renders";
     if (!findCachedStrokeTypeClassifier(plan.cacheFolder, classifierTrainingOptions(config))) {
-        plan.tasks.push_back({MainJobTaskKind::Classifier, StrokeClass::Heng, 0});
+        plan.tasks.push_back({MainJobTaskKind::Classifier});
     }
     for (const StrokeClass stroke : config.classes) {
         if (!job.cache->find(stroke)) {
-            plan.tasks.push_back({MainJobTaskKind::Evaluator, stroke, 0});
+            plan.tasks.push_back({MainJobTaskKind::Evaluator, stroke});
         }
         const fs::path folder = learningClassFolder(plan.runFolder, stroke);
         if (!(options.resume && isFinishedLearningFolder(folder))) {
-            plan.tasks.push_back({MainJobTaskKind::Learning, stroke, 0});
+            plan.tasks.push_back({MainJobTaskKind::Learning, stroke});
+        }
+        if (config.render.enabled) {
+            plan.tasks.push_back({MainJobTaskKind::Render, stroke});
+        }
+    }
+    for (const CharacterText text : refinedTexts(config)) {
+        const auto characters =
+            static_cast<std::uint32_t>(characterTextJob(job, text).characters.size());
+        for (std::uint32_t first = 0; first < characters; first += kCharactersPerRefinementTask) {
+            MainJobTask task{MainJobTaskKind::Refinement};
+            task.text = text;
+            task.first = first;
+            task.count = std::min(kCharactersPerRefinementTask, characters - first);
+            plan.tasks.push_back(task);
         }
     }
     for (MainJobTask& task : plan.tasks) {
         task.expectedSeconds = expectedSeconds(job, task);
     }
     // Longest first along the dependencies: a task's priority is its cost and that of the
-    // longest task waiting on it, so an evaluator whose class learns long starts early.
-    const auto priority = [&plan](const MainJobTask& task) {
+    // longest task waiting on it, so an evaluator whose class learns long starts early. (Worked
+    // out before sorting: the sort moves the tasks it would look at.)
+    std::vector<std::pair<double, MainJobTask>> prioritised;
+    for (const MainJobTask& task : plan.tasks) {
         double waiting = 0;
         for (const MainJobTask& other : plan.tasks) {
             if (other.needs(task)) {
                 waiting = std::max(waiting, other.expectedSeconds);
             }
         }
-        return task.expectedSeconds + waiting;
-    };
-    std::stable_sort(
-        plan.tasks.begin(), plan.tasks.end(),
-        [&](const MainJobTask& a, const MainJobTask& b) { return priority(a) > priority(b); });
+        prioritised.emplace_back(task.expectedSeconds + waiting, task);
+    }
+    std::stable_sort(prioritised.begin(), prioritised.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < prioritised.size(); ++i) {
+        plan.tasks[i] = prioritised[i].second;
+    }
     return plan;
 }
 
 FileBundle mainJobTaskInputs(const MainJobTaskPlan& plan, const MainJobTask& task) {
     FileBundle inputs;
+    const auto addModel = [&](StrokeClass stroke) {
+        const std::string name =
+            fs::relative(learnedModelPath(plan.runFolder, stroke), plan.runFolder).generic_string();
+        if (fs::exists(plan.runFolder / name)) {
+            bundleFile(inputs, plan.runFolder, name);
+            inputs.back().path = "run/" + name;
+        }
+    };
+    if (task.kind == MainJobTaskKind::Render) {
+        addModel(task.stroke);
+    }
+    if (task.kind == MainJobTaskKind::Refinement) {
+        for (const StrokeClassInfo& info : strokeTypeTable()) {
+            addModel(info.stroke);
+        }
+    }
     if (task.kind != MainJobTaskKind::Learning) {
         return inputs;
     }
@@ -212,7 +318,7 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
         MainJobContext& job = single.job;
         loadDatasetStep(job);
         openEvaluatorCache(job);
-        placeFiles(inputs, job.cache->folder(), runFolder);
+        placeFiles(inputs, {job.cache->folder(), runFolder, options.out / "renders"});
         const std::string& failure = job.results.classes.front().failure;
         switch (task.kind) {
             case MainJobTaskKind::Classifier:
@@ -252,6 +358,21 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
                 }
                 break;
             }
+            case MainJobTaskKind::Render: {
+                renderClassesStep(job);
+                if (!job.results.renderNote.empty()) {
+                    result.failure = job.results.renderNote;
+                    return result;
+                }
+                if (failure.empty()) {
+                    result.files = bundleFolder(options.out, "renders");
+                }
+                break;
+            }
+            case MainJobTaskKind::Refinement:
+                result.refinedCharacters = encodeRefinedCharacters(refineTextCharacters(
+                    *job.dataset, characterTextJob(job, task.text), task.first, task.count));
+                break;
         }
         result.failure = failure;
         result.finished = failure.empty();
@@ -263,13 +384,13 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
 }
 
 void placeMainJobTaskFiles(const MainJobTaskPlan& plan, const FileBundle& files) {
-    placeFiles(files, plan.cacheFolder, plan.runFolder);
+    placeFiles(files, foldersOf(plan));
 }
 
 void placeMainJobTaskResult(const MainJobTaskPlan& plan, const MainJobOptions& options,
                             const MainJobTask& task, const MainJobTaskResult& result) {
     // quality.json marks a finished class folder: it lands after everything it vouches for.
-    placeFiles(result.files, plan.cacheFolder, plan.runFolder, "quality.json");
+    placeFiles(result.files, foldersOf(plan), "quality.json");
     if (task.kind == MainJobTaskKind::Learning && result.learningSeconds > 0) {
         LearningTimings timings(options.out / "timings.json");
         timings.load();
@@ -282,7 +403,10 @@ std::string encodeMainJobTask(const MainJobTask& task) {
     out.u32(kTaskMagic);
     out.u8(static_cast<std::uint8_t>(task.kind));
     out.varint(static_cast<std::uint64_t>(task.stroke));
-    out.raw(&task.expectedSeconds, sizeof task.expectedSeconds);
+    out.u8(static_cast<std::uint8_t>(task.text));
+    out.varint(task.first);
+    out.varint(task.count);
+    out.f64(task.expectedSeconds);
     const std::vector<std::uint8_t>& bytes = out.bytes();
     return {bytes.begin(), bytes.end()};
 }
@@ -294,14 +418,20 @@ MainJobTask decodeMainJobTask(const std::string& bytes) {
     }
     MainJobTask task;
     const std::uint8_t kind = in.u8();
-    if (kind > static_cast<std::uint8_t>(MainJobTaskKind::Learning)) {
+    if (kind > static_cast<std::uint8_t>(MainJobTaskKind::Refinement)) {
         throw InputError("a task message names the unknown kind " + std::to_string(kind));
     }
     task.kind = static_cast<MainJobTaskKind>(kind);
     task.stroke = static_cast<StrokeClass>(
         in.bounded(static_cast<std::uint64_t>(kStrokeTypeCount - 1), "stroke type"));
-    std::memcpy(&task.expectedSeconds, in.take(sizeof task.expectedSeconds),
-                sizeof task.expectedSeconds);
+    const std::uint8_t text = in.u8();
+    if (text > static_cast<std::uint8_t>(CharacterText::Benchmark)) {
+        throw InputError("a task message names the unknown character text " + std::to_string(text));
+    }
+    task.text = static_cast<CharacterText>(text);
+    task.first = static_cast<std::uint32_t>(in.bounded(UINT32_MAX, "first character"));
+    task.count = static_cast<std::uint32_t>(in.bounded(UINT32_MAX, "character count"));
+    task.expectedSeconds = in.f64();
     if (in.remaining() != 0) {
         throw InputError("a task message has bytes after its end");
     }

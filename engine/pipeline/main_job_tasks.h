@@ -1,11 +1,12 @@
 #pragma once
 
 // The main job's independent tasks — the stroke-type classifier's training, each class's
-// evaluator training, each class's learning — run one at a time in a scratch folder of their
-// own and carried back as files. calligraphy-mpi hands them to its ranks; runMainJob with
-// resume = true then finds them done and does the rest (verification, galleries' report,
-// renders, characters), so the files are those of the single-process run whatever the number
-// of ranks.
+// evaluator training, each class's learning, each class's render, the characters' refinement in
+// runs of a few characters — run one at a time in a scratch folder of their own and carried
+// back as files (the refinements as data). calligraphy-mpi hands them to its ranks; runMainJob
+// with resume = true then finds them done and does the rest (verification, galleries, the
+// characters' writing and measures, the report), so the files are those of the single-process
+// run whatever the number of ranks.
 
 #include <atomic>
 #include <filesystem>
@@ -21,40 +22,49 @@
 
 namespace calligraphy {
 
-enum class MainJobTaskKind { Classifier, Evaluator, Learning };
+enum class MainJobTaskKind { Classifier, Evaluator, Learning, Render, Refinement };
 
-/// "classifier", "evaluator", "learning".
+/// "classifier", "evaluator", "learning", "render", "refinement".
 const char* mainJobTaskKindName(MainJobTaskKind kind);
 
 struct MainJobTask {
     MainJobTaskKind kind = MainJobTaskKind::Classifier;
-    StrokeClass stroke = StrokeClass::Heng;  ///< unused by the classifier's task
+    StrokeClass stroke = StrokeClass::Heng;  ///< an evaluator's, a learning's, a render's
+    /// A refinement's: characters [first, first + count) of its text (characterTextJob).
+    CharacterText text = CharacterText::ShowcaseRefined;
+    std::uint32_t first = 0, count = 0;
     /// A rough cost on one core, for scheduling the longest first and for the ETA.
     double expectedSeconds = 0;
 
-    /// "evaluator heng", "learning na", "classifier".
+    /// "evaluator heng", "learning na", "classifier", "render pie",
+    /// "refinement benchmark 5-8".
     std::string name() const;
     /// Whether this task needs `other` done first (a class's learning needs its evaluator and
-    /// the classifier).
+    /// the classifier, its render its learning, a refinement every learning).
     bool needs(const MainJobTask& other) const;
 };
 
 /// Where a run's tasks put their files: bundle paths "cache/…" are under the evaluator cache's
-/// key folder, "run/…" under DIR/run.
+/// key folder, "run/…" under DIR/run, "renders/…" under DIR/renders.
 struct MainJobTaskPlan {
-    std::filesystem::path cacheFolder;  ///< ROOT/<key>
-    std::filesystem::path runFolder;    ///< DIR/run
-    std::vector<MainJobTask> tasks;     ///< those not done yet, longest expected first
+    std::filesystem::path cacheFolder;    ///< ROOT/<key>
+    std::filesystem::path runFolder;      ///< DIR/run
+    std::filesystem::path rendersFolder;  ///< DIR/renders
+    std::vector<MainJobTask> tasks;       ///< those not done yet, longest expected first
 };
 
 /// The tasks still to do for `options.out` (call after prepareMainJobFolder): an evaluator
 /// not in the cache, a class not finished (with resume, a finished class folder is kept), the
-/// classifier when not cached. InputError for the configuration's errors (a bad dataset, a type
-/// too rare to learn), as runMainJob would.
+/// classifier when not cached; each class's render when renders are on; when the characters
+/// step will write (characters on, the nine classes among the configuration's), the showcase's
+/// refinement and, with characters.refine, the benchmark set's, a few characters a task.
+/// InputError for the configuration's errors (a bad dataset, a type too rare to learn), as
+/// runMainJob would.
 MainJobTaskPlan planMainJobTasks(const RunConfig& config, const MainJobOptions& options);
 
 /// What the task needs from the run: a learning task the class's evaluator, the classifier and
-/// the class folder as it stands (its checkpoint, to continue from).
+/// the class folder as it stands (its checkpoint, to continue from); a render the class's
+/// model; a refinement every model of DIR/run.
 FileBundle mainJobTaskInputs(const MainJobTaskPlan& plan, const MainJobTask& task);
 
 struct MainJobTaskHooks {
@@ -66,10 +76,11 @@ struct MainJobTaskHooks {
 };
 
 struct MainJobTaskResult {
-    bool finished = false;       ///< false: stopped (files then hold the checkpoint) or failed
-    std::string failure;         ///< why it failed ("" when it did not)
-    FileBundle files;            ///< what it made, bundle paths "cache/…" and "run/…"
-    double learningSeconds = 0;  ///< a learning task's, for DIR/timings.json
+    bool finished = false;  ///< false: stopped (files then hold the checkpoint) or failed
+    std::string failure;    ///< why it failed ("" when it did not)
+    FileBundle files;       ///< what it made, bundle paths "cache/…", "run/…", "renders/…"
+    double learningSeconds = 0;     ///< a learning task's, for DIR/timings.json
+    std::string refinedCharacters;  ///< a refinement's (encodeRefinedCharacters)
 };
 
 /// Runs `task` of `config` in `scratch` (emptied first; the caller removes it after) with
@@ -80,7 +91,8 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
                                  const MainJobTaskHooks& hooks);
 
 /// Places a task's files in the run (the class folder's quality.json, its "finished" mark,
-/// last) and, for a learning task, adds its seconds to DIR/timings.json.
+/// last) and, for a learning task, adds its seconds to DIR/timings.json. A refinement's
+/// characters are the caller's to keep (MainJobOptions::charactersRefinedElsewhere).
 void placeMainJobTaskResult(const MainJobTaskPlan& plan, const MainJobOptions& options,
                             const MainJobTask& task, const MainJobTaskResult& result);
 /// Places a checkpoint's files (onCheckpoint's bundle).

@@ -115,14 +115,14 @@ TEST(MpiRun, OnOneTwoOrThreeRanksItWritesTheFilesOfTheSingleProcessRun) {
         const fs::path out = workFolder() / ("np" + std::to_string(ranks));
         const auto result = runOnRanks(ranks, out);
         ASSERT_EQ(result.status, 0) << result.err;
-        EXPECT_TRUE(contains(result.err, "tasks: 5 on " + std::to_string(ranks) + " rank"))
+        EXPECT_TRUE(contains(result.err, "tasks: 7 on " + std::to_string(ranks) + " rank"))
             << result.err;
         EXPECT_TRUE(contains(result.out, "run: finished")) << result.out;
         expectSameRun(out);
         // Where each task ran.
         const auto log = nlohmann::json::parse(support::fileBytes(out / "tasks.json"));
         EXPECT_EQ(log["ranks"], ranks);
-        EXPECT_EQ(log["tasks"].size(), 5u);
+        EXPECT_EQ(log["tasks"].size(), 7u);  // the classifier, two evaluators, learnings, renders
     }
 }
 

@@ -46,7 +46,7 @@ std::map<std::string, std::string> comparableFiles(const fs::path& out) {
 
 }  // namespace
 
-TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorAndLearning) {
+TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorLearningAndRender) {
     const RunConfig config = tinyConfig();
     const fs::path out = support::freshFolder("tasks-plan");
     prepareMainJobFolder(config, optionsFor(out));
@@ -59,7 +59,8 @@ TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorAndLearning)
     std::vector<std::string> sorted = names;
     std::sort(sorted.begin(), sorted.end());
     EXPECT_EQ(sorted, (std::vector<std::string>{"classifier", "evaluator duanpie", "evaluator heng",
-                                                "learning duanpie", "learning heng"}));
+                                                "learning duanpie", "learning heng",
+                                                "render duanpie", "render heng"}));
     // A learning task waits for its evaluator and the classifier, and for nothing else.
     const auto find = [&](const std::string& name) {
         return *std::find_if(plan.tasks.begin(), plan.tasks.end(),
@@ -69,6 +70,10 @@ TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorAndLearning)
     EXPECT_TRUE(find("learning heng").needs(find("classifier")));
     EXPECT_FALSE(find("learning heng").needs(find("evaluator duanpie")));
     EXPECT_FALSE(find("evaluator heng").needs(find("classifier")));
+    // A render waits for its class's learning only.
+    EXPECT_TRUE(find("render heng").needs(find("learning heng")));
+    EXPECT_FALSE(find("render heng").needs(find("learning duanpie")));
+    EXPECT_FALSE(find("render heng").needs(find("evaluator heng")));
     EXPECT_EQ(plan.cacheFolder.parent_path(), out / "evaluators");
 }
 
@@ -81,10 +86,9 @@ TEST(MainJobTasks, RunInScratchFoldersAndPlacedTheyMakeTheSameRunAsTheMainJob) {
     const MainJobOptions options = optionsFor(out);
     prepareMainJobFolder(config, options);
     MainJobTaskPlan plan = planMainJobTasks(config, options);
-    // In an order the dependencies allow: classifier and evaluators first.
-    std::stable_sort(plan.tasks.begin(), plan.tasks.end(), [](const auto& a, const auto& b) {
-        return a.kind != MainJobTaskKind::Learning && b.kind == MainJobTaskKind::Learning;
-    });
+    // In an order the dependencies allow: classifier and evaluators, learnings, renders.
+    std::stable_sort(plan.tasks.begin(), plan.tasks.end(),
+                     [](const auto& a, const auto& b) { return a.kind < b.kind; });
     int checkpoints = 0;
     for (const MainJobTask& task : plan.tasks) {
         MainJobTaskHooks hooks;
@@ -104,8 +108,11 @@ TEST(MainJobTasks, RunInScratchFoldersAndPlacedTheyMakeTheSameRunAsTheMainJob) {
     EXPECT_EQ(checkpoints, 2 * 2);  // generations 2 and 4 of each class (6 is the result)
     MainJobOptions rest = options;
     rest.resume = true;
-    EXPECT_TRUE(planMainJobTasks(config, rest).tasks.empty());
+    for (const MainJobTask& task : planMainJobTasks(config, rest).tasks) {
+        EXPECT_EQ(task.kind, MainJobTaskKind::Render) << task.name() << " is not done";
+    }
     rest.evaluatorsTrainedElsewhere = config.classes;  // by the tasks: not "from the cache"
+    rest.rendersMadeElsewhere = config.classes;
     ASSERT_EQ(runMainJob(config, rest).outcome, MainJobOutcome::Finished);
     const auto a = comparableFiles(direct), b = comparableFiles(out);
     EXPECT_GT(a.size(), 20u);
@@ -126,7 +133,7 @@ TEST(MainJobTasks, RunInScratchFoldersAndPlacedTheyMakeTheSameRunAsTheMainJob) {
 TEST(MainJobTasks, ATaskThatCannotRunSaysWhyInsteadOfThrowing) {
     RunConfig config = tinyConfig();
     config.dataset = "/nonexistent/strokes.json";
-    const MainJobTask task{MainJobTaskKind::Evaluator, StrokeClass::Heng, 1};
+    const MainJobTask task{MainJobTaskKind::Evaluator, StrokeClass::Heng};
     const MainJobTaskResult result =
         runMainJobTask(config, task, support::freshFolder("tasks-bad"), {}, {});
     EXPECT_FALSE(result.finished);
