@@ -1,4 +1,5 @@
-foreach(test stroke_types type_models placement orientation character_text refinement text_sheet
+foreach(test stroke_types type_models placement orientation character_text refinement
+             refined_character text_sheet
              simulated_writing)
   calligraphy_add_test(NAME characters_${test}_test LABELS unit SOURCES ${test}_test.cpp
     LIBS calligraphy_engine)

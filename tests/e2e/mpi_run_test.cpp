@@ -43,24 +43,47 @@ const fs::path& tinyConfig() {
     return file;
 }
 
+// The same settings for all nine classes, so that the characters step writes: five characters
+// of showcase to refine, in two tasks (four characters a task).
+const fs::path& nineClassConfig() {
+    static const fs::path file = [] {
+        const fs::path path = workFolder() / "nine.json";
+        std::ofstream(path) << R"({
+          "description": "mpi e2e test, characters",
+          "evaluator": {"epochs": 1},
+          "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
+          "verification": {"strokes_per_grade": 5},
+          "learning": {"population": 6, "generations": 4, "samples": 2, "checkpoint_every": 2},
+          "render": {"width": 192, "height": 108},
+          "characters": {"text": "永和九年岁"}
+        })";
+        return path;
+    }();
+    return file;
+}
+
 // CI runs as root, which mpirun refuses unless told; one thread per rank, as on a cluster node
 // shared by several ranks.
 support::ProcessResult runOnRanks(int ranks, const fs::path& out, const std::string& extra = "",
-                                  const std::string& environment = "") {
+                                  const std::string& environment = "",
+                                  const fs::path& config = tinyConfig()) {
     return support::runCommand(environment + " mpirun --allow-run-as-root --oversubscribe -np " +
                                std::to_string(ranks) + " -x CALLIGRAPHY_THREADS=1 " +
-                               quoted(CALLIGRAPHY_MPI) + " run --config " + quoted(tinyConfig()) +
+                               quoted(CALLIGRAPHY_MPI) + " run --config " + quoted(config) +
                                " --out " + quoted(out) + extra + " </dev/null");
 }
 
+fs::path runInOneProcess(const fs::path& config, const std::string& name,
+                         const std::string& extra = "") {
+    const fs::path path = workFolder() / name;
+    const auto result = support::runStudio("--batch run --config " + quoted(config) + " --out " +
+                                           quoted(path) + extra);
+    EXPECT_EQ(result.status, 0) << result.err;
+    return path;
+}
+
 const fs::path& singleProcessRun() {
-    static const fs::path out = [] {
-        const fs::path path = workFolder() / "single";
-        const auto result = support::runStudio("--batch run --config " + quoted(tinyConfig()) +
-                                               " --out " + quoted(path));
-        EXPECT_EQ(result.status, 0) << result.err;
-        return path;
-    }();
+    static const fs::path out = runInOneProcess(tinyConfig(), "single");
     return out;
 }
 
@@ -71,8 +94,8 @@ std::string cacheKey(const fs::path& out) {
 // The same run as the single-process one: every file (durations apart), the summary, and the
 // evaluators' weights (their files also hold the seconds training took). In a resumed run the
 // evaluators an earlier session trained count as cached, as in a resumed `--batch run`.
-void expectSameRun(const fs::path& out, bool resumed = false) {
-    const fs::path reference = singleProcessRun();
+// (With a cache both runs share, the evaluators are the same files.)
+void expectSameRunAs(const fs::path& reference, const fs::path& out, bool evaluatorsCached) {
     const std::set<std::string> skipped{"timings.json", "tasks.json", "report.html", "summary.json",
                                         "evaluators"};
     const auto a = support::filesUnder(reference, skipped), b = support::filesUnder(out, skipped);
@@ -85,14 +108,23 @@ void expectSameRun(const fs::path& out, bool resumed = false) {
     EXPECT_EQ(a.size(), b.size());
     nlohmann::json expected = support::summaryWithoutTimings(reference);
     for (nlohmann::json& entry : expected["classes"]) {
-        entry["evaluator"]["from_cache"] = resumed;
+        entry["evaluator"]["from_cache"] = evaluatorsCached;
     }
     EXPECT_EQ(expected, support::summaryWithoutTimings(out));
-    for (const auto stroke : {calligraphy::StrokeClass::Heng, calligraphy::StrokeClass::DuanPie}) {
+    if (!fs::exists(reference / "evaluators")) {
+        return;
+    }
+    for (const nlohmann::json& entry : expected["classes"]) {
+        const calligraphy::StrokeClass stroke =
+            *calligraphy::strokeClassFromId(entry["class"].get<std::string>());
         EXPECT_TRUE(support::sameEvaluatorWeights(reference / "evaluators" / cacheKey(reference),
                                                   out / "evaluators" / cacheKey(out), stroke))
             << calligraphy::strokeClassId(stroke);
     }
+}
+
+void expectSameRun(const fs::path& out, bool resumed = false) {
+    expectSameRunAs(singleProcessRun(), out, resumed);
 }
 
 // mpirun may return before the rank 0 it killed has fully gone; the run folder's lock (which
@@ -124,6 +156,23 @@ TEST(MpiRun, OnOneTwoOrThreeRanksItWritesTheFilesOfTheSingleProcessRun) {
         EXPECT_EQ(log["ranks"], ranks);
         EXPECT_EQ(log["tasks"].size(), 7u);  // the classifier, two evaluators, learnings, renders
     }
+}
+
+TEST(MpiRun, WithCharactersTheRendersAndTheRefinementRunOnTheRanksAndTheFilesStayTheSame) {
+    // The evaluators and the classifier trained once, by the single-process run (the tests
+    // above train them on the ranks).
+    const std::string cache = " --cache " + quoted(workFolder() / "nine-cache");
+    const fs::path reference = runInOneProcess(nineClassConfig(), "single-nine", cache);
+    const fs::path out = workFolder() / "nine-np2";
+    const auto result = runOnRanks(2, out, cache, "", nineClassConfig());
+    ASSERT_EQ(result.status, 0) << result.err;
+    // 9 learnings, 9 renders, 2 refinements.
+    EXPECT_TRUE(contains(result.err, "tasks: 20 on 2 ranks")) << result.err;
+    EXPECT_TRUE(contains(result.err, "refinement showcase-refined 1-4 finished")) << result.err;
+    EXPECT_TRUE(contains(result.err, "refinement showcase-refined 5-5 finished")) << result.err;
+    EXPECT_TRUE(contains(result.err, "render hengzhegou finished")) << result.err;
+    EXPECT_TRUE(fs::exists(out / "characters" / "showcase-refined" / "U+6C38.png"));
+    expectSameRunAs(reference, out, true);
 }
 
 TEST(MpiRun, ARankKilledMidTaskEndsTheJobNamingItAndResumeRerunsOnlyTheRest) {

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
+#include "characters/benchmark_set.h"
+#include "strokes/dataset_file.h"
 #include "core/errors.h"
+#include "strokes/stroke_class.h"
 #include "pipeline/main_job.h"
 #include "pipeline/main_job_tasks.h"
 #include "support/run_folders.h"
@@ -75,6 +79,56 @@ TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorLearningAndR
     EXPECT_FALSE(find("render heng").needs(find("learning duanpie")));
     EXPECT_FALSE(find("render heng").needs(find("evaluator heng")));
     EXPECT_EQ(plan.cacheFolder.parent_path(), out / "evaluators");
+}
+
+std::vector<MainJobTask> refinementsPlanned(const std::string& characters,
+                                            const std::string& classes = "") {
+    const RunConfig config = parseRunConfig(R"({"description": "refinement plan", )" + classes +
+                                                R"("characters": )" + characters + "}",
+                                            "test config", fs::path("/"));
+    const fs::path out = support::freshFolder("tasks-refinement-plan");
+    prepareMainJobFolder(config, optionsFor(out));
+    std::vector<MainJobTask> refinements;
+    for (const MainJobTask& task : planMainJobTasks(config, optionsFor(out)).tasks) {
+        if (task.kind == MainJobTaskKind::Refinement) {
+            refinements.push_back(task);
+        }
+    }
+    return refinements;
+}
+
+TEST(MainJobTasks, TheCharactersRefinementIsPlannedAFewCharactersATaskAfterEveryLearning) {
+    const std::vector<MainJobTask> showcase = refinementsPlanned(R"({"text": "永和九年岁"})");
+    ASSERT_EQ(showcase.size(), 2u);
+    std::vector<std::string> names{showcase[0].name(), showcase[1].name()};
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"refinement showcase-refined 1-4",
+                                               "refinement showcase-refined 5-5"}));
+    for (const MainJobTask& task : showcase) {
+        EXPECT_GT(task.expectedSeconds, 0);
+        for (const StrokeClassInfo& info : strokeClassTable()) {
+            EXPECT_TRUE(task.needs({MainJobTaskKind::Learning, info.stroke})) << info.id;
+            EXPECT_FALSE(task.needs({MainJobTaskKind::Evaluator, info.stroke})) << info.id;
+        }
+        EXPECT_EQ(decodeMainJobTask(encodeMainJobTask(task)).name(), task.name());
+    }
+    // characters.refine adds the benchmark set, every character of it once.
+    std::map<std::uint32_t, std::uint32_t> runs;  // first → count
+    for (const MainJobTask& task :
+         refinementsPlanned(R"({"text": "永和九年岁", "refine": true})")) {
+        if (task.text == CharacterText::Benchmark) {
+            runs[task.first] = task.count;
+        }
+    }
+    std::uint32_t benchmark = 0;
+    for (const auto& [first, count] : runs) {
+        EXPECT_EQ(first, benchmark);
+        benchmark += count;
+    }
+    EXPECT_EQ(benchmark, characterBenchmarkSet(defaultDataset()).size());
+    // No characters, or not every class to write them with: nothing to refine.
+    EXPECT_TRUE(refinementsPlanned(R"({"enabled": false})").empty());
+    EXPECT_TRUE(refinementsPlanned("{}", R"("classes": ["heng", "duanpie"], )").empty());
 }
 
 TEST(MainJobTasks, RunInScratchFoldersAndPlacedTheyMakeTheSameRunAsTheMainJob) {
