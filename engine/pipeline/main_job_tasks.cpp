@@ -25,8 +25,8 @@ namespace {
 constexpr double kSecondsPerTrainingImageEpoch = 1.2e-3;
 constexpr double kSecondsPerWrittenStroke = 2.6e-4;
 constexpr double kSecondsPerClassifierImageEpoch = 1.0e-3;
-constexpr double kSecondsPerRefinementEvaluation = 1.2e-4;  // at 128 pixels a side
-constexpr double kSecondsPerRenderedPixel = 3.0e-6;
+constexpr double kSecondsPerRefinementEvaluation = 7.8e-5;  // at 128 pixels a side
+constexpr double kSecondsPerRenderedPixel = 6.4e-7;
 
 // Few enough that the benchmark set's 200 make work for many ranks, enough that a task's
 // start-up (the dataset, the models) stays small beside its search.

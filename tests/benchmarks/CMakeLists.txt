@@ -15,3 +15,12 @@ target_link_libraries(calligraphy-benchmarks PRIVATE calligraphy_engine benchmar
 # The robot benchmarks write the shipped trajectory fixtures.
 target_compile_definitions(calligraphy-benchmarks PRIVATE CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(calligraphy-benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The island-model measurement of issue 18 (README, "On several processes and machines"): a
+# program for people, not a test.
+add_executable(calligraphy-island-experiment island_experiment.cpp)
+calligraphy_target(calligraphy-island-experiment)
+target_link_libraries(calligraphy-island-experiment PRIVATE calligraphy_engine
+                                                            nlohmann_json::nlohmann_json)
+set_target_properties(calligraphy-island-experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                               ${PROJECT_BINARY_DIR}/bin)
