@@ -9,7 +9,7 @@
 // CACHE is a main job's evaluator cache key folder (ROOT/<key>: the class's evaluator and the
 // stroke-type classifier), CLASS a class or type id. Settings are the quick preset's (Np = 24,
 // l = 8, T = 6, the class fitness). "one" runs one population for ISLANDS × G generations,
-// "islands" ISLANDS populations of G generations each (seeds SEED, SEED + 1, …) with migration
+// "islands" ISLANDS populations of G generations each (seeds SEED, SEED + 1000, …) with migration
 // every K: the same number of strokes written and scored, so on ISLANDS cores the same wall
 // clock (one population splits its generations over the cores at 96 % efficiency on two, the
 // islands run one a core). Each island steps on one thread here, in turn; what is measured is
@@ -38,6 +38,10 @@ using namespace calligraphy;
 namespace fs = std::filesystem;
 
 namespace {
+
+// Island i learns from seed SEED + i·stride: its first island shares the one population's seed,
+// and the experiment's seeds 1, 2, 3, … never share another island.
+constexpr std::uint64_t kIslandSeedStride = 1000;
 
 struct Island {
     std::unique_ptr<StrokeEvaluator> evaluator;
@@ -112,7 +116,8 @@ int main(int argc, char** argv) {
             std::make_unique<StrokeEvaluator>(loadEvaluator(evaluatorPath(cache, stroke)));
         island.writer = makeStrokeWriter(WriterKind::Kinematic);
         island.learner = std::make_unique<StrokeLearner>(
-            quickSettings(stroke, seed + i, archipelago ? generations : count * generations),
+            quickSettings(stroke, seed + kIslandSeedStride * i,
+                          archipelago ? generations : count * generations),
             *island.writer, *island.evaluator);
         island.learner->setGuide({&classifier, &priors});
         island.learner->start();
