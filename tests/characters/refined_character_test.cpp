@@ -61,9 +61,8 @@ TEST(RefinedCharacter, RefinedElsewhereAndCarriedAsBytesItWritesTheSameInkAsRefi
         // And not the ink of the placement alone.
         RefinementSettings off = fixture.refinement;
         off.enabled = false;
-        const EvaluatedCharacter placed =
-            evaluateCharacter(fixture.dataset, index, fixture.models, fixture.setup,
-                              CompositionSettings{}, 128, off);
+        const EvaluatedCharacter placed = evaluateCharacter(
+            fixture.dataset, index, fixture.models, fixture.setup, CompositionSettings{}, 128, off);
         EXPECT_NE(placed.written.ink.pixels, elsewhere.written.ink.pixels);
     }
 }

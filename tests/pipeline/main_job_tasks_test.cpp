@@ -8,11 +8,11 @@
 #include <map>
 
 #include "characters/benchmark_set.h"
-#include "strokes/dataset_file.h"
 #include "core/errors.h"
-#include "strokes/stroke_class.h"
 #include "pipeline/main_job.h"
 #include "pipeline/main_job_tasks.h"
+#include "strokes/dataset_file.h"
+#include "strokes/stroke_class.h"
 #include "support/run_folders.h"
 #include "support/test_files.h"
 
@@ -83,9 +83,9 @@ TEST(MainJobTasks, AFreshRunPlansTheClassifierAndEachClasssEvaluatorLearningAndR
 
 std::vector<MainJobTask> refinementsPlanned(const std::string& characters,
                                             const std::string& classes = "") {
-    const RunConfig config = parseRunConfig(R"({"description": "refinement plan", )" + classes +
-                                                R"("characters": )" + characters + "}",
-                                            "test config", fs::path("/"));
+    const RunConfig config = parseRunConfig(
+        R"({"description": "refinement plan", )" + classes + R"("characters": )" + characters + "}",
+        "test config", fs::path("/"));
     const fs::path out = support::freshFolder("tasks-refinement-plan");
     prepareMainJobFolder(config, optionsFor(out));
     std::vector<MainJobTask> refinements;
