@@ -48,7 +48,7 @@ class Scheduler {
           configJson_(runConfigJson(config)),
           plan_(planMainJobTasks(config, options)),
           progress_(out),
-          local_(scratchFolder(0)),
+          local_(prepareScratchFolder()),
           ranks_(worldSize()),
           names_(static_cast<std::size_t>(ranks_)) {
         pending_ = plan_.tasks;

@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include "core/process_identity.h"
+#include "core/process_scratch.h"
 #include "mpi_channel.h"
 #include "pipeline/main_job_tasks.h"
 #include "pipeline/run_config.h"
@@ -16,11 +18,6 @@ namespace calligraphy::mpi {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string hostName() {
-    char name[256] = {};
-    return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("?");
-}
 
 // For the tests of a rank that dies: CALLIGRAPHY_TEST_KILL_RANK=R:N kills rank R with SIGKILL
 // after its N-th learning generation, as the kernel's OOM killer or a failed machine would.
@@ -62,15 +59,17 @@ MainJobTaskResult runOrder(const TaskOrder& order, const fs::path& scratch,
 
 }  // namespace
 
-fs::path scratchFolder(int rank) {
+fs::path prepareScratchFolder() {
+    constexpr const char* kPrefix = "calligraphy-mpi";
     const char* tmp = std::getenv("TMPDIR");
     const fs::path base = tmp != nullptr && *tmp != '\0' ? fs::path(tmp) : fs::path("/tmp");
-    return base / ("calligraphy-mpi-" + std::to_string(rank) + "-" + std::to_string(getpid()));
+    removeDeadProcessScratch(base, kPrefix);
+    return processScratchFolder(base, kPrefix);
 }
 
 int runWorkerRank(std::atomic<bool>& stop) {
-    send(0, kTagHello, std::to_string(getpid()) + " " + hostName());
-    const fs::path scratch = scratchFolder(worldRank());
+    send(0, kTagHello, std::to_string(getpid()) + " " + thisHostName());
+    const fs::path scratch = prepareScratchFolder();
     for (;;) {
         const Message message = receive(0);
         if (message.tag == kTagQuit) {

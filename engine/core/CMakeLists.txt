@@ -10,6 +10,8 @@ calligraphy_engine_module(SOURCES
   json_reading.cpp
   statistics.cpp
   parallel.cpp
+  process_identity.cpp
+  process_scratch.cpp
   sealed_file.cpp
   setting.cpp
   settings_table.cpp

@@ -13,20 +13,13 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/process_identity.h"
 
 namespace calligraphy {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// True unless the process certainly does not exist (EPERM: it exists, owned by someone else).
-bool processRunning(long pid) {
-    if (pid <= 0) {
-        return false;
-    }
-    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
-}
 
 bool tryCreate(const fs::path& file, const std::string& content) {
     const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
@@ -49,11 +42,7 @@ bool tryCreate(const fs::path& file, const std::string& content) {
 }  // namespace
 
 std::string lockHostName() {
-    char name[256] = {};
-    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') {
-        return "unknown-host";
-    }
-    return name;
+    return thisHostName();
 }
 
 FolderLock::FolderLock(const fs::path& folder, const std::string& what) {

@@ -16,3 +16,4 @@ calligraphy_add_test(NAME json_reading_test LABELS unit SOURCES json_reading_tes
 calligraphy_add_test(NAME folder_lock_test LABELS unit SOURCES folder_lock_test.cpp LIBS calligraphy_engine ZLIB::ZLIB)
 calligraphy_add_test(NAME byte_stream_test LABELS unit SOURCES byte_stream_test.cpp LIBS calligraphy_engine ZLIB::ZLIB)
 calligraphy_add_test(NAME file_bundle_test LABELS unit SOURCES file_bundle_test.cpp LIBS calligraphy_engine)
+calligraphy_add_test(NAME process_scratch_test LABELS unit SOURCES process_scratch_test.cpp LIBS calligraphy_engine)

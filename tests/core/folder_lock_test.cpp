@@ -8,23 +8,16 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/folder_lock.h"
+#include "support/dead_process.h"
 #include "support/test_files.h"
 
 using namespace calligraphy;
 using calligraphy::testing::contains;
+using calligraphy::testing::deadProcessId;
 using calligraphy::testing::errorMessage;
 namespace fs = std::filesystem;
 
 namespace {
-
-long deadProcessId() {
-    const pid_t child = ::fork();
-    if (child == 0) {
-        ::_exit(0);
-    }
-    ::waitpid(child, nullptr, 0);
-    return child;
-}
 
 void writeLock(const fs::path& folder, const std::string& content) {
     std::ofstream(folder / kFolderLockName) << content;

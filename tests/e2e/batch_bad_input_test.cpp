@@ -19,10 +19,12 @@
 
 #include "core/folder_lock.h"
 #include "strokes/dataset_file.h"
+#include "support/dead_process.h"
 #include "support/run_studio.h"
 #include "support/test_files.h"
 
 using calligraphy::testing::contains;
+using calligraphy::testing::deadProcessId;
 using calligraphy::testing::quoted;
 using calligraphy::testing::runStudio;
 namespace fs = std::filesystem;
@@ -140,15 +142,6 @@ fs::path datasetWithoutHengxiegou() {
     calligraphy::saveDatasetFile(
         calligraphy::StrokeDataset(full.provenance(), full.strokeNames(), characters), path);
     return path;
-}
-
-long deadProcessId() {
-    const pid_t child = ::fork();
-    if (child == 0) {
-        ::_exit(0);
-    }
-    ::waitpid(child, nullptr, 0);
-    return child;
 }
 
 struct Row {
