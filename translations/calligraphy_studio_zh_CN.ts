@@ -860,7 +860,12 @@
         <translation>Np：种群规模（论文：60）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
+        <source>Islands: populations of Np learning side by side, the best of each migrating to the next every 10 generations (the paper: 1; each island adds Np models a generation)</source>
+        <translation>岛屿：并行进化的多个规模为 Np 的种群，每 10 代各岛最优个体沿环迁移到下一个岛（论文：1；每多一个岛，每代多 Np 个模型）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>G: generations (the paper: 2000)</source>
         <translation>G：代数（论文：2000）</translation>
     </message>
@@ -946,6 +951,11 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Islands</source>
+        <translation>岛屿数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Generations G</source>
         <translation>代数 G</translation>
     </message>
@@ -980,24 +990,24 @@
         <translation>点的顺序</translation>
     </message>
     <message>
-        <location line="-86"/>
-        <location line="+143"/>
+        <location line="-92"/>
+        <location line="+151"/>
         <location line="+27"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
     </message>
     <message>
-        <location line="-123"/>
+        <location line="-131"/>
         <source>The stroke class or type to learn; it needs a trained evaluator</source>
         <translation>要学习的笔画类别或类型；需要已训练好的评估器</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+46"/>
         <source>Fitness</source>
         <translation>适应度</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+72"/>
         <source>best</source>
         <translation>最好</translation>
     </message>

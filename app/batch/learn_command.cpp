@@ -86,6 +86,8 @@ int learn(const std::vector<std::string>& arguments) {
         settingOption(settings::kWriter),
         settingOption(settings::kOrder),
         settingOption(settings::kFitness),
+        settingOption(settings::kIslands),
+        settingOption(settings::kMigrationInterval),
         settingOption(settings::kCheckpointEvery),
         {"--resume", "", "continue from RUN/<class>/checkpoint where there is one"},
         {"--stop-after", "G",
@@ -95,7 +97,7 @@ int learn(const std::vector<std::string>& arguments) {
         arguments, specs,
         {"learn",
          "--models MODELS --class ID --out RUN [--generations G --population NP --samples L "
-         "--seed S --writer kinematic|simulated] [--resume]",
+         "--seed S --writer kinematic|simulated --islands I] [--resume]",
          "Learns the trajectory model of a stroke by differential evolution (the paper's "
          "Algorithm 1) against the class's evaluator, and writes RUN/<class>/history.csv, "
          "gallery/NNN.png (25 samples), stages/NN.png (15), model.json and checkpoint. A resumed "
@@ -121,6 +123,8 @@ int learn(const std::vector<std::string>& arguments) {
     base.writer = writerKindFromName(options.choice(settings::kWriter));
     base.order = pointOrderFromName(options.choice(settings::kOrder));
     base.fitness = fitnessKindFromName(options.choice(settings::kFitness));
+    base.islands = static_cast<int>(options.integer(settings::kIslands));
+    base.migrationInterval = static_cast<int>(options.integer(settings::kMigrationInterval));
     const int every = static_cast<int>(options.integer(settings::kCheckpointEvery));
     const int stopAfter =
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));

@@ -81,14 +81,8 @@ int runMainJobCommand(const std::vector<std::string>& arguments, const MainJobRu
     MainJobOptions job;
     job.out = options.required("--out");
     job.resume = options.has("--resume");
-    {
-        LearnSettings learning;  // the largest setting the job will learn with
-        learning.generations = config.learning.generations;
-        learning.populationSize = config.learning.population;
-        learning.samples = config.learning.samples;
-        learning.points = config.learning.points;
-        checkLearnMemory(learning);
-    }
+    // Every class learns with the same population, samples and points: one check covers all.
+    checkLearnMemory(learnSettingsFor(config, StrokeClass::Heng));
     // Before anything is deleted: a file or a folder of the user's is refused, a second run
     // into the same folder is refused while the first holds it, and what killed runs left
     // half-written goes.

@@ -24,6 +24,8 @@ const std::vector<const Setting*>& allSettings() {
         &kWriter,
         &kOrder,
         &kFitness,
+        &kIslands,
+        &kMigrationInterval,
         &kCheckpointEvery,
         &kGalleryCount,
         &kGalleryStyles,

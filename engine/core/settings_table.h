@@ -87,6 +87,16 @@ inline constexpr Setting kFitness = onCommandLine(
                   "the class fitness (evaluator, stroke-type classifier, true size, motion, "
                   "variety) or the paper's Eq. 14"),
     "learn", "--fitness", "KIND");
+inline constexpr Setting kIslands = onCommandLine(
+    integerSetting("learning.islands", "", 1, 1, 64,
+                   "DE populations of Np learning side by side, the best of each migrating to the "
+                   "next along a ring (1: the paper's one population; I islands do I times the "
+                   "work a generation)"),
+    "learn", "--islands", "I");
+inline constexpr Setting kMigrationInterval =
+    onCommandLine(integerSetting("learning.migration_interval", "", 10, 1, 100000000,
+                                 "generations between migrations along the ring of islands"),
+                  "learn", "--migration-interval", "K");
 inline constexpr Setting kCheckpointEvery =
     onCommandLine(integerSetting("learning.checkpoint_every", "", 50, 1, 100000000,
                                  "generations between checkpoints"),

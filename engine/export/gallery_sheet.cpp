@@ -181,7 +181,8 @@ void drawSection(cairo_t* cr, const Section& section, const GallerySheetOptions&
     y += 28;
     text(cr, x, y, 11, false,
          "seed " + std::to_string(l.seed) + "   ·   G = " + std::to_string(l.generations) +
-             " generations, Np = " + std::to_string(l.populationSize) + ", l = " +
+             " generations, Np = " + std::to_string(l.populationSize) +
+             (l.islands > 1 ? " on " + std::to_string(l.islands) + " islands" : "") + ", l = " +
              std::to_string(l.samples) + ", F = " + number(l.F, 3) + ", Cr = " + number(l.Cr, 3) +
              ", T = " + std::to_string(l.model.mean.size()) + "   ·   " + pointOrderName(l.order) +
              " order, " + writerKindName(l.writer) + " writer",

@@ -58,13 +58,14 @@ std::vector<double> evaluate(DeProblem& problem, const std::vector<std::vector<d
     return fitness;
 }
 
-// Eq. 7's r1, r2, r3: distinct, and all different from i (Np ≥ 4 guarantees they exist) unless
-// `excludeTarget` is false (pagmo2's way: i may be one of them).
-void drawDistinct(Random& random, std::size_t np, std::size_t i, bool excludeTarget,
-                  std::size_t (&r)[3]) {
+// Eq. 7's r1, r2, r3 from the island [first, first + np): distinct, and all different from i
+// (Np ≥ 4 guarantees they exist) unless `excludeTarget` is false (pagmo2's way: i may be one of
+// them).
+void drawDistinct(Random& random, std::size_t first, std::size_t np, std::size_t i,
+                  bool excludeTarget, std::size_t (&r)[3]) {
     for (int k = 0; k < 3; ++k) {
         for (;;) {
-            const std::size_t candidate = static_cast<std::size_t>(random.below(np));
+            const std::size_t candidate = first + static_cast<std::size_t>(random.below(np));
             bool used = excludeTarget && candidate == i;
             for (int m = 0; m < k; ++m) {
                 used = used || candidate == r[m];
@@ -104,6 +105,44 @@ void checkDeSettings(const DeSettings& settings) {
         throw std::invalid_argument(
             "The population size Np must be at least 4 for DE/rand/1 (got " +
             std::to_string(settings.populationSize) + ")");
+    }
+    if (settings.islands < 1) {
+        throw std::invalid_argument("The number of islands must be at least 1 (got " +
+                                    std::to_string(settings.islands) + ")");
+    }
+    if (settings.migrationInterval < 1) {
+        throw std::invalid_argument("The migration interval must be at least 1 generation (got " +
+                                    std::to_string(settings.migrationInterval) + ")");
+    }
+}
+
+void migrateAlongRing(DePopulation& population, int islands) {
+    if (islands <= 1) {
+        return;
+    }
+    const std::size_t count = static_cast<std::size_t>(islands);
+    const std::size_t np = population.members.size() / count;
+    std::vector<std::size_t> best(count), worst(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const auto first = population.fitness.begin() + static_cast<std::ptrdiff_t>(k * np);
+        const auto last = first + static_cast<std::ptrdiff_t>(np);
+        best[k] =
+            static_cast<std::size_t>(std::max_element(first, last) - population.fitness.begin());
+        worst[k] =
+            static_cast<std::size_t>(std::min_element(first, last) - population.fitness.begin());
+    }
+    std::vector<std::vector<double>> migrants;
+    std::vector<double> migrantFitness;
+    for (std::size_t k = 0; k < count; ++k) {
+        migrants.push_back(population.members[best[k]]);
+        migrantFitness.push_back(population.fitness[best[k]]);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t from = (k + count - 1) % count;
+        if (migrantFitness[from] > population.fitness[worst[k]]) {
+            population.members[worst[k]] = migrants[from];
+            population.fitness[worst[k]] = migrantFitness[from];
+        }
     }
 }
 
@@ -146,7 +185,8 @@ DePopulation initialiseDe(DeProblem& problem, const DeSettings& settings) {
     const DeBounds bounds = problem.bounds();
     checkBounds(problem, bounds);
     const std::size_t d = problem.dimension();
-    const std::size_t np = static_cast<std::size_t>(settings.populationSize);
+    const std::size_t np = static_cast<std::size_t>(settings.populationSize) *
+                           static_cast<std::size_t>(settings.islands);
     Random random = generationRandom(settings, 0);
     DePopulation population;
     population.members.assign(np, std::vector<double>(d));
@@ -182,17 +222,20 @@ DeLogLine evolveDeGeneration(DeProblem& problem, const DeSettings& settings,
     const DeBounds bounds = problem.bounds();
     const std::size_t d = problem.dimension();
     const std::size_t np = population.members.size();
-    if (np != static_cast<std::size_t>(settings.populationSize) ||
+    const std::size_t islandSize = static_cast<std::size_t>(settings.populationSize);
+    if (np != islandSize * static_cast<std::size_t>(settings.islands) ||
         population.fitness.size() != np) {
-        throw std::invalid_argument("The population holds " + std::to_string(np) +
-                                    " members for Np = " + std::to_string(settings.populationSize));
+        throw std::invalid_argument(
+            "The population holds " + std::to_string(np) +
+            " members for Np = " + std::to_string(settings.populationSize) +
+            (settings.islands > 1 ? " on " + std::to_string(settings.islands) + " islands" : ""));
     }
     Random random = generationRandom(settings, population.generation + 1);
 
     std::vector<std::vector<double>> batch(np, std::vector<double>(d));
     for (std::size_t i = 0; i < np; ++i) {
         std::size_t r[3];
-        drawDistinct(random, np, i, settings.donorsExcludeTarget, r);
+        drawDistinct(random, i - i % islandSize, islandSize, i, settings.donorsExcludeTarget, r);
         const auto& target = population.members[i];
         const auto& a = population.members[r[0]];
         const auto& b = population.members[r[1]];
@@ -240,6 +283,9 @@ DeLogLine evolveDeGeneration(DeProblem& problem, const DeSettings& settings,
         population.bestEverFitness = fitness[newBest];
         population.bestEverGeneration = population.generation;
         problem.onNewBest(newBest);
+    }
+    if (population.generation % settings.migrationInterval == 0) {
+        migrateAlongRing(population, settings.islands);
     }
     return deLogLine(population, bounds);
 }

@@ -33,19 +33,28 @@ struct DeSettings {
     /// Eq. 7 requires r1, r2, r3 to differ from i. pagmo2's de (2.18) draws them from the whole
     /// population, i included; false reproduces that, for the validation against it only.
     bool donorsExcludeTarget = true;
+    /// The island model (issue 18; pagmo2's archipelago with a ring topology in one
+    /// population): `islands` sub-populations of Np members each, held one after another in
+    /// DePopulation::members. Eq. 7's donors are drawn from the target's own island; every
+    /// `migrationInterval` generations the best member of each island replaces the worst of the
+    /// next one along the ring when it is better (pagmo2's "fair" replacement). 1 island is
+    /// classic DE, draw for draw.
+    int islands = 1;
+    int migrationInterval = 10;
 };
 
 /// Throws std::invalid_argument naming the bad value: F outside (0, 2] or not finite, Cr
-/// outside [0, 1], Np < 4.
+/// outside [0, 1], Np < 4, fewer than 1 island or a migration interval below 1.
 void checkDeSettings(const DeSettings& settings);
 
 /// The state of a run between generations: everything needed to continue it (a checkpoint).
 struct DePopulation {
-    int generation = 0;                        ///< generations completed (0 = just initialised)
-    std::uint64_t evaluations = 0;             ///< fitness evaluations so far
-    std::vector<std::vector<double>> members;  ///< Np target vectors ω_i(g), Eq. 4
-    std::vector<double> fitness;               ///< the fitness that decided each member's selection
-    std::vector<double> bestEver;              ///< ω_Δ of Algorithm 1
+    int generation = 0;             ///< generations completed (0 = just initialised)
+    std::uint64_t evaluations = 0;  ///< fitness evaluations so far
+    /// Np target vectors ω_i(g) (Eq. 4) per island, island k's at [k·Np, (k + 1)·Np)
+    std::vector<std::vector<double>> members;
+    std::vector<double> fitness;   ///< the fitness that decided each member's selection
+    std::vector<double> bestEver;  ///< ω_Δ of Algorithm 1
     double bestEverFitness = 0;
     int bestEverGeneration = 0;
 };
@@ -62,19 +71,25 @@ struct DeLogLine {
     double spread = 0;
 };
 
-/// Eq. 6: Np vectors uniform in the bounds, evaluated in one batch. Checks the settings and the
-/// problem's bounds (std::invalid_argument naming the dimension for lower ≥ upper or a
-/// non-finite bound; for a fitness batch of the wrong size or with a NaN).
+/// Eq. 6: Np vectors (per island) uniform in the bounds, evaluated in one batch. Checks the
+/// settings and the problem's bounds (std::invalid_argument naming the dimension for lower ≥ upper
+/// or a non-finite bound; for a fitness batch of the wrong size or with a NaN).
 DePopulation initialiseDe(DeProblem& problem, const DeSettings& settings);
 
 /// One generation: mutation (Eq. 7), crossover (Eq. 8), repair, one fitness batch of the trials
-/// (and the targets when reevaluateTargets), greedy selection (Eq. 9). The generation's random
-/// numbers come from (seed, generation) alone, so a run resumed from any population continues
-/// exactly as if uninterrupted.
+/// of every island (and the targets when reevaluateTargets), greedy selection (Eq. 9), then the
+/// migration when the generation is a multiple of the interval. The generation's random numbers
+/// come from (seed, generation) alone, so a run resumed from any population continues exactly
+/// as if uninterrupted.
 DeLogLine evolveDeGeneration(DeProblem& problem, const DeSettings& settings,
                              DePopulation& population);
 
-/// The log line of a population as it stands.
+/// The migration along the ring: the best member of island k (by its current fitness) replaces
+/// the worst of island k + 1 (the last island's goes to the first) when it is better; every
+/// migrant is chosen before any is placed. Does nothing with one island.
+void migrateAlongRing(DePopulation& population, int islands);
+
+/// The log line of a population as it stands (over all its islands).
 DeLogLine deLogLine(const DePopulation& population, const DeBounds& bounds);
 
 /// Runs `generations` generations from `population`, calling `onGeneration` (may be empty)

@@ -18,8 +18,9 @@ const SealedFormat kCheckpointFormat{{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}
                                      kCheckpointFormatVersion,
                                      "learning checkpoint",
                                      "checkpoint"};
-// Version 2 (before the style archive) is still read.
+// Versions 2 (before the style archive) and 3 (before the islands) are still read.
 constexpr std::uint32_t kVersionWithoutStyles = 2;
+constexpr std::uint32_t kVersionWithoutIslands = 3;
 // Version 1's bare magic, recognised to say what it is.
 constexpr char kVersion1Magic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
 
@@ -161,6 +162,8 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state) {
     out.string(pointOrderName(s.order));
     out.string(writerKindName(s.writer));
     out.string(fitnessKindName(s.fitness));
+    out.varint(static_cast<std::uint64_t>(s.islands));
+    out.varint(static_cast<std::uint64_t>(s.migrationInterval));
 
     const DePopulation& p = state.population;
     out.varint(static_cast<std::uint64_t>(p.generation));
@@ -206,8 +209,9 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
         std::memcpy(&version, bytes.data() + 8, sizeof version);  // little-endian, as written
     }
     const bool withStyles = version != kVersionWithoutStyles;
-    if (!withStyles) {
-        format.version = kVersionWithoutStyles;
+    const bool withIslands = withStyles && version != kVersionWithoutIslands;
+    if (version == kVersionWithoutStyles || version == kVersionWithoutIslands) {
+        format.version = version;
     }
     const PayloadView payload = openSealedPayload(bytes, format, source);
     ByteReader in(payload.data, payload.size, source);
@@ -231,13 +235,21 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
         s.order = pointOrderFromName(in.string());
         s.writer = writerKindFromName(in.string());
         s.fitness = fitnessKindFromName(in.string());
+        if (withIslands) {
+            s.islands = static_cast<int>(in.bounded(kMaxStoredIslands, "islands"));
+            s.migrationInterval =
+                static_cast<int>(in.bounded(kMaxGenerations, "migration interval"));
+        } else {
+            s.islands = 1;  // what the interval is then does not matter: there is no migration
+        }
         checkLearnSettings(s);  // G ≥ 1, Np ≥ 4, l ≥ 1, T ≥ 2, F, Cr (NaN included)
     } catch (const InputError& error) {
         in.fail(std::string("has bad settings: ") + error.what());
     }
     const DeBounds bounds = trajectoryModelBounds(s.points, 1.0, trajectoryEncodingFor(s.fitness));
     const std::size_t d = bounds.lower.size();
-    const auto np = static_cast<std::size_t>(s.populationSize);
+    const auto np =
+        static_cast<std::size_t>(s.populationSize) * static_cast<std::size_t>(s.islands);
 
     DePopulation& p = state.population;
     p.generation = static_cast<int>(in.bounded(kMaxGenerations, "generation"));
@@ -247,7 +259,9 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
     }
     p.evaluations = in.varint();
     if (in.bounded(np, "population size") != np) {
-        in.fail("holds a population of another size than its Np = " + std::to_string(np));
+        in.fail(
+            "holds a population of another size than its Np = " + std::to_string(s.populationSize) +
+            (s.islands > 1 ? " on " + std::to_string(s.islands) + " islands" : ""));
     }
     if (np > in.remaining() / (d * sizeof(double))) {
         in.fail("is truncated (population of " + std::to_string(np) + ")");

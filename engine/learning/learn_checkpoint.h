@@ -11,8 +11,9 @@ namespace calligraphy {
 /// Version of the checkpoint format. 1 (magic `CSLEARN\n`) had no envelope; 2 is sealed like
 /// the model and dataset files (core/sealed_file.h: magic, version, size, CRC-32) and records
 /// the fitness kind (issue 13); 3 adds the style archive and the chosen style variants (read
-/// from a version 2 checkpoint as empty).
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+/// from a version 2 checkpoint as empty); 4 adds the islands and their migration interval (a
+/// version 2 or 3 checkpoint is one population).
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 
 /// The largest settings a stored run may hold (a checkpoint, a studio project's settings): the
 /// limits `learn` accepts on its command line (app/batch/learn_command.cpp).
@@ -20,6 +21,7 @@ inline constexpr int kMaxStoredGenerations = 100000000;
 inline constexpr int kMaxStoredPopulation = 100000;
 inline constexpr int kMaxStoredSamples = 100000;
 inline constexpr int kMaxStoredPoints = 1000;
+inline constexpr int kMaxStoredIslands = 64;
 
 /// Checkpoint file: the settings, the population, the history and the images, in the sealed
 /// envelope (magic `CSLEARN` CR LF ^Z). Deliberately no timings, so an interrupted and an

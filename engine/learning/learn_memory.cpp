@@ -32,7 +32,9 @@ constexpr std::uint64_t kScoredImageBytes = 28 * 28 * sizeof(float) + 64;  // pi
 }  // namespace
 
 LearnMemoryEstimate estimateLearnMemory(const LearnSettings& s) {
-    const auto np = static_cast<std::uint64_t>(std::max(s.populationSize, 0));
+    // Every island's members are written and scored in the generation's one batch.
+    const auto np = times(static_cast<std::uint64_t>(std::max(s.populationSize, 0)),
+                          static_cast<std::uint64_t>(std::max(s.islands, 1)));
     const auto l = static_cast<std::uint64_t>(std::max(s.samples, 0));
     const auto g = static_cast<std::uint64_t>(std::max(s.generations, 0));
     const auto d = static_cast<std::uint64_t>(trajectoryModelDimension(std::max(s.points, 2)));
@@ -75,12 +77,15 @@ void checkLearnMemory(const LearnSettings& settings, std::uint64_t usable) {
     const LearnMemoryEstimate estimate = estimateLearnMemory(settings);
     if (estimate.bytes > usable) {
         throw InputError("learning with Np = " + std::to_string(settings.populationSize) +
+                         (settings.islands > 1
+                              ? " on " + std::to_string(settings.islands) + " islands"
+                              : std::string()) +
                          " and l = " + std::to_string(settings.samples) + " needs about " +
                          describeBytes(static_cast<double>(estimate.bytes)) + " of memory (" +
                          std::to_string(estimate.strokesPerGeneration) +
                          " strokes written and scored per generation), more than the " +
                          describeBytes(static_cast<double>(usable)) +
-                         " this machine allows: lower --population or --samples");
+                         " this machine allows: lower --population, --samples or --islands");
     }
 }
 

@@ -129,6 +129,12 @@ LearnedModel parseLearnedModelJson(const std::string& text, const std::string& w
     learned.foundAtGeneration = typed<int>(document, "found_at_generation", where, "an integer");
     learned.generations = typed<int>(document, "generations", where, "an integer");
     learned.populationSize = typed<int>(document, "population", where, "an integer");
+    if (document.contains("islands")) {
+        learned.islands = typed<int>(document, "islands", where, "an integer");
+        if (learned.islands < 1) {
+            throw InputError(where + ": \"islands\" must be at least 1");
+        }
+    }
     learned.samples = typed<int>(document, "samples", where, "an integer");
     learned.F = typed<double>(document, "F", where, "a number");
     learned.Cr = typed<double>(document, "Cr", where, "a number");
@@ -194,6 +200,10 @@ std::string trajectoryModelJson(const LearnState& state) {
         {"Cr", s.Cr},
         {"seed", s.seed},
     };
+    if (s.islands > 1) {  // one population (the paper's) leaves the file as it always was
+        json["islands"] = s.islands;
+        json["migration_interval"] = s.migrationInterval;
+    }
     if (model.encoding == TrajectoryEncoding::Path) {
         json["genome"] = model.genome;  // what samples are drawn from (learning/path_genome.h)
     }

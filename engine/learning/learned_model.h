@@ -23,8 +23,9 @@ struct LearnedModel {
     TrajectoryModel model;
     double fitness = 0;
     int foundAtGeneration = 0;
-    int generations = 0;  ///< generations run so far
-    int populationSize = 0;
+    int generations = 0;     ///< generations run so far
+    int populationSize = 0;  ///< Np of each island
+    int islands = 1;         ///< "islands" in model.json, written only when more than one
     int samples = 0;
     double F = 0;
     double Cr = 0;

@@ -43,7 +43,8 @@ bool LearnSettings::operator==(const LearnSettings& o) const {
     return stroke == o.stroke && generations == o.generations &&
            populationSize == o.populationSize && samples == o.samples && points == o.points &&
            F == o.F && Cr == o.Cr && seed == o.seed && order == o.order && writer == o.writer &&
-           fitness == o.fitness;
+           fitness == o.fitness && islands == o.islands &&
+           (islands == 1 || migrationInterval == o.migrationInterval);  // no migration with one
 }
 
 void checkLearnSettings(const LearnSettings& s) {
@@ -53,6 +54,8 @@ void checkLearnSettings(const LearnSettings& s) {
     checkBound(s.points, settings::kPoints, "the trajectory points T");
     checkNumber(s.F, settings::kF, "the scale factor F");
     checkNumber(s.Cr, settings::kCr, "the crossover rate Cr");
+    checkBound(s.islands, settings::kIslands, "the number of islands");
+    checkBound(s.migrationInterval, settings::kMigrationInterval, "the migration interval");
 }
 
 DeSettings learnerDeSettings(const LearnSettings& settings) {
@@ -63,6 +66,8 @@ DeSettings learnerDeSettings(const LearnSettings& settings) {
     de.seed = settings.seed;
     de.repair = BoundRepair::BounceBack;
     de.reevaluateTargets = true;
+    de.islands = settings.islands;
+    de.migrationInterval = settings.migrationInterval;
     return de;
 }
 
@@ -118,7 +123,8 @@ void StrokeLearner::resume(LearnState state) {
         // G too: the 15 stages are placed at fractions of G, so a run cannot be stretched.
         throw InputError(
             "the checkpoint was made with other settings (class, G, Np, l, T, F, Cr, seed, order, "
-            "writer or fitness); give the same ones, or start afresh without --resume");
+            "writer, fitness, islands or migration interval); give the same ones, or start afresh "
+            "without --resume");
     }
     state_ = std::move(state);
     fitness_.setBestSamples(state_.bestSamples);

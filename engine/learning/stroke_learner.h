@@ -38,6 +38,11 @@ struct LearnSettings {
     WriterKind writer = WriterKind::Kinematic;
     /// The class fitness (issue 13) by default; FitnessKind::Paper is the paper's Eq. 14.
     FitnessKind fitness = FitnessKind::Class;
+    /// DE populations of Np each learning side by side (DeSettings::islands): 1 is the paper's
+    /// one population; I islands write and score I·Np models a generation, in one batch.
+    int islands = static_cast<int>(settings::kIslands.integerDefault);
+    /// Generations between migrations along the ring of islands (with more than one).
+    int migrationInterval = static_cast<int>(settings::kMigrationInterval.integerDefault);
 
     /// Every field equal (what resuming a checkpoint requires).
     bool operator==(const LearnSettings& other) const;
@@ -45,9 +50,9 @@ struct LearnSettings {
 };
 static_assert(settings::kPoints.integerDefault == kDefaultTrajectoryPoints);
 
-/// InputError naming the bad setting when G, Np, l, T, F or Cr is outside its range in
-/// core/settings_table.h (G ∈ 1 … 10⁸, Np ∈ 4 … 100000, l ∈ 1 … 1000, T ∈ 2 … 32,
-/// F ∈ (0, 2], Cr ∈ [0, 1]).
+/// InputError naming the bad setting when G, Np, l, T, F, Cr, the islands or the migration
+/// interval is outside its range in core/settings_table.h (G ∈ 1 … 10⁸, Np ∈ 4 … 100000,
+/// l ∈ 1 … 1000, T ∈ 2 … 32, F ∈ (0, 2], Cr ∈ [0, 1], islands ∈ 1 … 64).
 void checkLearnSettings(const LearnSettings& settings);
 
 /// The DE configuration Algorithm 1 uses: targets re-evaluated on fresh samples each generation

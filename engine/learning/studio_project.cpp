@@ -40,6 +40,7 @@ class Section {
     }
 
     const std::string& where() const { return where_; }
+    bool has(const char* key) const { return object_.contains(key); }
 
     const json& member(const char* key) const {
         const auto found = object_.find(key);
@@ -181,6 +182,10 @@ LearnSettings learnSettingsFrom(const Section& learn) {
     settings.seed = learn.seed("seed");
     settings.order = learn.named("order", pointOrderFromName);
     settings.writer = learn.named("writer", writerKindFromName);
+    if (learn.has("islands")) {  // projects saved before the island model have one population
+        settings.islands = learn.integer("islands", 1, kMaxStoredIslands);
+        settings.migrationInterval = learn.integer("migration_interval", 1, kMaxStoredGenerations);
+    }
     try {
         checkLearnSettings(settings);  // F ∈ (0, 2], Cr ∈ [0, 1]
     } catch (const InputError& error) {
@@ -216,7 +221,9 @@ std::string studioProjectJson(const StudioProjectManifest& manifest) {
           {"Cr", learn.Cr},
           {"seed", std::to_string(learn.seed)},
           {"order", pointOrderName(learn.order)},
-          {"writer", writerKindName(learn.writer)}}},
+          {"writer", writerKindName(learn.writer)},
+          {"islands", learn.islands},
+          {"migration_interval", learn.migrationInterval}}},
         {"training",
          {{"maxEpochs", training.maxEpochs},
           {"patience", training.patience},

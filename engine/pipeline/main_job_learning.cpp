@@ -19,22 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-LearnSettings learnSettings(const RunConfig& config, StrokeClass stroke) {
-    LearnSettings settings;
-    settings.stroke = stroke;
-    settings.generations = config.learning.generations;
-    settings.populationSize = config.learning.population;
-    settings.samples = config.learning.samples;
-    settings.points = config.learning.points;
-    settings.F = config.learning.F;
-    settings.Cr = config.learning.Cr;
-    settings.seed = config.seed;
-    settings.order = config.learning.order;
-    settings.writer = config.learning.writer;
-    settings.fitness = config.learning.fitness;
-    return settings;
-}
-
 void takeLearnState(const LearnState& state, ClassRunResult& result) {
     result.history = state.history;
     result.stages = state.stages;
@@ -100,7 +84,7 @@ Learnt learnOne(MainJobContext& job, LearningSession& session, ClassRunResult& r
     const std::string id = strokeClassId(result.stroke);
     const std::size_t classCount = job.results.classes.size();
     StrokeEvaluator evaluator = loadEvaluator(job.cache->modelPath(result.stroke));
-    StrokeLearner learner(learnSettings(config, result.stroke), *session.writer, evaluator);
+    StrokeLearner learner(learnSettingsFor(config, result.stroke), *session.writer, evaluator);
     const StrokePriors priors =
         measureStrokePriors(*job.dataset, result.stroke, defaultWritingSetup().mapping.gamma);
     learner.setGuide({&*job.classifier, &priors});
@@ -176,6 +160,9 @@ bool learnClassesStep(MainJobContext& job) {
     job.progress.beginStep(4, kMainJobSteps, "learning",
                            std::to_string(classCount) +
                                " classes, Np = " + std::to_string(config.learning.population) +
+                               (config.learning.islands > 1
+                                    ? " on " + std::to_string(config.learning.islands) + " islands"
+                                    : std::string()) +
                                ", G = " + std::to_string(config.learning.generations) +
                                ", l = " + std::to_string(config.learning.samples),
                            generationsLeft(job, runFolder));

@@ -122,7 +122,7 @@ double expectedSeconds(const MainJobContext& job, const MainJobTask& task) {
                    static_cast<double>(selectClassSamples(*job.dataset, task.stroke).train.size());
         case MainJobTaskKind::Learning:
             return kSecondsPerWrittenStroke * config.learning.generations *
-                   config.learning.population * config.learning.samples;
+                   config.learning.population * config.learning.islands * config.learning.samples;
         case MainJobTaskKind::Render:
             return kSecondsPerRenderedPixel * config.render.width * config.render.height;
         case MainJobTaskKind::Refinement: {

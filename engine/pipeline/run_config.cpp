@@ -309,6 +309,8 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
     l.writer = writerKindFromName(learning.choice(settings::kWriter));
     l.order = pointOrderFromName(learning.choice(settings::kOrder));
     l.fitness = fitnessKindFromName(learning.choice(settings::kFitness));
+    l.islands = static_cast<int>(learning.integer(settings::kIslands));
+    l.migrationInterval = static_cast<int>(learning.integer(settings::kMigrationInterval));
     l.checkpointEvery = static_cast<int>(learning.integer(settings::kCheckpointEvery));
     learning.rejectUnknownKeys();
 
@@ -408,6 +410,8 @@ Json toJson(const RunConfig& config) {
           {"writer", writerKindName(l.writer)},
           {"order", pointOrderName(l.order)},
           {"fitness", fitnessKindName(l.fitness)},
+          {"islands", l.islands},
+          {"migration_interval", l.migrationInterval},
           {"checkpoint_every", l.checkpointEvery}}},
         {"gallery", {{"count", config.gallery.count}, {"styles", config.gallery.styles}}},
         {"render",
@@ -448,6 +452,25 @@ std::string runConfigJson(const RunConfig& config) {
 
 std::string firstConfigDifference(const RunConfig& a, const RunConfig& b) {
     return firstDifference(toJson(a), toJson(b), "");
+}
+
+LearnSettings learnSettingsFor(const RunConfig& config, StrokeClass stroke) {
+    const LearningConfig& l = config.learning;
+    LearnSettings settings;
+    settings.stroke = stroke;
+    settings.generations = l.generations;
+    settings.populationSize = l.population;
+    settings.samples = l.samples;
+    settings.points = l.points;
+    settings.F = l.F;
+    settings.Cr = l.Cr;
+    settings.seed = config.seed;
+    settings.order = l.order;
+    settings.writer = l.writer;
+    settings.fitness = l.fitness;
+    settings.islands = l.islands;
+    settings.migrationInterval = l.migrationInterval;
+    return settings;
 }
 
 }  // namespace calligraphy

@@ -8,6 +8,7 @@
 
 #include "core/settings_table.h"
 #include "learning/stroke_fitness.h"
+#include "learning/stroke_learner.h"
 #include "robot/stroke_writer.h"
 #include "strokes/stroke_class.h"
 #include "trajectory/stroke_trajectory.h"
@@ -62,6 +63,8 @@ struct LearningConfig {
     WriterKind writer = WriterKind::Kinematic;  // the rows' first choices (settings_table_test)
     PointOrder order = PointOrder::AsGiven;
     FitnessKind fitness = FitnessKind::Class;
+    int islands = static_cast<int>(settings::kIslands.integerDefault);
+    int migrationInterval = static_cast<int>(settings::kMigrationInterval.integerDefault);
     int checkpointEvery = static_cast<int>(settings::kCheckpointEvery.integerDefault);
 };
 
@@ -129,6 +132,10 @@ std::string presetRunConfigText(std::string_view name);
 /// Every key with its value, canonical (keys in the order above): DIR/config.json, and what
 /// --resume compares.
 std::string runConfigJson(const RunConfig& config);
+
+/// The settings `stroke` learns with under `config` (its learning section and seed): the one
+/// place the main job, its tasks and the run command's memory check take them from.
+LearnSettings learnSettingsFor(const RunConfig& config, StrokeClass stroke);
 
 /// The first key (dotted) whose value differs between two configurations, or "" when equal.
 std::string firstConfigDifference(const RunConfig& a, const RunConfig& b);

@@ -393,6 +393,11 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
             "judges well.</p>\n";
     html << "<p class=\"facts\">Settings: T = " << c.learning.points
          << " points per stroke, population Np = " << c.learning.population
+         << (c.learning.islands > 1
+                 ? " on each of " + std::to_string(c.learning.islands) +
+                       " islands (migration every " + std::to_string(c.learning.migrationInterval) +
+                       " generations)"
+                 : std::string())
          << ", G = " << c.learning.generations << " generations, l = " << c.learning.samples
          << " samples per model, F = " << c.learning.F << ", Cr = " << c.learning.Cr << ", "
          << writerKindName(c.learning.writer) << " writer, seed " << c.seed

@@ -25,6 +25,8 @@ const fs::path& workFolder() {
     return folder;
 }
 
+// Two islands (learning.islands), so that the ranks' runs, their checkpoints and a resume
+// across a migration are checked against the single process's too.
 const fs::path& tinyConfig() {
     static const fs::path file = [] {
         const fs::path path = workFolder() / "two.json";
@@ -34,7 +36,8 @@ const fs::path& tinyConfig() {
           "evaluator": {"epochs": 1},
           "classifier": {"epochs": 1, "per_type": 10, "fakes": 60},
           "verification": {"strokes_per_grade": 5},
-          "learning": {"population": 6, "generations": 12, "samples": 2, "checkpoint_every": 2},
+          "learning": {"population": 6, "generations": 12, "samples": 2, "checkpoint_every": 2,
+                       "islands": 2, "migration_interval": 3},
           "render": {"width": 192, "height": 108},
           "characters": {"enabled": false}
         })";
@@ -177,15 +180,29 @@ TEST(MpiRun, WithCharactersTheRendersAndTheRefinementRunOnTheRanksAndTheFilesSta
 
 TEST(MpiRun, ARankKilledMidTaskEndsTheJobNamingItAndResumeRerunsOnlyTheRest) {
     const fs::path out = workFolder() / "killed";
-    const auto killed = runOnRanks(2, out, "", "CALLIGRAPHY_TEST_KILL_RANK=1:5");
+    // The ranks' scratch folders in a TMPDIR of the test's own, to see what the killed ones left.
+    const fs::path tmp = workFolder() / "killed-tmp";
+    fs::create_directories(tmp);
+    const std::string tmpdir = "TMPDIR=" + quoted(tmp);
+    const auto scratchFolders = [&] {
+        int count = 0;
+        for (const fs::directory_entry& entry : fs::directory_iterator(tmp)) {
+            count += entry.path().filename().string().rfind("calligraphy-mpi-", 0) == 0 ? 1 : 0;
+        }
+        return count;
+    };
+    const auto killed = runOnRanks(2, out, "", tmpdir + " CALLIGRAPHY_TEST_KILL_RANK=1:5");
     EXPECT_NE(killed.status, 0);
     EXPECT_TRUE(contains(killed.err, "rank 1 (pid ")) << killed.err;
     EXPECT_TRUE(contains(killed.err, "was running learning ")) << killed.err;
     EXPECT_FALSE(fs::exists(out / "report.html"));
     waitForTheLockHolderToEnd(out);
+    EXPECT_GE(scratchFolders(), 1) << "a killed rank cannot remove its scratch folder";
 
-    const auto resumed = runOnRanks(2, out, " --resume");
+    const auto resumed = runOnRanks(2, out, " --resume", tmpdir);
     ASSERT_EQ(resumed.status, 0) << resumed.err;
+    // The resumed job's ranks removed what the killed ones left, and their own when done.
+    EXPECT_EQ(scratchFolders(), 0);
     // The evaluators and the classifier were finished before the kill: not run again.
     EXPECT_FALSE(contains(resumed.err, ": evaluator ")) << resumed.err;
     EXPECT_FALSE(contains(resumed.err, ": classifier")) << resumed.err;

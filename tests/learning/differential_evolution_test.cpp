@@ -203,3 +203,123 @@ TEST(DifferentialEvolution, TestFunctionsHaveTheirKnownOptima) {
     EXPECT_DOUBLE_EQ(testFunctionValue(TestFunction::Rosenbrock, {0.0, 0.0}), 1.0);
     EXPECT_NEAR(testFunctionValue(TestFunction::Rastrigin, {1.0}), 1.0, 1e-12);
 }
+
+namespace {
+
+// One dimension, a flat fitness (every trial wins), and an initial population whose first half
+// lies in [0, 1] and second half in [10, 11]: DE/rand/1 keeps the halves apart only when each
+// trial's donors come from its own half.
+class TwoRegions : public DeProblem {
+  public:
+    explicit TwoRegions(std::size_t half) : half_(half) {}
+    std::size_t dimension() const override { return 1; }
+    DeBounds bounds() const override { return {{-20.0}, {30.0}}; }
+    std::vector<double> fitness(const std::vector<std::vector<double>>& candidates,
+                                std::uint64_t) override {
+        return std::vector<double>(candidates.size(), 0.0);
+    }
+    bool drawsInitialMembers() const override { return true; }
+    std::vector<double> initialMember(Random& random) const override {
+        const double offset = drawn_++ < half_ ? 0.0 : 10.0;
+        return {offset + random.uniform()};
+    }
+
+  private:
+    std::size_t half_;
+    mutable std::size_t drawn_ = 0;
+};
+
+DeSettings islandSettings(int islands, int interval) {
+    DeSettings s = settings(5);
+    s.F = 0.5;
+    s.Cr = 1.0;
+    s.populationSize = 8;
+    s.islands = islands;
+    s.migrationInterval = interval;
+    return s;
+}
+
+}  // namespace
+
+TEST(DifferentialEvolution, IslandsDrawTheirDonorsFromThemselves) {
+    TwoRegions twoIslands(8);
+    const DeSettings s = islandSettings(2, 1000);  // no migration within the run
+    DePopulation population = initialiseDe(twoIslands, s);
+    ASSERT_EQ(population.members.size(), 16u);
+    evolveDe(twoIslands, s, population, 3);
+    for (std::size_t i = 0; i < 16; ++i) {
+        // From [0, 1], three generations of a + 0.5·(b − c) stay within [−3.5, 4.5] (the width
+        // doubles each time); a donor from the other island would throw a member across.
+        if (i < 8) {
+            EXPECT_LT(population.members[i][0], 5.0) << "member " << i;
+        } else {
+            EXPECT_GT(population.members[i][0], 5.0) << "member " << i;
+        }
+    }
+    // The same sixteen members as one population mix within the same three generations.
+    TwoRegions onePopulation(8);
+    DeSettings one = islandSettings(1, 1000);
+    one.populationSize = 16;
+    DePopulation mixed = initialiseDe(onePopulation, one);
+    evolveDe(onePopulation, one, mixed, 3);
+    int crossed = 0;
+    for (std::size_t i = 0; i < 8; ++i) {
+        crossed += mixed.members[i][0] > 5.0 ? 1 : 0;
+    }
+    EXPECT_GT(crossed, 0) << "the control should mix, or the test shows nothing";
+}
+
+TEST(DifferentialEvolution, MigrationMovesEachIslandsBestToTheNextIslandsWorst) {
+    DePopulation p;
+    for (int i = 0; i < 12; ++i) {
+        p.members.push_back({static_cast<double>(i)});
+    }
+    // Island 0: members 0–3, best 2 (0.9), worst 0 (0.1). Island 1: 4–7, best 5 (0.5), worst 7
+    // (0.2). Island 2: 8–11, best 11 (0.95), worst 9 (0.6).
+    p.fitness = {0.1, 0.3, 0.9, 0.2, 0.4, 0.5, 0.3, 0.2, 0.7, 0.6, 0.8, 0.95};
+    migrateAlongRing(p, 3);
+    // Island 0's best replaces island 1's worst, island 1's best (0.5) does not beat island 2's
+    // worst (0.6), island 2's best replaces island 0's worst: chosen before any is placed.
+    EXPECT_EQ(p.members[7][0], 2.0);
+    EXPECT_EQ(p.fitness[7], 0.9);
+    EXPECT_EQ(p.members[9][0], 9.0);
+    EXPECT_EQ(p.fitness[9], 0.6);
+    EXPECT_EQ(p.members[0][0], 11.0);
+    EXPECT_EQ(p.fitness[0], 0.95);
+    const DePopulation before = p;
+    migrateAlongRing(p, 1);  // one island: nothing to migrate
+    EXPECT_EQ(p.members, before.members);
+}
+
+TEST(DifferentialEvolution, IslandsMigrateOnScheduleAndResumeExactly) {
+    DeSettings s = islandSettings(3, 4);
+    s.Cr = 0.9;
+    s.reevaluateTargets = true;
+    NoisySphere a, b;
+    DePopulation whole = initialiseDe(a, s);
+    ASSERT_EQ(whole.members.size(), 24u);
+    evolveDe(a, s, whole, 11);
+    DePopulation part = initialiseDe(b, s);
+    evolveDe(b, s, part, 6);  // stops between the migrations after generations 4 and 8
+    evolveDe(b, s, part, 5);
+    EXPECT_EQ(part.members, whole.members);
+    EXPECT_EQ(part.fitness, whole.fitness);
+    EXPECT_EQ(part.bestEver, whole.bestEver);
+
+    // Refused by name: no island, no interval, a population of the wrong size.
+    DeSettings bad = s;
+    bad.islands = 0;
+    EXPECT_THROW(initialiseDe(a, bad), std::invalid_argument);
+    bad = s;
+    bad.migrationInterval = 0;
+    EXPECT_THROW(evolveDeGeneration(a, bad, whole), std::invalid_argument);
+    bad = s;
+    bad.islands = 2;
+    try {
+        evolveDeGeneration(a, bad, whole);
+        FAIL() << "24 members accepted for 2 islands of 8";
+    } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find("on 2 islands"), std::string::npos)
+            << error.what();
+    }
+}

@@ -31,6 +31,29 @@ std::string refusal(const LearnState& state) {
         [&] { decodeCheckpoint(encodeCheckpoint(state), "RUN/na/checkpoint"); });
 }
 
+SealedFormat checkpointFormat(std::uint32_t version) {
+    return {{'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}, version, "checkpoint", "checkpoint"};
+}
+
+// The checkpoint's payload as version 3 wrote it, before the islands: without the two varints
+// (islands, migration interval) that follow the fitness kind. They are found as the one byte
+// that changes with the interval and the one before it (both below 128: one byte each).
+std::vector<std::uint8_t> payloadWithoutIslands(const LearnState& state) {
+    constexpr std::size_t kHeader = 20;  // magic, version, size, CRC-32
+    const std::vector<std::uint8_t> bytes = encodeCheckpoint(state);
+    LearnState other = state;
+    other.settings.migrationInterval += 1;
+    const std::vector<std::uint8_t> changed = encodeCheckpoint(other);
+    std::size_t at = kHeader;
+    while (bytes[at] == changed[at]) {
+        ++at;
+    }
+    std::vector<std::uint8_t> payload(bytes.begin() + kHeader, bytes.end());
+    payload.erase(payload.begin() + static_cast<std::ptrdiff_t>(at - kHeader - 1),
+                  payload.begin() + static_cast<std::ptrdiff_t>(at - kHeader + 1));
+    return payload;
+}
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -171,15 +194,50 @@ TEST(LearnCheckpoint, CarriesTheStyleArchiveAndReadsVersionTwo) {
     badCell.styleElites[1].cell = kStyleCells;
     EXPECT_TRUE(contains(refusal(badCell), "style cell")) << refusal(badCell);
 
-    // Version 2: the same payload without the two archive lists, sealed as version 2.
+    // Version 2: the same payload without the islands and the two archive lists.
     const LearnState plain = realState();
-    std::vector<std::uint8_t> bytes = encodeCheckpoint(plain);
-    ASSERT_EQ(bytes[bytes.size() - 1], 0);  // no variants
-    ASSERT_EQ(bytes[bytes.size() - 2], 0);  // no elites (the paper's fitness)
-    std::vector<std::uint8_t> payload(bytes.begin() + 20, bytes.end() - 2);
-    const SealedFormat version2{
-        {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\x1a'}, 2, "checkpoint", "checkpoint"};
-    const LearnState old = decodeCheckpoint(sealPayload(version2, payload), "old");
+    std::vector<std::uint8_t> payload = payloadWithoutIslands(plain);
+    ASSERT_EQ(payload[payload.size() - 1], 0);  // no variants
+    ASSERT_EQ(payload[payload.size() - 2], 0);  // no elites (the paper's fitness)
+    payload.resize(payload.size() - 2);
+    const LearnState old = decodeCheckpoint(sealPayload(checkpointFormat(2), payload), "old");
     EXPECT_TRUE(old.styleElites.empty());
+    EXPECT_EQ(old.settings.islands, 1);
     EXPECT_EQ(old.population.members, plain.population.members);
+}
+
+// The islands (DeSettings::islands) travel in the checkpoint with their interval, and every
+// island's members with them; a version 3 checkpoint, made before them, is one population.
+TEST(LearnCheckpoint, CarriesTheIslandsAndReadsVersionThree) {
+    LearnState state = realState();
+    state.settings.islands = 3;
+    state.settings.migrationInterval = 7;
+    const std::vector<std::vector<double>> members = state.population.members;
+    const std::vector<double> fitness = state.population.fitness;
+    for (int k = 1; k < 3; ++k) {
+        state.population.members.insert(state.population.members.end(), members.begin(),
+                                        members.end());
+        state.population.fitness.insert(state.population.fitness.end(), fitness.begin(),
+                                        fitness.end());
+    }
+    const LearnState back = decodeCheckpoint(encodeCheckpoint(state), "c");
+    EXPECT_EQ(back.settings, state.settings);
+    EXPECT_EQ(back.settings.migrationInterval, 7);
+    EXPECT_EQ(back.population.members.size(), 3 * members.size());
+    EXPECT_EQ(encodeCheckpoint(back), encodeCheckpoint(state));
+
+    LearnState oneIslandShort = state;  // the members of one island for three
+    oneIslandShort.population.members = members;
+    oneIslandShort.population.fitness = fitness;
+    EXPECT_TRUE(contains(refusal(oneIslandShort), "on 3 islands")) << refusal(oneIslandShort);
+    LearnState tooMany = realState();
+    tooMany.settings.islands = kMaxStoredIslands + 1;
+    EXPECT_TRUE(contains(refusal(tooMany), "islands")) << refusal(tooMany);
+
+    const LearnState plain = realState();
+    const LearnState v3 =
+        decodeCheckpoint(sealPayload(checkpointFormat(3), payloadWithoutIslands(plain)), "v3");
+    EXPECT_EQ(v3.settings.islands, 1);
+    EXPECT_EQ(v3.population.members, plain.population.members);
+    EXPECT_EQ(encodeCheckpoint(v3), encodeCheckpoint(plain));
 }

@@ -231,3 +231,55 @@ TEST(StrokeLearner, ImpossibleSettingsAreRefusedByName) {
     s.stroke = StrokeClass::Na;  // the evaluator is heng's
     EXPECT_NE(message(s).find("evaluator is for class 'heng'"), std::string::npos) << message(s);
 }
+
+// The island model through the learner: every island's members written and scored each
+// generation, a checkpoint between migrations resumes bit for bit, the islands are part of the
+// settings a checkpoint must match, and model.json says how the model was found.
+TEST(StrokeLearner, IslandsLearnTogetherAndResumeBitIdentically) {
+    LearnSettings s = smallRun();
+    s.generations = 8;
+    s.islands = 2;
+    s.migrationInterval = 3;
+    StrokeLearner whole(s, writer(), evaluator());
+    whole.start();
+    EXPECT_EQ(whole.state().population.members.size(), 16u);
+    for (int g = 0; g < s.generations; ++g) {
+        whole.step();
+    }
+    // 16 initial members, then 16 trials and 16 re-scored targets a generation.
+    EXPECT_EQ(whole.state().population.evaluations, 16u + 8u * 32u);
+
+    StrokeLearner first(s, writer(), evaluator());
+    first.start();
+    for (int g = 0; g < 4; ++g) {  // past the first migration, before the second
+        first.step();
+    }
+    const std::vector<std::uint8_t> checkpoint = encodeCheckpoint(first.state());
+    StrokeLearner second(s, writer(), evaluator());
+    second.resume(decodeCheckpoint(checkpoint, "checkpoint"));
+    while (!second.state().finished()) {
+        second.step();
+    }
+    EXPECT_EQ(encodeCheckpoint(second.state()), encodeCheckpoint(whole.state()));
+
+    LearnSettings oneIsland = s;
+    oneIsland.islands = 1;
+    StrokeLearner mismatch(oneIsland, writer(), evaluator());
+    EXPECT_THROW(mismatch.resume(decodeCheckpoint(checkpoint, "checkpoint")), InputError);
+    LearnSettings otherInterval = s;
+    otherInterval.migrationInterval = 4;
+    StrokeLearner later(otherInterval, writer(), evaluator());
+    EXPECT_THROW(later.resume(decodeCheckpoint(checkpoint, "checkpoint")), InputError);
+
+    const LearnedModel learned = parseLearnedModelJson(trajectoryModelJson(whole.state()), "m");
+    EXPECT_EQ(learned.islands, 2);
+    EXPECT_EQ(learned.populationSize, 8);
+    // One population leaves model.json as before the island model: no "islands" key.
+    StrokeLearner plain(smallRun(), writer(), evaluator());
+    plain.start();
+    EXPECT_EQ(trajectoryModelJson(plain.state()).find("islands"), std::string::npos);
+
+    LearnSettings none = s;
+    none.islands = 0;
+    EXPECT_THROW(StrokeLearner(none, writer(), evaluator()), InputError);
+}

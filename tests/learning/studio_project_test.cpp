@@ -43,6 +43,8 @@ StudioProjectManifest someManifest() {
     learn.order = PointOrder::SortedXY;
     learn.writer = WriterKind::Simulated;
     learn.fitness = FitnessKind::Paper;
+    learn.islands = 3;
+    learn.migrationInterval = 15;
     manifest.trainingOptions.maxEpochs = 12;
     manifest.trainingOptions.patience = 3;
     manifest.trainingOptions.seed = 9;
@@ -81,6 +83,8 @@ TEST(StudioProject, ProjectJsonReadsBackWhatItPrints) {
     EXPECT_EQ(b.order, a.order);
     EXPECT_EQ(b.writer, a.writer);
     EXPECT_EQ(b.fitness, FitnessKind::Paper);
+    EXPECT_EQ(b.islands, 3);
+    EXPECT_EQ(b.migrationInterval, 15);
     EXPECT_EQ(back.trainingOptions.maxEpochs, 12);
     EXPECT_EQ(back.trainingOptions.patience, 3);
     EXPECT_EQ(back.trainingOptions.seed, 9u);
@@ -128,6 +132,7 @@ TEST(StudioProject, ReadsTheProjectJsonQtWrote) {
     const StudioProjectManifest manifest = parseStudioProjectJson(qtWritten, "p");
     EXPECT_EQ(manifest.learnSettings.generations, 2000);
     EXPECT_EQ(manifest.learnSettings.F, 0.9);
+    EXPECT_EQ(manifest.learnSettings.islands, 1);  // saved before the island model
     EXPECT_EQ(manifest.trainingOptions.maxEpochs, 40);
     ASSERT_EQ(manifest.evaluators.size(), 1u);
     EXPECT_EQ(manifest.evaluators[0].stroke, StrokeClass::Heng);

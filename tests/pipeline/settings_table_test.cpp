@@ -142,6 +142,8 @@ TEST(SettingsTable, TheEnginesSettingsDefaultToTheTable) {
     EXPECT_EQ(writerKindName(learn.writer), settings::kWriter.choiceDefault());
     EXPECT_EQ(pointOrderName(learn.order), settings::kOrder.choiceDefault());
     EXPECT_EQ(fitnessKindName(learn.fitness), settings::kFitness.choiceDefault());
+    EXPECT_EQ(learn.islands, settings::kIslands.integerDefault);
+    EXPECT_EQ(learn.migrationInterval, settings::kMigrationInterval.integerDefault);
     const LearningConfig config;
     EXPECT_EQ(writerKindName(config.writer), settings::kWriter.choiceDefault());
     EXPECT_EQ(pointOrderName(config.order), settings::kOrder.choiceDefault());
@@ -149,6 +151,8 @@ TEST(SettingsTable, TheEnginesSettingsDefaultToTheTable) {
     const DeSettings de;
     EXPECT_EQ(de.F, settings::kF.numberDefault);
     EXPECT_EQ(de.Cr, settings::kCr.numberDefault);
+    EXPECT_EQ(de.islands, settings::kIslands.integerDefault);
+    EXPECT_EQ(de.migrationInterval, settings::kMigrationInterval.integerDefault);
     const TrainingOptions evaluator;
     EXPECT_EQ(evaluator.maxEpochs, settings::kEvaluatorEpochs.integerDefault);
     EXPECT_EQ(evaluator.patience, settings::kEvaluatorPatience.integerDefault);
@@ -170,14 +174,19 @@ TEST(SettingsTable, TheEnginesCheckRefusesWhatTheTableRefuses) {
     s.samples = static_cast<int>(settings::kSamples.integerMaximum);
     s.populationSize = static_cast<int>(settings::kPopulation.integerMaximum);
     s.generations = static_cast<int>(settings::kGenerations.integerMaximum);
+    s.islands = static_cast<int>(settings::kIslands.integerMaximum);
+    s.migrationInterval = static_cast<int>(settings::kMigrationInterval.integerMaximum);
     EXPECT_FALSE(refused(s));
-    for (int LearnSettings::*field :
-         {&LearnSettings::points, &LearnSettings::samples, &LearnSettings::populationSize,
-          &LearnSettings::generations}) {
+    for (int LearnSettings::*field : {&LearnSettings::points, &LearnSettings::samples,
+                                      &LearnSettings::populationSize, &LearnSettings::generations,
+                                      &LearnSettings::islands, &LearnSettings::migrationInterval}) {
         LearnSettings over = s;
         over.*field += 1;
         EXPECT_TRUE(refused(over));
     }
+    LearnSettings noIsland;
+    noIsland.islands = 0;
+    EXPECT_TRUE(refused(noIsland));
 }
 
 // README.md's configuration table must hold each row as the table writes it (paste the expected

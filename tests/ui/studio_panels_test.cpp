@@ -124,6 +124,13 @@ TEST(StudioPanelsTest, EvolutionPanelChartsEveryGenerationAndAnswersPauseAndStop
     EXPECT_DOUBLE_EQ(defaults.F, 0.9);
     EXPECT_DOUBLE_EQ(defaults.Cr, 0.6);
     EXPECT_EQ(defaults.fitness, FitnessKind::Class);  // the project's default, as `--batch learn`
+    EXPECT_EQ(defaults.islands, 1);
+    LearnSettings islands = smallRun(100000);
+    islands.islands = 3;
+    islands.migrationInterval = 15;  // not on the panel, kept from what it was given
+    panel.setSettings(islands);
+    EXPECT_EQ(panel.settings().islands, 3);
+    EXPECT_EQ(panel.settings().migrationInterval, 15);
 
     panel.setSettings(smallRun(100000));
     EXPECT_EQ(panel.settings().fitness, FitnessKind::Paper);

@@ -197,6 +197,11 @@ QWidget* EvolutionPanel::createSettingsForm() {
     stroke_->setToolTip(tr("The stroke class or type to learn; it needs a trained evaluator"));
     points_ = settingSpinBox(settings::kPoints, tr("T: points of the trajectory (the paper: 6)"));
     population_ = settingSpinBox(settings::kPopulation, tr("Np: population size (the paper: 60)"));
+    islands_ = settingSpinBox(
+        settings::kIslands,
+        tr("Islands: populations of Np learning side by side, the best of each migrating to the "
+           "next every 10 generations (the paper: 1; each island adds Np models a generation)"));
+    islands_->setObjectName(QStringLiteral("learnIslands"));
     generations_ = settingSpinBox(settings::kGenerations, tr("G: generations (the paper: 2000)"));
     samples_ = settingSpinBox(settings::kSamples,
                               tr("l: strokes sampled per model and generation (Eq. 14)"));
@@ -227,6 +232,7 @@ QWidget* EvolutionPanel::createSettingsForm() {
     form->addRow(tr("Class"), stroke_);
     form->addRow(tr("Points T"), points_);
     form->addRow(tr("Population Np"), population_);
+    form->addRow(tr("Islands"), islands_);
     form->addRow(tr("Generations G"), generations_);
     form->addRow(tr("F"), F_);
     form->addRow(tr("Cr"), Cr_);
@@ -244,6 +250,8 @@ LearnSettings EvolutionPanel::settings() const {
     settings.stroke = static_cast<StrokeClass>(stroke_->currentData().toInt());
     settings.points = points_->value();
     settings.populationSize = population_->value();
+    settings.islands = islands_->value();
+    settings.migrationInterval = migrationInterval_;
     settings.generations = generations_->value();
     settings.F = F_->value();
     settings.Cr = Cr_->value();
@@ -258,6 +266,8 @@ void EvolutionPanel::setSettings(const LearnSettings& settings) {
     stroke_->setCurrentIndex(stroke_->findData(static_cast<int>(settings.stroke)));
     points_->setValue(settings.points);
     population_->setValue(settings.populationSize);
+    islands_->setValue(settings.islands);
+    migrationInterval_ = settings.migrationInterval;
     generations_->setValue(settings.generations);
     F_->setValue(settings.F);
     Cr_->setValue(settings.Cr);

@@ -59,6 +59,10 @@ class EvolutionPanel : public QWidget {
     QComboBox* stroke_ = nullptr;
     QSpinBox* points_ = nullptr;
     QSpinBox* population_ = nullptr;
+    QSpinBox* islands_ = nullptr;
+    /// Not on the panel (10 generations unless a project's settings say otherwise): kept from
+    /// setSettings so that a project's interval survives the panel.
+    int migrationInterval_ = static_cast<int>(settings::kMigrationInterval.integerDefault);
     QSpinBox* generations_ = nullptr;
     QDoubleSpinBox* F_ = nullptr;
     QDoubleSpinBox* Cr_ = nullptr;
