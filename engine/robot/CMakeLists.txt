@@ -7,11 +7,15 @@ calligraphy_engine_module(SOURCES
   camera.cpp
   kinematic_writer.cpp
   simulated_writer.cpp
+  stamp_raster.cpp
   stroke_writer.cpp
   writing_motion.cpp
   writing_setup.cpp
   PUBLIC core trajectory PRIVATE strokes
+  PRIVATE_HEADERS stamp_raster.h
 )
+# The stamping kernels must agree to the bit: no fused multiply-adds in either (see the file).
+set_source_files_properties(stamp_raster.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # Bullet only behind arm_simulation.cpp; its headers as system headers (they do not build
 # cleanly with our warnings).
 find_package(Bullet REQUIRED)
