@@ -8,6 +8,7 @@ calligraphy_engine_module(SOURCES
   dense.cpp
   gemm.cpp
   im2col.cpp
+  im2col_avx512.cpp
   initialization.cpp
   large_buffer.cpp
   loss.cpp
@@ -16,6 +17,7 @@ calligraphy_engine_module(SOURCES
   sequential.cpp
   tensor.cpp
   PUBLIC core
+  PRIVATE_HEADERS im2col_avx512.h
 )
 
 # The GEMM backend (nn/gemm.cpp). OpenBLAS: Debian's libopenblas0-pthread, with run-time CPU

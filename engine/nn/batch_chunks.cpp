@@ -7,7 +7,7 @@
 namespace calligraphy::nn {
 
 namespace {
-constexpr std::size_t kChunkFloats = std::size_t{512} << 10;  // 2 MB of float32
+constexpr std::size_t kChunkFloats = std::size_t{128} << 10;  // 512 KB of float32
 }  // namespace
 
 int imagesPerChunk(std::size_t floatsPerImage) {

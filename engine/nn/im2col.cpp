@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "nn/im2col_avx512.h"
 
 namespace calligraphy::nn {
 
@@ -74,11 +75,17 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
+    const bool vector = avx512::fits(g);
     const std::vector<int>& table = cachedOffsetTable(g);
     // Images are independent (each fills its own columns): the result is thread-count free.
     parallelFor(
         static_cast<std::size_t>(batch),
         [&](std::size_t n) {
+            if (vector) {
+                avx512::unfoldImage(input + n * g.channels * mapSize, g, cols + n * spatial,
+                                    columns);
+                return;
+            }
             static thread_local std::vector<float> map;  // the map and one padding zero
             map.assign(mapSize + 1, 0.0f);
             for (int c = 0; c < g.channels; ++c) {
@@ -144,8 +151,10 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
+    const bool vector = avx512::fits(g);
+    static const FoldTable kNone;
     const FoldTable& fold =
-        cachedTable<FoldTable>(g, columns, [&] { return foldTable(g, columns); });
+        vector ? kNone : cachedTable<FoldTable>(g, columns, [&] { return foldTable(g, columns); });
     // Parallel over (image, channel) maps: each map is written by one job only, and each value
     // sums its entries in a fixed order whatever the thread count.
     parallelFor(
@@ -154,6 +163,10 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
             const std::size_t n = job / g.channels, c = job % g.channels;
             const float* base = cols + c * offsets * columns + n * spatial;
             float* map = output + job * mapSize;
+            if (vector) {
+                avx512::foldMap(base, g, columns, map);
+                return;
+            }
             for (std::size_t p = 0; p < mapSize; ++p) {
                 float sum = map[p];
                 for (std::size_t e = fold.first[p]; e < fold.first[p + 1]; ++e) {
