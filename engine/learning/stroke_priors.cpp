@@ -19,6 +19,19 @@ constexpr double kFontBox = 1024.0;
 constexpr std::size_t kMaxMedians = 120;
 constexpr int kMotionSamples = 160;
 
+// How many of the first n points lie closer than √nearSquared to (px, py). Cloned for AVX-512
+// (eight doubles an instruction, dispatched at load time): the class fitness's per-sample hot
+// spot. A count of exact comparisons, so every clone returns the same.
+__attribute__((target_clones("avx512f", "default"))) int pointsWithin(
+    const double* x, const double* y, std::size_t n, double px, double py, double nearSquared) {
+    int hits = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+        const double dx = px - x[j], dy = py - y[j];
+        hits += dx * dx + dy * dy < nearSquared ? 1 : 0;
+    }
+    return hits;
+}
+
 double shapeDistance(const PathShape& a, const PathShape& b, bool reversed) {
     double sum = 0;
     for (int i = 0; i < kShapePoints; ++i) {
@@ -282,12 +295,7 @@ StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const Writi
             std::partition_point(arc.begin(), arc.begin() + static_cast<std::ptrdiff_t>(i),
                                  [&](double a) { return arc[i] - a > reach; }) -
             arc.begin());
-        int hits = 0;
-        for (std::size_t j = 0; j < back; ++j) {
-            const double dx = x[i] - x[j], dy = y[i] - y[j];
-            hits += dx * dx + dy * dy < near ? 1 : 0;
-        }
-        if (hits == 0) {
+        if (pointsWithin(x.data(), y.data(), back, x[i], y[i], near) == 0) {
             motion.centreLineMm += arc[i] - arc[i - 1];
         }
     }
