@@ -1,6 +1,7 @@
 include(CalligraphyTesting)
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(strokes)
 add_subdirectory(nn)
 add_subdirectory(evaluation)

@@ -562,12 +562,7 @@
         <translation>为图片打分</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</source>
-        <translation>图片 (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Scores by grade (Fig. 6)</source>
         <translation>按等级的评分（图 6）</translation>
     </message>
@@ -709,7 +704,12 @@
         <translation>进行验证，查看评分是否随等级变化</translation>
     </message>
     <message>
-        <location line="-231"/>
+        <location line="-310"/>
+        <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pbm *.pgm *.ppm)</source>
+        <translation>图片 (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pbm *.pgm *.ppm)</translation>
+    </message>
+    <message>
+        <location line="+79"/>
         <source>The classes and stroke types to train an evaluator for (every type with enough real strokes to learn from)</source>
         <translation>要训练评估器的笔画类别与笔画类型（凡真实笔画足以学习的类型）</translation>
     </message>
@@ -991,13 +991,13 @@
     </message>
     <message>
         <location line="-92"/>
-        <location line="+151"/>
+        <location line="+153"/>
         <location line="+27"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-133"/>
         <source>The stroke class or type to learn; it needs a trained evaluator</source>
         <translation>要学习的笔画类别或类型；需要已训练好的评估器</translation>
     </message>
@@ -1007,7 +1007,7 @@
         <translation>适应度</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+74"/>
         <source>best</source>
         <translation>最好</translation>
     </message>

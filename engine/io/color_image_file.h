@@ -15,8 +15,8 @@ std::vector<std::uint8_t> encodeColorPng(const ColorImage& image);
 /// when it cannot be written.
 void writeColorPngFile(const ColorImage& image, const std::filesystem::path& path);
 
-/// Reads any image OpenCV can decode as RGB (grey is expanded, alpha dropped); InputError naming
-/// the path when it is missing, empty or not an image.
+/// Reads a PNG, JPEG, BMP, TIFF or PNM as RGB (grey is expanded, alpha dropped); InputError
+/// naming the path when it is missing, empty, not one of those or damaged (io/image_header.h).
 ColorImage readColorImageFile(const std::filesystem::path& path);
 
 }  // namespace calligraphy

@@ -8,10 +8,11 @@
 
 namespace calligraphy {
 
-/// Reads any image OpenCV can decode (PNG, JPEG, BMP, TIFF, …) as greyscale in [0, 1],
+/// Reads a PNG, JPEG, BMP, TIFF or PNM (PBM/PGM/PPM) as greyscale in [0, 1],
 /// 1 = white. Colour is converted by luminance; transparency is composited over white (a
 /// stroke drawn on a transparent layer is dark ink on paper). Throws InputError naming the
-/// path when the file is missing, empty or not an image.
+/// path when the file is missing, empty, not one of those formats, larger than
+/// kMaxImagePixels or damaged (io/image_header.h).
 GrayImage readGrayImageFile(const std::filesystem::path& path);
 
 /// Encodes as an 8-bit greyscale PNG.

@@ -1,32 +1,22 @@
 #include "io/image_header.h"
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "core/errors.h"
+#include "io/image_format.h"
+#include "io/raster_headers.h"
 
 namespace calligraphy {
 
 namespace {
 
-constexpr std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-
-std::uint32_t bigEndian32(const std::uint8_t* p) {
-    return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
-           std::uint32_t{p[3]};
-}
-std::uint32_t bigEndian16(const std::uint8_t* p) {
-    return (std::uint32_t{p[0]} << 8) | std::uint32_t{p[1]};
-}
-std::uint32_t littleEndian32(const std::uint8_t* p) {
-    return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
-           (std::uint32_t{p[3]} << 24);
-}
-
-bool isPng(const std::uint8_t* data, std::size_t size) {
-    return size >= 8 && std::memcmp(data, kPngSignature, 8) == 0;
-}
-bool isJpeg(const std::uint8_t* data, std::size_t size) {
-    return size >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF;
+// Whole megapixels, as "%.0f" writes them (no integer type holds every claim).
+std::string formatMegapixels(double megapixels) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.0f", std::floor(megapixels));
+    return text;
 }
 
 // Walks the chunks (length, type, data, CRC); true when IEND is reached inside the bytes.
@@ -98,55 +88,67 @@ JpegScan scanJpeg(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 std::optional<ImageHeader> readImageHeader(const std::uint8_t* data, std::size_t size) {
-    if (isPng(data, size)) {
-        if (size < 24 || std::memcmp(data + 12, "IHDR", 4) != 0) {
-            return std::nullopt;
-        }
-        return ImageHeader{"PNG", bigEndian32(data + 16), bigEndian32(data + 20)};
+    const auto format = sniffImageFormat(data, size);
+    if (!format) {
+        return std::nullopt;
     }
-    if (isJpeg(data, size)) {
-        return scanJpeg(data, size).frame;
-    }
-    if (size >= 26 && data[0] == 'B' && data[1] == 'M') {
-        const auto width = static_cast<std::int32_t>(littleEndian32(data + 18));
-        const auto height = static_cast<std::int32_t>(littleEndian32(data + 22));
-        // A negative height is a top-down bitmap.
-        const auto magnitude = [](std::int32_t v) {
-            return v < 0
-                       ? std::uint64_t{0} - static_cast<std::uint64_t>(static_cast<std::int64_t>(v))
-                       : static_cast<std::uint64_t>(v);
-        };
-        return ImageHeader{"BMP", magnitude(width), magnitude(height)};
+    switch (*format) {
+        case ImageFormat::Png:
+            if (size < 24 || std::memcmp(data + 12, "IHDR", 4) != 0) {
+                return std::nullopt;
+            }
+            return ImageHeader{"PNG", bigEndian32(data + 16), bigEndian32(data + 20)};
+        case ImageFormat::Jpeg:
+            return scanJpeg(data, size).frame;
+        case ImageFormat::Bmp:
+            return bmpHeader(data, size);
+        case ImageFormat::Tiff:
+            return tiffHeader(data, size);
+        case ImageFormat::Pnm:
+            return pnmHeader(data, size);
     }
     return std::nullopt;
 }
 
-void checkImageBeforeDecoding(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+ImageHeader checkImageBeforeDecoding(const std::vector<std::uint8_t>& bytes,
+                                     const std::string& source) {
     const std::uint8_t* data = bytes.data();
     const std::size_t size = bytes.size();
-    if (const auto header = readImageHeader(data, size)) {
-        if (header->width == 0 || header->height == 0) {
-            throw InputError(source + ": is a " + header->format + " of " +
-                             std::to_string(header->width) + "×" + std::to_string(header->height) +
-                             " pixels, which holds no image");
-        }
-        const std::uint64_t pixels = header->width * header->height;
-        if (pixels > kMaxImagePixels) {
-            throw InputError(
-                source + ": is a " + header->format + " of " + std::to_string(header->width) + "×" +
-                std::to_string(header->height) + " = " + std::to_string(pixels / 1000000) +
-                " megapixels, more than the " + std::to_string(kMaxImagePixels / 1000000) +
-                " this studio decodes; scale it down first");
-        }
+    const auto format = sniffImageFormat(data, size);
+    if (!format) {
+        throw InputError(source + ": is not an image this studio reads (" + kReadableImageFormats +
+                         ", told by the file's first bytes)");
     }
-    if (isPng(data, size) && !pngReachesIend(data, size)) {
+    const std::string name = imageFormatName(*format);
+    const auto header = readImageHeader(data, size);
+    if (!header) {
+        throw InputError(source + ": is a truncated or corrupt " + name +
+                         " (its header does not give the image's width and height)");
+    }
+    const std::string dimensions =
+        std::to_string(header->width) + "×" + std::to_string(header->height);
+    if (header->width == 0 || header->height == 0) {
+        throw InputError(source + ": is a " + name + " of " + dimensions +
+                         " pixels, which holds no image");
+    }
+    if (header->width > kMaxImagePixels / header->height) {
+        // In floating point: a TIFF or PNM may claim more than 2⁶⁴ pixels.
+        const double megapixels =
+            static_cast<double>(header->width) * static_cast<double>(header->height) / 1e6;
+        throw InputError(source + ": is a " + name + " of " + dimensions + " = " +
+                         formatMegapixels(megapixels) + " megapixels, more than the " +
+                         std::to_string(kMaxImagePixels / 1000000) +
+                         " this studio decodes; scale it down first");
+    }
+    if (*format == ImageFormat::Png && !pngReachesIend(data, size)) {
         throw InputError(source + ": is a truncated or corrupt PNG (its chunks end before IEND)");
     }
-    if (isJpeg(data, size) && !scanJpeg(data, size).endMarker) {
+    if (*format == ImageFormat::Jpeg && !scanJpeg(data, size).endMarker) {
         throw InputError(source +
                          ": is a truncated or corrupt JPEG (no end-of-image marker after "
                          "its scan)");
     }
+    return *header;
 }
 
 }  // namespace calligraphy

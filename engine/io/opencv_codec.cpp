@@ -15,7 +15,8 @@ cv::Mat decodeImageFile(const std::filesystem::path& path, int flags) {
     if (bytes.empty()) {
         throw InputError(path.string() + ": is empty (0 bytes), not an image");
     }
-    checkImageBeforeDecoding(bytes, path.string());  // size and truncation, before decoding
+    // The format, size and truncation, before any decoder sees the bytes.
+    const ImageHeader header = checkImageBeforeDecoding(bytes, path.string());
     cv::Mat decoded;
     try {
         decoded = cv::imdecode(bytes, flags);
@@ -23,7 +24,8 @@ cv::Mat decodeImageFile(const std::filesystem::path& path, int flags) {
         decoded.release();
     }
     if (decoded.empty()) {
-        throw InputError(path.string() + ": is not an image OpenCV can decode (PNG, JPEG, …)");
+        throw InputError(path.string() + ": is a damaged " + header.format +
+                         " (its header reads, but OpenCV cannot decode the image)");
     }
     return decoded;
 }

@@ -11,8 +11,9 @@
 
 namespace calligraphy {
 
-/// The file's image as OpenCV decodes it with `flags` (cv::IMREAD_*). InputError naming the
-/// file when it is missing, empty or not an image OpenCV can decode.
+/// The file's image as OpenCV decodes it with `flags` (cv::IMREAD_*), once
+/// checkImageBeforeDecoding() has passed it. InputError naming the file when it is missing,
+/// empty, refused by that check, or damaged past what the decoder reads.
 cv::Mat decodeImageFile(const std::filesystem::path& path, int flags);
 
 /// `image` (8-bit grey or BGR) as PNG bytes; std::runtime_error if OpenCV cannot encode it.

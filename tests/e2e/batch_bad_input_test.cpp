@@ -279,6 +279,13 @@ TEST(BadInputTable, EveryRowExitsTwoNamingTheThing) {
         {score + q(put("zero.png", pngClaiming(0, 64))), {"zero.png", "holds no image"}},
         {score + q(put("empty.png", "")), {"empty.png", "empty"}},
         {score + q(put("text.png", "just some words")), {"text.png", "not an image"}},
+        // A format OpenCV's Debian build decodes and the studio does not: GDCM aborted on it.
+        {score + q(put("scan.dcm", std::string(128, '\0') + "DICM")),
+         {"scan.dcm", "not an image this studio reads", "PNG, JPEG, BMP, TIFF or PNM"}},
+        {"--batch calibrate measure --out " + q(f / "brush.json") + " --photo " + q(f / "scan.dcm"),
+         {"scan.dcm", "not an image this studio reads"}},
+        {score + q(put("huge.pgm", "P5 100000 100000 255\n")),
+         {"huge.pgm", "PNM of 100000×100000 = 10000 megapixels"}},
         {"--batch calibrate measure --out " + q(f / "brush.json") + " --photo " + q(f / "big.png"),
          {"big.png", "megapixels"}},
         {"--batch calibrate measure --out " + q(f / "brush.json") + " --photo " +

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "calibration/brush_profile_file.h"
 #include "core/atomic_file.h"
@@ -112,5 +114,21 @@ int main(int argc, char** argv) {
     writeFileAtomically(out / "image_import" / "small.jpg", jpeg);
     jpeg.resize(jpeg.size() / 2);
     writeFileAtomically(out / "image_import" / "truncated.jpg", jpeg);
+    // The other formats the readers accept (io/image_format.h), so their decoders are fuzzed too.
+    cv::Mat grey;
+    cv::cvtColor(thumbnail, grey, cv::COLOR_BGR2GRAY);
+    const std::vector<std::pair<const char*, cv::Mat>> formats = {{".bmp", thumbnail},
+                                                                  {".tiff", thumbnail},
+                                                                  {".ppm", thumbnail},
+                                                                  {".pgm", grey},
+                                                                  {".pbm", grey}};
+    for (const auto& [extension, picture] : formats) {
+        std::vector<std::uint8_t> encoded;
+        if (!cv::imencode(extension, picture, encoded)) {
+            std::fprintf(stderr, "fuzz_seeds: cannot encode a %s\n", extension);
+            return 1;
+        }
+        writeFileAtomically(out / "image_import" / (std::string("small") + extension), encoded);
+    }
     return 0;
 }

@@ -97,9 +97,9 @@ EvaluatorPanel::EvaluatorPanel(StudioSession& session, QWidget* parent)
         }
     });
     connect(scoreFile_, &QAction::triggered, this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Score an image"), QString(),
-                                         tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)"));
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Score an image"), QString(),
+            tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.pbm *.pgm *.ppm)"));
         if (!path.isEmpty()) {
             scoreFile(path);
         }

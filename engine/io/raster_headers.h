@@ -1,0 +1,40 @@
+#pragma once
+
+// The dimensions in the headers of the formats besides PNG and JPEG (whose readers also walk
+// the file for truncation, in image_header.cpp), and the byte readers they share.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include "io/image_header.h"
+
+namespace calligraphy {
+
+inline std::uint32_t bigEndian16(const std::uint8_t* p) {
+    return (std::uint32_t{p[0]} << 8) | std::uint32_t{p[1]};
+}
+inline std::uint32_t bigEndian32(const std::uint8_t* p) {
+    return (bigEndian16(p) << 16) | bigEndian16(p + 2);
+}
+inline std::uint32_t littleEndian16(const std::uint8_t* p) {
+    return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8);
+}
+inline std::uint32_t littleEndian32(const std::uint8_t* p) {
+    return littleEndian16(p) | (littleEndian16(p + 2) << 16);
+}
+
+/// BITMAPINFOHEADER's width and height (a negative height is a top-down bitmap, its magnitude
+/// the rows); nullopt when the bytes stop before them.
+std::optional<ImageHeader> bmpHeader(const std::uint8_t* data, std::size_t size);
+
+/// ImageWidth (tag 256) and ImageLength (257) of the first image file directory, the page
+/// OpenCV decodes, in classic TIFF or BigTIFF; nullopt when the directory lies outside the
+/// bytes or lacks either tag.
+std::optional<ImageHeader> tiffHeader(const std::uint8_t* data, std::size_t size);
+
+/// The width and height after the magic of a PBM/PGM/PPM (white space and # comments between
+/// them); nullopt when they are not both there as decimal numbers.
+std::optional<ImageHeader> pnmHeader(const std::uint8_t* data, std::size_t size);
+
+}  // namespace calligraphy

@@ -1,0 +1,2 @@
+calligraphy_add_test(NAME image_header_test LABELS unit SOURCES image_header_test.cpp
+  LIBS calligraphy_engine opencv_core opencv_imgcodecs opencv_imgproc)
