@@ -31,6 +31,8 @@ phase "asan build" cmake --build --preset asan
 phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude 'exhaustive|mpi'
 
 # Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
-# replaying the saved regression inputs (README.md, "Reliability").
-phase fuzz bash tools/fuzz.sh 10
+# replaying the saved regression inputs (README.md, "Reliability"). With a fixed seed: CI tries
+# the same inputs every run, so that no submission fails on a fault found by chance in a reader
+# it never touched (random exploration is the long runs' job: bash tools/fuzz.sh 3600).
+phase fuzz env FUZZ_SEED=1 bash tools/fuzz.sh 10
 echo "build-and-test: all tests passed" >&2

@@ -7,7 +7,9 @@
 #   bash tools/fuzz.sh [SECONDS] [HARNESS…]      e.g. bash tools/fuzz.sh 3600 checkpoint
 #
 # The corpora (build/fuzz/corpus/<harness>/) grow across runs: each run starts from what the
-# earlier ones found. See README.md, "Reliability".
+# earlier ones found. FUZZ_SEED=N fixes libFuzzer's random seed (CI's run, from the seeds of a
+# clean clone, then tries the same inputs every time; unset, every run explores afresh). See
+# README.md, "Reliability".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -43,7 +45,7 @@ for harness in "${harnesses[@]}"; do
   corpus=$build/corpus/$harness
   mkdir -p "$corpus" "$seeds/$harness"
   options=(-timeout=60 -rss_limit_mb=4096 -print_final_stats=1
-           -artifact_prefix="$build/crashes/$harness-")
+           -artifact_prefix="$build/crashes/$harness-" -seed="${FUZZ_SEED:-0}")
   # An evaluator model is 21 MB, one run a second: fuzz its first 64 KiB (the header and the
   # tensor table, where the structure is; the resealing keeps the checksum right).
   [[ $harness != model_file ]] || options+=(-max_len=65536)
