@@ -15,6 +15,7 @@ option(CALLIGRAPHY_FUZZ "Build only the engine and its libFuzzer harnesses (clan
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(CalligraphyCompileOptions)
+include(CalligraphyPrecompiledHeaders)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)

@@ -47,3 +47,6 @@ calligraphy_target(calligraphy-mpi)
 target_include_directories(calligraphy-mpi PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(calligraphy-mpi PRIVATE calligraphy_batch MPI::MPI_CXX nlohmann_json::nlohmann_json)
 set_target_properties(calligraphy-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# Most of the batch commands include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_batch Eigen/Core nlohmann/json.hpp algorithm filesystem string
+  vector)

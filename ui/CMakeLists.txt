@@ -42,3 +42,6 @@ target_include_directories(calligraphy_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(calligraphy_ui
   PUBLIC calligraphy_engine Qt5::Widgets Qt5::Charts
   PRIVATE calligraphy_translations)
+# Qt Widgets is in most of the panels (cmake/CalligraphyPrecompiledHeaders.cmake; not Eigen,
+# which ui/ reaches only through the engine's headers).
+calligraphy_precompile_headers(calligraphy_ui QtWidgets algorithm string vector)

@@ -23,3 +23,5 @@ calligraphy_engine_module(SOURCES
   PUBLIC core learning machine robot strokes trajectory PRIVATE io
 )
 target_link_libraries(calligraphy_characters PRIVATE opencv_core opencv_imgproc)
+# Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_characters Eigen/Core algorithm string vector)

@@ -13,3 +13,5 @@ calligraphy_engine_module(SOURCES
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(calligraphy_export PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+# Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_export Eigen/Core algorithm string vector)

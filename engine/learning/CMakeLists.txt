@@ -24,4 +24,9 @@ target_link_libraries(calligraphy_learning PRIVATE nlohmann_json::nlohmann_json)
 # The class fitness measures every written sample here (distances between paths): without
 # errno, std::sqrt is one instruction the vectoriser can use. Results are unchanged (sqrt is
 # exactly rounded either way); only errno would have been set, and nothing reads it.
-set_source_files_properties(stroke_priors.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+# (Its own flags make a precompiled header of the module's unusable: it parses the headers.)
+set_source_files_properties(stroke_priors.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno"
+  SKIP_PRECOMPILE_HEADERS ON)
+# Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_learning Eigen/Core nlohmann/json.hpp algorithm filesystem string
+  vector)

@@ -36,3 +36,6 @@ calligraphy_engine_module(SOURCES
   PRIVATE_HEADERS main_job_steps.h report_characters.h report_html.h
 )
 target_link_libraries(calligraphy_pipeline PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_pipeline Eigen/Core nlohmann/json.hpp algorithm filesystem string
+  vector)

@@ -22,3 +22,5 @@ target_link_libraries(calligraphy_render PRIVATE ${OSMESA_LIBRARY})
 # The writing video: OpenCV's VideoWriter (FFmpeg for MP4, its own MJPG/AVI writer otherwise).
 find_package(OpenCV 4 REQUIRED COMPONENTS videoio)
 target_link_libraries(calligraphy_render PRIVATE opencv_core opencv_imgproc opencv_videoio)
+# Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_render Eigen/Core algorithm string vector)

@@ -15,10 +15,13 @@ calligraphy_engine_module(SOURCES
   PRIVATE_HEADERS stamp_raster.h
 )
 # The stamping kernels must agree to the bit: no fused multiply-adds in either (see the file).
-set_source_files_properties(stamp_raster.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(stamp_raster.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off"
+  SKIP_PRECOMPILE_HEADERS ON)  # its own flags make the module's precompiled header unusable
 # Bullet only behind arm_simulation.cpp; its headers as system headers (they do not build
 # cleanly with our warnings).
 find_package(Bullet REQUIRED)
 target_include_directories(calligraphy_robot SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(calligraphy_robot PUBLIC Eigen3::Eigen
   PRIVATE ${BULLET_LIBRARIES} opencv_core opencv_imgproc)
+# Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
+calligraphy_precompile_headers(calligraphy_robot Eigen/Core algorithm string vector)

@@ -5,7 +5,7 @@ calligraphy_add_test(NAME parallel_test LABELS unit SOURCES parallel_test.cpp LI
 # show as a wrong sum every time. Built from the pool's own source (TSan mixes neither with the
 # ASan build nor with an uninstrumented engine), so it costs seconds to build.
 if(NOT CALLIGRAPHY_SANITIZE)
-  calligraphy_add_test(NAME parallel_tsan_test LABELS unit
+  calligraphy_add_test(NAME parallel_tsan_test LABELS unit NO_PRECOMPILED_HEADERS
     SOURCES parallel_test.cpp ${PROJECT_SOURCE_DIR}/engine/core/parallel.cpp)
   target_include_directories(parallel_tsan_test PRIVATE ${PROJECT_SOURCE_DIR}/engine)
   target_compile_options(parallel_tsan_test PRIVATE -fsanitize=thread)
