@@ -75,13 +75,13 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
-    const bool vector = avx512::fits(g);
-    const std::vector<int>& table = cachedOffsetTable(g);
+    // The vector path needs no table (it shuffles whole rows); the portable one gathers.
+    const std::vector<int>* table = avx512::fits(g) ? nullptr : &cachedOffsetTable(g);
     // Images are independent (each fills its own columns): the result is thread-count free.
     parallelFor(
         static_cast<std::size_t>(batch),
         [&](std::size_t n) {
-            if (vector) {
+            if (!table) {
                 avx512::unfoldImage(input + n * g.channels * mapSize, g, cols + n * spatial,
                                     columns);
                 return;
@@ -92,7 +92,7 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols) {
                 std::memcpy(map.data(), input + (n * g.channels + c) * mapSize,
                             sizeof(float) * mapSize);
                 for (std::size_t k = 0; k < offsets; ++k) {
-                    const int* from = table.data() + k * spatial;
+                    const int* from = table->data() + k * spatial;
                     float* out = cols + (c * offsets + k) * columns + n * spatial;
                     for (std::size_t j = 0; j < spatial; ++j) {
                         out[j] = map[static_cast<std::size_t>(from[j])];
@@ -151,10 +151,10 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
     const std::size_t offsets = static_cast<std::size_t>(g.kernel) * g.kernel;
-    const bool vector = avx512::fits(g);
-    static const FoldTable kNone;
-    const FoldTable& fold =
-        vector ? kNone : cachedTable<FoldTable>(g, columns, [&] { return foldTable(g, columns); });
+    // As in im2col: the vector path folds whole rows and needs no table.
+    const FoldTable* fold = avx512::fits(g) ? nullptr : &cachedTable<FoldTable>(g, columns, [&] {
+        return foldTable(g, columns);
+    });
     // Parallel over (image, channel) maps: each map is written by one job only, and each value
     // sums its entries in a fixed order whatever the thread count.
     parallelFor(
@@ -163,14 +163,14 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
             const std::size_t n = job / g.channels, c = job % g.channels;
             const float* base = cols + c * offsets * columns + n * spatial;
             float* map = output + job * mapSize;
-            if (vector) {
+            if (!fold) {
                 avx512::foldMap(base, g, columns, map);
                 return;
             }
             for (std::size_t p = 0; p < mapSize; ++p) {
                 float sum = map[p];
-                for (std::size_t e = fold.first[p]; e < fold.first[p + 1]; ++e) {
-                    sum += base[fold.offsets[e]];
+                for (std::size_t e = fold->first[p]; e < fold->first[p + 1]; ++e) {
+                    sum += base[fold->offsets[e]];
                 }
                 map[p] = sum;
             }
