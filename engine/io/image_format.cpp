@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "io/raster_headers.h"
+
 namespace calligraphy {
 
 namespace {
@@ -9,10 +11,6 @@ namespace {
 bool startsWith(const std::uint8_t* data, std::size_t size, const char* signature,
                 std::size_t length) {
     return size >= length && std::memcmp(data, signature, length) == 0;
-}
-
-bool isAsciiSpace(std::uint8_t c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
 }
 
 }  // namespace

@@ -91,10 +91,6 @@ std::optional<ImageHeader> tiffHeader(const std::uint8_t* data, std::size_t size
 
 namespace {
 
-bool isAsciiSpace(std::uint8_t c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
-}
-
 // The next decimal number of a PNM header from `at`, past white space and # comments (to the
 // end of their line); saturates at 2⁴⁰ (beyond any limit) so a long run of digits cannot wrap.
 std::optional<std::uint64_t> pnmNumber(const std::uint8_t* data, std::size_t size,

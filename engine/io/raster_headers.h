@@ -23,6 +23,11 @@ inline std::uint32_t littleEndian16(const std::uint8_t* p) {
 inline std::uint32_t littleEndian32(const std::uint8_t* p) {
     return littleEndian16(p) | (littleEndian16(p + 2) << 16);
 }
+/// The white space of the C locale's isspace(), which PNM headers (and OpenCV's test of their
+/// signature) use.
+inline bool isAsciiSpace(std::uint8_t c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+}
 
 /// BITMAPINFOHEADER's width and height (a negative height is a top-down bitmap, its magnitude
 /// the rows); nullopt when the bytes stop before them.
