@@ -1,8 +1,10 @@
 calligraphy_engine_module(SOURCES
+  activation.cpp
   activations.cpp
   adam.cpp
   batch_chunks.cpp
   bf16_gemm.cpp
+  bf16_unfold.cpp
   conv2d.cpp
   conv_transpose2d.cpp
   dense.cpp

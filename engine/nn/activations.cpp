@@ -1,39 +1,15 @@
 #include "nn/activations.h"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
-
-#include "core/parallel.h"
 
 namespace calligraphy::nn {
 
 namespace {
 
-// out[i] = f(in[i]) over both cores in fixed blocks (in may be out); elementwise, so the
-// result does not depend on the thread count.
-template <typename Function>
-void mapElements(const float* in, float* out, std::size_t n, Function f) {
-    constexpr std::size_t kBlock = std::size_t{1} << 15;
-    parallelFor((n + kBlock - 1) / kBlock,
-                [&](std::size_t block) {
-                    const std::size_t end = std::min(n, (block + 1) * kBlock);
-                    for (std::size_t i = block * kBlock; i < end; ++i) {
-                        out[i] = f(in[i]);
-                    }
-                },
-                kBlock);
-}
-
-// Lambdas, not functions: each is its own type, so mapElements inlines (and vectorises) it.
-const auto relu = [](float x) { return x > 0.0f ? x : 0.0f; };
-const auto sigmoid = [](float x) { return 1.0f / (1.0f + std::exp(-x)); };
-
 // y = f(x) into a tensor of the input's shape.
-template <typename Function>
-void forwardElementwise(const Tensor& input, Tensor& output, Function f) {
+void forwardElementwise(Activation activation, const Tensor& input, Tensor& output) {
     output.resize(input.shape());
-    mapElements(input.data(), output.data(), input.size(), f);
+    activateInParallel(activation, input.data(), output.data(), input.size());
 }
 
 // dx = g(y, dy) elementwise, for activations whose derivative is a function of their output.
@@ -52,11 +28,11 @@ void backwardFromOutput(const Tensor& input, const Tensor& output, const Tensor&
 }  // namespace
 
 void ReLU::forward(const Tensor& input, Tensor& output) {
-    forwardElementwise(input, output, relu);
+    forwardElementwise(Activation::Relu, input, output);
 }
 
 void ReLU::forwardInPlace(Tensor& data) {
-    mapElements(data.data(), data.data(), data.size(), relu);
+    activateInParallel(Activation::Relu, data.data(), data.data(), data.size());
 }
 
 void ReLU::backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
@@ -66,11 +42,11 @@ void ReLU::backward(const Tensor& input, const Tensor& output, const Tensor& gra
 }
 
 void Sigmoid::forward(const Tensor& input, Tensor& output) {
-    forwardElementwise(input, output, sigmoid);
+    forwardElementwise(Activation::Sigmoid, input, output);
 }
 
 void Sigmoid::forwardInPlace(Tensor& data) {
-    mapElements(data.data(), data.data(), data.size(), sigmoid);
+    activateInParallel(Activation::Sigmoid, data.data(), data.data(), data.size());
 }
 
 void Sigmoid::backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,

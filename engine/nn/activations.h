@@ -16,16 +16,18 @@ class ElementwiseActivation : public Layer {
 class ReLU : public ElementwiseActivation {
   public:
     std::string describe() const override { return "relu"; }
+    Activation activation() const override { return Activation::Relu; }
     void forward(const Tensor& input, Tensor& output) override;
     void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
 };
 
-/// 1 / (1 + e^−x), elementwise. Backward: dy · y · (1 − y).
+/// 1 / (1 + e^−x), elementwise (nn/activation.h's e^x). Backward: dy · y · (1 − y).
 class Sigmoid : public ElementwiseActivation {
   public:
     std::string describe() const override { return "sigmoid"; }
+    Activation activation() const override { return Activation::Sigmoid; }
     void forward(const Tensor& input, Tensor& output) override;
     void forwardInPlace(Tensor& data) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 
 #include "core/parallel.h"
 
@@ -15,7 +16,7 @@ namespace calligraphy::nn::bf16 {
 
 namespace {
 
-constexpr int kPanel = 32;   // columns of B per panel: two 16-lane vectors
+constexpr int kPanel = kPanelColumns;
 constexpr int kRowTile = 8;  // rows of C per kernel call: 2 × 8 accumulators of the 32
 constexpr int kHalf = 16;    // fp32 lanes per vector
 
@@ -73,16 +74,51 @@ CALLIGRAPHY_BF16_TARGET void packPanelsRowMajor(const float* b, int ldb, int k, 
     }
 }
 
-// One tile of C: `Rows` rows (≤ kRowTile) × one panel (≤ 32 columns, `columns` of them real).
+// Where the 16 lanes of one half-panel of a row go: one masked store per run they touch, each
+// at `offset` from the row's start (the address lane 0 would have; masked-off lanes are not
+// touched). Without runs a half is one piece; with a convolution's runs (one per image, 16,
+// 49 or 196 positions here) at most three.
+struct HalfPanel {
+    __mmask16 lanes = 0;  // the half's columns that exist
+    int pieces = 0;
+    __mmask16 mask[kHalf];
+    std::ptrdiff_t offset[kHalf];
+};
+
+HalfPanel halfPanel(const ProductStore& store, int column, int count) {
+    HalfPanel half;
+    if (count <= 0) {
+        return half;
+    }
+    half.lanes = laneMask(count);
+    if (store.run == 0) {
+        half.mask[0] = laneMask(count);
+        half.offset[0] = column;
+        half.pieces = 1;
+        return half;
+    }
+    for (int lane = 0; lane < count;) {
+        const int j = column + lane, image = j / store.run, position = j % store.run;
+        const int length = std::min(count - lane, store.run - position);
+        half.mask[half.pieces] = static_cast<__mmask16>(laneMask(length) << lane);
+        half.offset[half.pieces] = image * store.runStride + position - lane;
+        ++half.pieces;
+        lane += length;
+    }
+    return half;
+}
+
+// One tile of C: `Rows` rows (≤ kRowTile) from `row` × one panel (≤ 32 columns, the halves'
+// lanes), stored through `store`.
 template <int Rows>
 CALLIGRAPHY_BF16_TARGET void multiplyTile(int pairs, const std::uint32_t* a, int lda,
-                                          const std::uint32_t* panel, float beta, float* c, int ldc,
-                                          int columns) {
-    __m512 left[Rows], right[Rows];
+                                          const std::uint32_t* panel, const ProductStore& store,
+                                          int row, int column, const HalfPanel (&halves)[2]) {
+    __m512 acc[Rows][2];
 #pragma GCC unroll 8
     for (int r = 0; r < Rows; ++r) {
-        left[r] = _mm512_setzero_ps();
-        right[r] = _mm512_setzero_ps();
+        acc[r][0] = _mm512_setzero_ps();
+        acc[r][1] = _mm512_setzero_ps();
     }
     for (int p = 0; p < pairs; ++p) {
         const __m512bh b0 = reinterpret_cast<__m512bh>(_mm512_loadu_si512(panel));
@@ -92,25 +128,47 @@ CALLIGRAPHY_BF16_TARGET void multiplyTile(int pairs, const std::uint32_t* a, int
         for (int r = 0; r < Rows; ++r) {
             const __m512bh word = reinterpret_cast<__m512bh>(
                 _mm512_set1_epi32(static_cast<int>(a[static_cast<std::ptrdiff_t>(r) * lda + p])));
-            left[r] = _mm512_dpbf16_ps(left[r], word, b0);
-            right[r] = _mm512_dpbf16_ps(right[r], word, b1);
+            acc[r][0] = _mm512_dpbf16_ps(acc[r][0], word, b0);
+            acc[r][1] = _mm512_dpbf16_ps(acc[r][1], word, b1);
         }
     }
-    const __mmask16 leftMask = laneMask(columns), rightMask = laneMask(columns - kHalf);
+    __m512 columnBias[2] = {_mm512_setzero_ps(), _mm512_setzero_ps()};
+    if (store.columnBias != nullptr) {
+        for (int h = 0; h < 2; ++h) {
+            columnBias[h] =
+                _mm512_maskz_loadu_ps(halves[h].lanes, store.columnBias + column + h * kHalf);
+        }
+    }
+    // Unrolled, so that the accumulators stay in registers.
 #pragma GCC unroll 8
     for (int r = 0; r < Rows; ++r) {
-        float* row = c + static_cast<std::ptrdiff_t>(r) * ldc;
-        if (beta != 0.0f) {
-            left[r] = _mm512_add_ps(left[r], _mm512_maskz_loadu_ps(leftMask, row));
-            right[r] = _mm512_add_ps(right[r], _mm512_maskz_loadu_ps(rightMask, row + kHalf));
+        float* start = store.c + static_cast<std::ptrdiff_t>(row + r) * store.ldc;
+#pragma GCC unroll 2
+        for (int h = 0; h < 2; ++h) {
+            const HalfPanel& half = halves[h];
+            __m512 value = acc[r][h];
+            if (store.accumulate) {  // no runs (multiply() checks): one piece
+                value = _mm512_add_ps(value,
+                                      _mm512_maskz_loadu_ps(half.mask[0], start + half.offset[0]));
+            }
+            if (store.rowBias != nullptr) {
+                value = _mm512_add_ps(value, _mm512_set1_ps(store.rowBias[row + r]));
+            }
+            if (store.columnBias != nullptr) {
+                value = _mm512_add_ps(value, columnBias[h]);
+            }
+            if (store.relu) {  // zero-masked: GCC 12's plain max trips -Wmaybe-uninitialized
+                value = _mm512_maskz_max_ps(0xFFFF, value, _mm512_setzero_ps());
+            }
+            for (int piece = 0; piece < half.pieces; ++piece) {
+                _mm512_mask_storeu_ps(start + half.offset[piece], half.mask[piece], value);
+            }
         }
-        _mm512_mask_storeu_ps(row, leftMask, left[r]);
-        _mm512_mask_storeu_ps(row + kHalf, rightMask, right[r]);
     }
 }
 
-using TileKernel = void (*)(int, const std::uint32_t*, int, const std::uint32_t*, float, float*,
-                            int, int);
+using TileKernel = void (*)(int, const std::uint32_t*, int, const std::uint32_t*,
+                            const ProductStore&, int, int, const HalfPanel (&)[2]);
 
 TileKernel tileKernel(int rows) {
     static const TileKernel kernels[kRowTile] = {multiplyTile<1>, multiplyTile<2>, multiplyTile<3>,
@@ -163,8 +221,11 @@ void packPanels(const float* b, int ldb, bool transposed, int k, int n, WordBuff
     packPanelsRowMajor(rowMajor.data(), n, k, n, packed.data());
 }
 
-void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32_t* b, float beta,
-              float* c, int ldc) {
+void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32_t* b,
+              const ProductStore& store) {
+    if (store.accumulate && store.run != 0) {
+        throw std::logic_error("bf16::multiply: accumulating into runs of columns");
+    }
     const int panels = (n + kPanel - 1) / kPanel;
     // About four blocks of panels keep two cores busy; the cut depends on the shape alone.
     const int panelsPerBlock = std::max(1, (panels + 3) / 4);
@@ -178,16 +239,26 @@ void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32
             const int endPanel = std::min(panels, firstPanel + panelsPerBlock);
             for (int q = firstPanel; q < endPanel; ++q) {
                 const std::uint32_t* panel = b + static_cast<std::size_t>(q) * pairs * kPanel;
-                const int columns = std::min(kPanel, n - q * kPanel);
+                const int column = q * kPanel, columns = std::min(kPanel, n - column);
+                const HalfPanel halves[2] = {halfPanel(store, column, columns),
+                                             halfPanel(store, column + kHalf, columns - kHalf)};
                 for (int i = 0; i < m; i += kRowTile) {
-                    const int rows = std::min(kRowTile, m - i);
-                    tileKernel(rows)(pairs, a + static_cast<std::size_t>(i) * pairs, pairs, panel,
-                                     beta, c + static_cast<std::ptrdiff_t>(i) * ldc + q * kPanel,
-                                     ldc, columns);
+                    tileKernel(std::min(kRowTile, m - i))(pairs,
+                                                          a + static_cast<std::size_t>(i) * pairs,
+                                                          pairs, panel, store, i, column, halves);
                 }
             }
         },
         workPerBlock);
+}
+
+void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32_t* b, float beta,
+              float* c, int ldc) {
+    ProductStore store;
+    store.c = c;
+    store.ldc = ldc;
+    store.accumulate = beta != 0.0f;
+    multiply(m, n, pairs, a, b, store);
 }
 
 }  // namespace calligraphy::nn::bf16

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,9 @@ namespace calligraphy::nn::bf16 {
 
 using WordBuffer = std::vector<std::uint32_t, LargeBufferAllocator<std::uint32_t>>;
 
+/// Columns of B per pair panel (two 16-lane vectors).
+inline constexpr int kPanelColumns = 32;
+
 /// Whether this CPU can run the bf16 kernels (AVX512F, BW, VL and BF16).
 bool cpuSupported();
 
@@ -34,8 +38,31 @@ int packRows(const float* a, int lda, bool transposed, int m, int k, WordBuffer&
 /// N × K (B = bᵀ) with row stride ldb.
 void packPanels(const float* b, int ldb, bool transposed, int k, int n, WordBuffer& packed);
 
-/// C (M × N, row stride ldc) = A · B + beta · C, for packed A (M × pairs) and packed B
-/// (pairs × N). beta is 0 or 1. Runs on the engine's threads (fixed decomposition).
+/// Where multiply() puts each finished element of A · B, and what it does to it on the way:
+/// a layer's bias, its ReLU and its output layout ride on the product's one store instead of
+/// passes of their own over memory. In this order: C's old value (accumulate), rowBias[r],
+/// columnBias[j], then max(0, ·) (relu) — each a single fp32 operation, so the result is the
+/// same to the bit as the product followed by those passes.
+struct ProductStore {
+    float* c = nullptr;
+    int ldc = 0;                        ///< the distance between rows of C
+    bool accumulate = false;            ///< C = A · B + C (else C = A · B)
+    const float* rowBias = nullptr;     ///< M values, one per row, or none
+    const float* columnBias = nullptr;  ///< N values, one per column, or none
+    bool relu = false;
+    /// Columns in runs of `run` (0: no runs): element (r, j) goes to
+    /// c + r·ldc + (j / run)·runStride + j % run. A convolution's product has one run per
+    /// image (its spatial positions), which lands it straight in the batch's NCHW layout.
+    int run = 0;
+    std::ptrdiff_t runStride = 0;
+};
+
+/// A · B into `store`, for packed A (M × pairs) and packed B (pairs × N). Runs on the
+/// engine's threads (fixed decomposition).
+void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32_t* b,
+              const ProductStore& store);
+
+/// C (M × N, row stride ldc) = A · B + beta · C; beta is 0 or 1.
 void multiply(int m, int n, int pairs, const std::uint32_t* a, const std::uint32_t* b, float beta,
               float* c, int ldc);
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "nn/batch_chunks.h"
+#include "nn/bf16_unfold.h"
 #include "nn/gemm.h"
 
 namespace calligraphy::nn {
@@ -39,14 +40,19 @@ Shape Conv2d::outputShape(const Shape& input) const {
 }
 
 void Conv2d::forward(const Tensor& input, Tensor& output) {
-    run(input, output, Precision::Fp32);
+    run(input, output, Precision::Fp32, Activation::None);
 }
 
 void Conv2d::infer(const Tensor& input, Tensor& output, Precision precision) {
-    run(input, output, precision);
+    run(input, output, precision, Activation::None);
 }
 
-void Conv2d::run(const Tensor& input, Tensor& output, Precision precision) {
+void Conv2d::inferActivated(const Tensor& input, Tensor& output, Precision precision,
+                            Activation activation) {
+    run(input, output, precision, activation);
+}
+
+void Conv2d::run(const Tensor& input, Tensor& output, Precision precision, Activation activation) {
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = g.outHeight * g.outWidth;
@@ -68,24 +74,43 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision) {
         static thread_local FloatBuffer cols, product;
         static thread_local bf16::WordBuffer packedCols;
         const int columns = count * spatial;
+        const float* images = input.data() + first * inputItem;
+        float* target = output.data() + first * outputItem;
+        if (packedWeight != nullptr) {
+            // Straight into the batch's layout, bias and ReLU on the way (one run per image).
+            bf16::ProductStore store;
+            store.c = target;
+            store.ldc = spatial;
+            store.rowBias = bias_.data();
+            store.relu = activation == Activation::Relu;
+            store.run = spatial;
+            store.runStride = static_cast<std::ptrdiff_t>(outputItem);
+            if (bf16::unfoldsToPanels(g)) {
+                bf16::unfoldToPanels(images, count, g, packedCols);
+            } else {
+                cols.resize(static_cast<std::size_t>(rows) * columns);
+                im2col(images, count, g, cols.data());
+                bf16::packPanels(cols.data(), columns, false, rows, columns, packedCols);
+            }
+            bf16::multiply(out_, columns, packedWeight_.pairs(), packedWeight, packedCols.data(),
+                           store);
+            if (!store.relu) {
+                activate(activation, target, target, count * outputItem);
+            }
+            return;
+        }
         cols.resize(static_cast<std::size_t>(rows) * columns);
-        im2col(input.data() + first * inputItem, count, g, cols.data());
+        im2col(images, count, g, cols.data());
         // product (F × count·spatial) = W (F × C·K·K) · cols, starting from the bias.
         product.resize(static_cast<std::size_t>(out_) * columns);
         for (int f = 0; f < out_; ++f) {
             std::fill_n(product.data() + static_cast<std::size_t>(f) * columns, columns,
                         bias_[static_cast<std::size_t>(f)]);
         }
-        if (packedWeight != nullptr) {
-            bf16::packPanels(cols.data(), columns, false, rows, columns, packedCols);
-            bf16::multiply(out_, columns, packedWeight_.pairs(), packedWeight, packedCols.data(),
-                           1.0f, product.data(), columns);
-        } else {
-            gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols.data(),
-                 columns, 1.0f, product.data(), columns);
-        }
-        channelMajorToBatch(product.data(), count, out_, spatial,
-                            output.data() + first * outputItem);
+        gemm(false, false, out_, columns, rows, 1.0f, weight_.data(), rows, cols.data(), columns,
+             1.0f, product.data(), columns);
+        channelMajorToBatch(product.data(), count, out_, spatial, target);
+        activate(activation, target, target, count * outputItem);
     });
 }
 

@@ -18,6 +18,8 @@ class Conv2d : public Layer {
     Shape outputShape(const Shape& input) const override;
     void forward(const Tensor& input, Tensor& output) override;
     void infer(const Tensor& input, Tensor& output, Precision precision) override;
+    void inferActivated(const Tensor& input, Tensor& output, Precision precision,
+                        Activation activation) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
     std::vector<Parameter> parameters() override;
@@ -28,7 +30,7 @@ class Conv2d : public Layer {
 
   private:
     ConvGeometry geometry(const Shape& input) const;
-    void run(const Tensor& input, Tensor& output, Precision precision);
+    void run(const Tensor& input, Tensor& output, Precision precision, Activation activation);
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;

@@ -41,21 +41,26 @@ Shape ConvTranspose2d::outputShape(const Shape& input) const {
 }
 
 void ConvTranspose2d::forward(const Tensor& input, Tensor& output) {
-    run(input, output, Precision::Fp32);
+    run(input, output, Precision::Fp32, Activation::None);
 }
 
 void ConvTranspose2d::infer(const Tensor& input, Tensor& output, Precision precision) {
-    run(input, output, precision);
+    run(input, output, precision, Activation::None);
 }
 
-void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precision) {
+void ConvTranspose2d::inferActivated(const Tensor& input, Tensor& output, Precision precision,
+                                     Activation activation) {
+    run(input, output, precision, activation);
+}
+
+void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precision,
+                          Activation activation) {
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = input.shape().h * input.shape().w;
     const int rows = out_ * k_ * k_;
     output.resize(outputShape(input.shape()));
     const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
-    const std::size_t map = static_cast<std::size_t>(g.height) * g.width;
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
     // Packed here, before the chunks run concurrently.
     const std::uint32_t* packedWeight =
@@ -84,14 +89,8 @@ void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precisi
             gemm(true, false, rows, columns, in_, 1.0f, weight_.data(), rows, channelMajor.data(),
                  columns, 0.0f, cols.data(), columns);
         }
-        float* target = output.data() + first * outputItem;
-        for (int i = 0; i < count; ++i) {
-            for (int c = 0; c < out_; ++c) {
-                std::fill_n(target + (static_cast<std::size_t>(i) * out_ + c) * map, map,
-                            bias_[static_cast<std::size_t>(c)]);
-            }
-        }
-        col2im(cols.data(), count, g, target);
+        col2imBiased(cols.data(), count, g, bias_.data(), activation,
+                     output.data() + first * outputItem);
     });
 }
 

@@ -39,8 +39,14 @@ void Dense::forward(const Tensor& input, Tensor& output) {
 }
 
 void Dense::infer(const Tensor& input, Tensor& output, Precision precision) {
+    inferActivated(input, output, precision, Activation::None);
+}
+
+void Dense::inferActivated(const Tensor& input, Tensor& output, Precision precision,
+                           Activation activation) {
     if (precision == Precision::Fp32) {
         forward(input, output);
+        activateInParallel(activation, output.data(), output.data(), output.size());
         return;
     }
     const bf16::WordBuffer& weights = packedWeight_.words([&](bf16::WordBuffer& words) {
@@ -49,13 +55,18 @@ void Dense::infer(const Tensor& input, Tensor& output, Precision precision) {
     });
     output.resize(outputShape(input.shape()));
     const int n = input.shape().n;
-    for (int i = 0; i < n; ++i) {
-        std::copy(bias_.begin(), bias_.end(), output.item(i));
-    }
     static thread_local bf16::WordBuffer packedInput;
     bf16::packRows(input.data(), in_, false, n, in_, packedInput);
-    bf16::multiply(n, out_, packedWeight_.pairs(), packedInput.data(), weights.data(), 1.0f,
-                   output.data(), out_);
+    // Y (N × O) = X · Wᵀ + 1·bᵀ, the bias and the ReLU applied as the product stores Y.
+    bf16::ProductStore store;
+    store.c = output.data();
+    store.ldc = out_;
+    store.columnBias = bias_.data();
+    store.relu = activation == Activation::Relu;
+    bf16::multiply(n, out_, packedWeight_.pairs(), packedInput.data(), weights.data(), store);
+    if (!store.relu) {
+        activateInParallel(activation, output.data(), output.data(), output.size());
+    }
 }
 
 void Dense::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,

@@ -16,6 +16,8 @@ class Dense : public Layer {
     Shape outputShape(const Shape& input) const override;
     void forward(const Tensor& input, Tensor& output) override;
     void infer(const Tensor& input, Tensor& output, Precision precision) override;
+    void inferActivated(const Tensor& input, Tensor& output, Precision precision,
+                        Activation activation) override;
     void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                   Tensor& gradInput) override;
     std::vector<Parameter> parameters() override;

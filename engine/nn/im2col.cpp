@@ -146,7 +146,12 @@ FoldTable foldTable(const ConvGeometry& g, std::size_t columns) {
 
 }  // namespace
 
-void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) {
+namespace {
+
+// col2im's folding, with each map first set to its channel's bias where channelBias is given,
+// and ended with `activation`.
+void foldMaps(const float* cols, int batch, const ConvGeometry& g, const float* channelBias,
+              Activation activation, float* output) {
     const std::size_t spatial = static_cast<std::size_t>(g.outHeight) * g.outWidth;
     const std::size_t columns = static_cast<std::size_t>(batch) * spatial;
     const std::size_t mapSize = static_cast<std::size_t>(g.height) * g.width;
@@ -163,19 +168,34 @@ void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) 
             const std::size_t n = job / g.channels, c = job % g.channels;
             const float* base = cols + c * offsets * columns + n * spatial;
             float* map = output + job * mapSize;
+            if (channelBias != nullptr) {
+                std::fill_n(map, mapSize, channelBias[c]);
+            }
             if (!fold) {
                 avx512::foldMap(base, g, columns, map);
-                return;
-            }
-            for (std::size_t p = 0; p < mapSize; ++p) {
-                float sum = map[p];
-                for (std::size_t e = fold->first[p]; e < fold->first[p + 1]; ++e) {
-                    sum += base[fold->offsets[e]];
+            } else {
+                for (std::size_t p = 0; p < mapSize; ++p) {
+                    float sum = map[p];
+                    for (std::size_t e = fold->first[p]; e < fold->first[p + 1]; ++e) {
+                        sum += base[fold->offsets[e]];
+                    }
+                    map[p] = sum;
                 }
-                map[p] = sum;
             }
+            activate(activation, map, map, mapSize);
         },
         offsets * spatial);
+}
+
+}  // namespace
+
+void col2im(const float* cols, int batch, const ConvGeometry& g, float* output) {
+    foldMaps(cols, batch, g, nullptr, Activation::None, output);
+}
+
+void col2imBiased(const float* cols, int batch, const ConvGeometry& g, const float* channelBias,
+                  Activation activation, float* output) {
+    foldMaps(cols, batch, g, channelBias, activation, output);
 }
 
 void batchToChannelMajor(const float* nchw, int batch, int channels, int spatial, float* cm) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "nn/activation.h"
+
 namespace calligraphy::nn {
 
 /// Geometry of a square-kernel convolution over one map size.
@@ -17,6 +19,12 @@ void im2col(const float* input, int batch, const ConvGeometry& g, float* cols);
 /// The adjoint of im2col: ADDS each column entry back onto the map position it came from.
 /// `output` (batch NCHW maps of the input geometry) must be initialised by the caller.
 void col2im(const float* cols, int batch, const ConvGeometry& g, float* output);
+
+/// col2im into maps that start at their channel's bias (g.channels values) and end with
+/// `activation` — a transposed convolution's whole output, each map in one pass while it is
+/// in cache. `output` need not be initialised.
+void col2imBiased(const float* cols, int batch, const ConvGeometry& g, const float* channelBias,
+                  Activation activation, float* output);
 
 /// NCHW (batch × channels × spatial) ⇄ channel-major (channels × batch·spatial), the layout
 /// the convolution products produce and consume.

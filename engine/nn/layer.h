@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/activation.h"
 #include "nn/precision.h"
 #include "nn/tensor.h"
 
@@ -40,6 +41,17 @@ class Layer {
         (void)precision;
         forward(input, output);
     }
+    /// infer() followed by `activation` over the output. This default runs the two one after
+    /// the other; the layers with matrix products override it to apply the activation as they
+    /// store their results (the same values, one pass over memory fewer).
+    virtual void inferActivated(const Tensor& input, Tensor& output, Precision precision,
+                                Activation activation) {
+        infer(input, output, precision);
+        activateInParallel(activation, output.data(), output.data(), output.size());
+    }
+    /// The activation this layer is, where it is one: Sequential::infer then hands it to the
+    /// layer before (inferActivated) instead of running it.
+    virtual Activation activation() const { return Activation::None; }
     virtual void backward(const Tensor& input, const Tensor& output, const Tensor& gradOutput,
                           Tensor& gradInput) = 0;
     virtual std::vector<Parameter> parameters() { return {}; }

@@ -27,8 +27,15 @@ const Tensor& Sequential::infer(const Tensor& input, Precision precision) {
             layers_[i]->forwardInPlace(*latest);
             continue;
         }
-        layers_[i]->infer(latest != nullptr ? *latest : input, inference_[i], precision);
+        // An activation after a layer is applied by that layer as it stores its output.
+        const Activation next =
+            i + 1 < layers_.size() ? layers_[i + 1]->activation() : Activation::None;
+        layers_[i]->inferActivated(latest != nullptr ? *latest : input, inference_[i], precision,
+                                   next);
         latest = &inference_[i];
+        if (next != Activation::None) {
+            ++i;
+        }
     }
     return latest != nullptr ? *latest : input;
 }

@@ -15,7 +15,8 @@ class Sequential {
     /// Runs the batch through every layer; the result stays valid until the next forward().
     const Tensor& forward(const Tensor& input);
     /// The output alone, for inference: no activations are kept (no backward() may follow),
-    /// and elementwise layers run in place. At fp32 the same values as forward(); at bf16 the
+    /// an activation after a layer is applied by that layer as it stores its output
+    /// (Layer::inferActivated), and other elementwise layers run in place. At fp32 the same values as forward(); at bf16 the
     /// matrix products round their operands to bf16 (nn/precision.h). Valid until the next
     /// infer().
     const Tensor& infer(const Tensor& input, Precision precision = Precision::Fp32);

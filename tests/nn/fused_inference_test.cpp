@@ -1,0 +1,215 @@
+// Inference with the work of several passes done in one (nn/activation.h, bf16::ProductStore,
+// nn/bf16_unfold.h): each fused path against the separate passes it replaces, to the bit —
+// the learner's scores must not change with the way they are computed — and our sigmoid
+// against libm's.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/random.h"
+#include "nn/activation.h"
+#include "nn/activations.h"
+#include "nn/bf16_gemm.h"
+#include "nn/bf16_unfold.h"
+#include "nn/conv2d.h"
+#include "nn/conv_transpose2d.h"
+#include "nn/dense.h"
+#include "nn/im2col.h"
+#include "nn/sequential.h"
+
+using namespace calligraphy;
+using namespace calligraphy::nn;
+
+namespace {
+
+#define SKIP_WITHOUT_BF16()                            \
+    if (!bf16::cpuSupported()) {                       \
+        GTEST_SKIP() << "this CPU has no AVX512_BF16"; \
+    }
+
+std::vector<float> uniformValues(std::size_t count, Random& random, double low = -1,
+                                 double high = 1) {
+    std::vector<float> values(count);
+    for (float& value : values) {
+        value = static_cast<float>(random.uniform(low, high));
+    }
+    return values;
+}
+
+bool sameBits(const float* a, const float* b, std::size_t count) {
+    return std::memcmp(a, b, count * sizeof(float)) == 0;
+}
+
+TEST(Sigmoid, WithinFourUlpOfLibmAndTheSameOnBothPaths) {
+    std::vector<float> x;
+    for (float v = -40.0f; v <= 40.0f; v += 0.0137f) {
+        x.push_back(v);
+    }
+    for (const float v : {0.0f, -0.0f, 1e-8f, -1e-8f, 87.0f, -87.0f, 100.0f, -100.0f}) {
+        x.push_back(v);
+    }
+    std::vector<float> y(x.size());
+    activate(Activation::Sigmoid, x.data(), y.data(), x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double exact = 1.0 / (1.0 + std::exp(-double{x[i]}));
+        const double ulp = std::max(double{std::numeric_limits<float>::min()},
+                                    std::ldexp(1.0, std::ilogb(exact) - 23));
+        ASSERT_LE(std::abs(y[i] - exact), 4 * ulp + 2e-38) << "sigmoid(" << x[i] << ")";
+        ASSERT_EQ(y[i], portableSigmoid(x[i])) << "sigmoid(" << x[i] << "), the two paths";
+    }
+    EXPECT_EQ(y[x.size() - 2], 1.0f);  // sigmoid(100)
+    EXPECT_GE(y[x.size() - 1], 0.0f);  // sigmoid(−100): 0 to within 2·10⁻³⁸
+    EXPECT_LT(y[x.size() - 1], 2e-38f);
+}
+
+TEST(FusedProductStore, BiasesReluAndRunsGiveTheBitsOfSeparatePasses) {
+    SKIP_WITHOUT_BF16();
+    Random random(3);
+    // A convolution's product: 40 filters × 5 images of 49 positions, from 70 unfolded rows.
+    const int m = 40, k = 70, run = 49, images = 5, n = run * images;
+    const std::vector<float> a = uniformValues(static_cast<std::size_t>(m) * k, random);
+    const std::vector<float> b = uniformValues(static_cast<std::size_t>(k) * n, random);
+    const std::vector<float> rowBias = uniformValues(m, random);
+    const std::vector<float> columnBias = uniformValues(n, random);
+    bf16::WordBuffer packedA, packedB;
+    const int pairs = bf16::packRows(a.data(), k, false, m, k, packedA);
+    bf16::packPanels(b.data(), n, false, k, n, packedB);
+    std::vector<float> plain(static_cast<std::size_t>(m) * n);
+    bf16::multiply(m, n, pairs, packedA.data(), packedB.data(), 0.0f, plain.data(), n);
+
+    // Row bias, ReLU, and each image's run of columns to its own NCHW item.
+    std::vector<float> expected(plain.size()), fused(plain.size(), -7.0f);
+    for (int r = 0; r < m; ++r) {
+        for (int j = 0; j < n; ++j) {
+            const float v = plain[static_cast<std::size_t>(r) * n + j] + rowBias[r];
+            expected[static_cast<std::size_t>(j / run) * m * run +
+                     static_cast<std::size_t>(r) * run + j % run] = v > 0.0f ? v : 0.0f;
+        }
+    }
+    bf16::ProductStore store;
+    store.c = fused.data();
+    store.ldc = run;
+    store.rowBias = rowBias.data();
+    store.relu = true;
+    store.run = run;
+    store.runStride = static_cast<std::ptrdiff_t>(m) * run;
+    bf16::multiply(m, n, pairs, packedA.data(), packedB.data(), store);
+    EXPECT_TRUE(sameBits(expected.data(), fused.data(), expected.size()));
+
+    // Column bias without ReLU, rows in place (a dense layer's Y = X·Wᵀ + b).
+    for (int r = 0; r < m; ++r) {
+        for (int j = 0; j < n; ++j) {
+            const std::size_t at = static_cast<std::size_t>(r) * n + j;
+            expected[at] = plain[at] + columnBias[j];
+        }
+    }
+    bf16::ProductStore dense;
+    dense.c = fused.data();
+    dense.ldc = n;
+    dense.columnBias = columnBias.data();
+    bf16::multiply(m, n, pairs, packedA.data(), packedB.data(), dense);
+    EXPECT_TRUE(sameBits(expected.data(), fused.data(), expected.size()));
+}
+
+struct UnfoldCase {
+    int channels, side, kernel, stride, pad, batch;
+};
+
+class UnfoldToPanels : public ::testing::TestWithParam<UnfoldCase> {};
+
+TEST_P(UnfoldToPanels, GivesTheWordsOfIm2colThenPackPanels) {
+    SKIP_WITHOUT_BF16();
+    const UnfoldCase c = GetParam();
+    const int out = (c.side + 2 * c.pad - c.kernel) / c.stride + 1;
+    const ConvGeometry g{c.channels, c.side, c.side, c.kernel, c.stride, c.pad, out, out};
+    ASSERT_TRUE(bf16::unfoldsToPanels(g));
+    Random random(static_cast<std::uint64_t>(c.channels * 31 + c.batch));
+    const std::vector<float> input = uniformValues(
+        static_cast<std::size_t>(c.batch) * c.channels * c.side * c.side, random, 0, 1);
+    const int rows = c.channels * c.kernel * c.kernel, columns = c.batch * out * out;
+    std::vector<float> cols(static_cast<std::size_t>(rows) * columns);
+    im2col(input.data(), c.batch, g, cols.data());
+    bf16::WordBuffer expected, direct(7, 0xDEADBEEF);
+    bf16::packPanels(cols.data(), columns, false, rows, columns, expected);
+    bf16::unfoldToPanels(input.data(), c.batch, g, direct);
+    ASSERT_EQ(direct.size(), expected.size());
+    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), direct.begin()));
+}
+
+// The auto-encoder's three convolutions (28 → 14 → 7 → 4), at batch sizes whose columns end
+// inside a panel, on a panel's edge, and with images straddling panels.
+INSTANTIATE_TEST_SUITE_P(
+    AutoEncoderConvolutions, UnfoldToPanels,
+    ::testing::Values(UnfoldCase{1, 28, 4, 2, 1, 1}, UnfoldCase{1, 28, 4, 2, 1, 3},
+                      UnfoldCase{32, 14, 4, 2, 1, 1}, UnfoldCase{32, 14, 4, 2, 1, 7},
+                      UnfoldCase{64, 7, 4, 2, 2, 2}, UnfoldCase{64, 7, 4, 2, 2, 5}));
+
+TEST(UnfoldToPanels, OddKernelsAndStridesKeepThePackingPath) {
+    EXPECT_FALSE(bf16::unfoldsToPanels({16, 14, 14, 3, 2, 1, 7, 7}));  // the classifier's
+    EXPECT_FALSE(bf16::unfoldsToPanels({1, 28, 28, 4, 1, 1, 27, 27}));
+}
+
+// Table 1's auto-encoder shape, small weights of both signs so that every ReLU has work.
+Sequential autoEncoderLike(Random& random) {
+    Sequential network;
+    network.add(std::make_unique<Conv2d>(1, 32, 4, 2, 1));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<Conv2d>(32, 64, 4, 2, 1));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<Conv2d>(64, 128, 4, 2, 2));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<Dense>(2048, 256));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<Dense>(256, 2048));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<Reshape>(128, 4, 4));
+    network.add(std::make_unique<ConvTranspose2d>(128, 64, 3, 2, 1));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<ConvTranspose2d>(64, 32, 4, 2, 1));
+    network.add(std::make_unique<ReLU>());
+    network.add(std::make_unique<ConvTranspose2d>(32, 1, 4, 2, 1));
+    network.add(std::make_unique<Sigmoid>());
+    for (const Parameter& parameter : network.parameters()) {
+        for (float& v : *parameter.value) {
+            v = static_cast<float>(random.uniform(-0.15, 0.15));
+        }
+    }
+    return network;
+}
+
+TEST(FusedInference, ANetworkGivesTheBitsOfItsLayersOneByOne) {
+    Random random(8);
+    Sequential network = autoEncoderLike(random);
+    Tensor input({6, 1, 28, 28});
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        input[i] = static_cast<float>(random.uniform());
+    }
+    for (const Precision precision : {Precision::Fp32, Precision::Bf16}) {
+        if (precision == Precision::Bf16 && !bf16::cpuSupported()) {
+            continue;
+        }
+        Tensor layered = input, next;
+        for (std::size_t i = 0; i < network.size(); ++i) {
+            network.layer(i).infer(layered, next, precision);
+            std::swap(layered, next);
+        }
+        const Tensor& fused = network.infer(input, precision);
+        ASSERT_EQ(fused.shape(), layered.shape());
+        EXPECT_TRUE(sameBits(fused.data(), layered.data(), fused.size()))
+            << precisionName(precision);
+        double mean = 0;
+        for (std::size_t i = 0; i < fused.size(); ++i) {
+            mean += fused[i];
+        }
+        mean /= static_cast<double>(fused.size());
+        EXPECT_GT(mean, 0.05);  // not a degenerate all-zero or all-one reconstruction
+        EXPECT_LT(mean, 0.95);
+    }
+}
+
+}  // namespace
