@@ -3,6 +3,7 @@ calligraphy_engine_module(SOURCES
   activations.cpp
   adam.cpp
   batch_chunks.cpp
+  bf16_convolution.cpp
   bf16_gemm.cpp
   bf16_unfold.cpp
   conv2d.cpp
@@ -19,7 +20,7 @@ calligraphy_engine_module(SOURCES
   sequential.cpp
   tensor.cpp
   PUBLIC core
-  PRIVATE_HEADERS im2col_avx512.h
+  PRIVATE_HEADERS bf16_simd.h im2col_avx512.h
 )
 
 # The GEMM backend (nn/gemm.cpp). OpenBLAS: Debian's libopenblas0-pthread, with run-time CPU

@@ -1,16 +1,14 @@
 #include "nn/bf16_gemm.h"
 
-#include <immintrin.h>
-
 #include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 
 #include "core/parallel.h"
+#include "nn/bf16_simd.h"
 
-// The kernels are compiled for AVX512_BF16 function by function (the rest of the engine keeps
-// the baseline x86-64 ISA) and only called where cpuSupported() says the CPU has it.
-#define CALLIGRAPHY_BF16_TARGET __attribute__((target("avx512f,avx512bw,avx512vl,avx512bf16")))
+// The kernels are compiled for AVX512_BF16 function by function (bf16_simd.h; the rest of the
+// engine keeps the baseline x86-64 ISA) and only called where cpuSupported() says the CPU has it.
 
 namespace calligraphy::nn::bf16 {
 
@@ -18,14 +16,8 @@ namespace {
 
 constexpr int kPanel = kPanelColumns;
 constexpr int kRowTile = 8;  // rows of C per kernel call: 2 × 8 accumulators of the 32
-constexpr int kHalf = 16;    // fp32 lanes per vector
-
-__mmask16 laneMask(int count) {
-    if (count >= kHalf) {
-        return 0xFFFF;
-    }
-    return count <= 0 ? __mmask16{0} : static_cast<__mmask16>((1u << count) - 1u);
-}
+using simd::kHalf;
+using simd::laneMask;
 
 // Rounds 16 + 16 floats to bf16 and interleaves them into 16 words: word j = even[j] in its
 // low half, odd[j] in its high half. Lanes outside `mask` are zero.
@@ -33,12 +25,7 @@ CALLIGRAPHY_BF16_TARGET inline __m512i interleavedWords(const float* even, const
                                                         __mmask16 mask) {
     const __m512 low = _mm512_maskz_loadu_ps(mask, even);
     const __m512 high = odd != nullptr ? _mm512_maskz_loadu_ps(mask, odd) : _mm512_setzero_ps();
-    // bf16 elements 0…15 are `low`, 16…31 are `high`; element 2j ← j, 2j + 1 ← 16 + j.
-    alignas(64) static const std::uint16_t kInterleave[32] = {
-        0, 16, 1, 17, 2,  18, 3,  19, 4,  20, 5,  21, 6,  22, 7,  23,
-        8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
-    const __m512i both = reinterpret_cast<__m512i>(_mm512_cvtne2ps_pbh(high, low));
-    return _mm512_permutexvar_epi16(_mm512_load_si512(kInterleave), both);
+    return simd::interleavedWords(low, high);
 }
 
 // Rounds `count` consecutive floats to bf16 in order: (count + 1) / 2 words, the last one's high

@@ -1,16 +1,13 @@
 #include "nn/bf16_unfold.h"
 
-#include <immintrin.h>
-
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstring>
 
 #include "core/parallel.h"
+#include "nn/bf16_simd.h"
 #include "nn/im2col_avx512.h"
-
-#define CALLIGRAPHY_BF16_TARGET __attribute__((target("avx512f,avx512bw,avx512vl,avx512bf16")))
 
 namespace calligraphy::nn::bf16 {
 

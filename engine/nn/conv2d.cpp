@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "nn/batch_chunks.h"
+#include "nn/bf16_convolution.h"
 #include "nn/bf16_unfold.h"
 #include "nn/gemm.h"
 
@@ -60,6 +61,10 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision, Activ
     output.resize(outputShape(input.shape()));
     const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
+    if (precision == Precision::Bf16 && bf16::convolvesImplicitly(g)) {
+        runImplicit(input, output, g, activation);
+        return;
+    }
     // Packed here, before the chunks run concurrently.
     const std::uint32_t* packedWeight =
         precision == Precision::Bf16
@@ -114,9 +119,34 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision, Activ
     });
 }
 
+void Conv2d::runImplicit(const Tensor& input, Tensor& output, const ConvGeometry& g,
+                         Activation activation) {
+    const std::uint32_t* filters = packedFilters_
+                                       .words([&](bf16::WordBuffer& words) {
+                                           return bf16::packFilters(weight_.data(), out_, g, words);
+                                       })
+                                       .data();
+    const int n = input.shape().n;
+    const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
+    // Chunks of about the images im2col would unfold at once: their padded copies stay in the
+    // core's cache while the product reads them.
+    const int chunk =
+        imagesPerChunk(static_cast<std::size_t>(in_) * k_ * k_ * g.outHeight * g.outWidth);
+    const bool relu = activation == Activation::Relu;
+    forEachChunk(n, chunk, [&](int first, int count) {
+        float* target = output.data() + first * outputItem;
+        bf16::convolve(input.data() + first * inputItem, count, g, out_, packedFilters_.pairs(),
+                       filters, bias_.data(), relu, target);
+        if (!relu) {
+            activate(activation, target, target, count * outputItem);
+        }
+    });
+}
+
 void Conv2d::backward(const Tensor& input, const Tensor& /*output*/, const Tensor& gradOutput,
                       Tensor& gradInput) {
     packedWeight_.markStale();  // an optimiser step follows
+    packedFilters_.markStale();
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = g.outHeight * g.outWidth;
@@ -147,6 +177,7 @@ void Conv2d::backward(const Tensor& input, const Tensor& /*output*/, const Tenso
 
 std::vector<Parameter> Conv2d::parameters() {
     packedWeight_.markStale();  // the caller may write the weights
+    packedFilters_.markStale();
     return {{"weight", {out_, in_, k_, k_}, &weight_, &weightGrad_},
             {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
 }

@@ -9,7 +9,7 @@ namespace calligraphy::nn {
 /// 2-D convolution (the paper's Eq. 1 without the activation), square kernels:
 /// out[n][f][oy][ox] = b[f] + Σ_c,ky,kx W[f][c][ky][kx] · in[n][c][oy·s − p + ky][ox·s − p + kx].
 /// Weight layout F×C×K×K (PyTorch's). Input C×H×W → F×Ho×Wo with Ho = (H + 2p − K)/s + 1.
-/// Implemented as im2col + one matrix product over the whole batch.
+/// Implemented as im2col + one matrix product over the whole batch (bf16: an implicit product).
 class Conv2d : public Layer {
   public:
     Conv2d(int inChannels, int outChannels, int kernel, int stride, int pad);
@@ -31,11 +31,16 @@ class Conv2d : public Layer {
   private:
     ConvGeometry geometry(const Shape& input) const;
     void run(const Tensor& input, Tensor& output, Precision precision, Activation activation);
+    /// The bf16 pass as an implicit product (nn/bf16_convolution.h), where the CPU and the
+    /// channel count allow it.
+    void runImplicit(const Tensor& input, Tensor& output, const ConvGeometry& g,
+                     Activation activation);
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
-    FloatBuffer cols_, product_;        // scratch
-    bf16::PackedWeights packedWeight_;  // W (F × C·K·K) as pair rows
+    FloatBuffer cols_, product_;         // scratch
+    bf16::PackedWeights packedWeight_;   // W (F × C·K·K) as pair rows
+    bf16::PackedWeights packedFilters_;  // W reordered to (ky, kx, c), as pair panels
 };
 
 }  // namespace calligraphy::nn

@@ -14,6 +14,7 @@
 #include "core/random.h"
 #include "nn/activation.h"
 #include "nn/activations.h"
+#include "nn/bf16_convolution.h"
 #include "nn/bf16_gemm.h"
 #include "nn/bf16_unfold.h"
 #include "nn/conv2d.h"
@@ -211,5 +212,86 @@ TEST(FusedInference, ANetworkGivesTheBitsOfItsLayersOneByOne) {
         EXPECT_LT(mean, 0.95);
     }
 }
+
+}  // namespace
+
+namespace {
+
+struct ConvolutionCase {
+    int channels, side, kernel, stride, pad, filters, batch;
+};
+
+class ImplicitConvolution : public ::testing::TestWithParam<ConvolutionCase> {};
+
+// The implicit product sums the same bf16 products as im2col + multiply, in another order
+// (kernel offset before channel): the two agree to fp32 rounding, and the implicit one gives
+// the same bits on one thread as on two.
+TEST_P(ImplicitConvolution, AgreesWithTheUnfoldedProductOnEveryTilingEdge) {
+    SKIP_WITHOUT_BF16();
+    const ConvolutionCase c = GetParam();
+    const int out = (c.side + 2 * c.pad - c.kernel) / c.stride + 1;
+    const ConvGeometry g{c.channels, c.side, c.side, c.kernel, c.stride, c.pad, out, out};
+    ASSERT_TRUE(bf16::convolvesImplicitly(g));
+    Random random(static_cast<std::uint64_t>(c.channels * 131 + c.filters * 7 + c.batch));
+    const int rows = c.channels * c.kernel * c.kernel, spatial = out * out;
+    const std::vector<float> input = uniformValues(
+        static_cast<std::size_t>(c.batch) * c.channels * c.side * c.side, random, 0, 1);
+    const std::vector<float> weight =
+        uniformValues(static_cast<std::size_t>(c.filters) * rows, random, -0.3, 0.3);
+    const std::vector<float> bias = uniformValues(c.filters, random);
+
+    // Reference: unfold, product (filters × batch·spatial), bias, ReLU, to NCHW.
+    const int columns = c.batch * spatial;
+    std::vector<float> cols(static_cast<std::size_t>(rows) * columns);
+    im2col(input.data(), c.batch, g, cols.data());
+    bf16::WordBuffer packedWeight, packedCols;
+    const int pairs = bf16::packRows(weight.data(), rows, false, c.filters, rows, packedWeight);
+    bf16::packPanels(cols.data(), columns, false, rows, columns, packedCols);
+    std::vector<float> product(static_cast<std::size_t>(c.filters) * columns);
+    bf16::multiply(c.filters, columns, pairs, packedWeight.data(), packedCols.data(), 0.0f,
+                   product.data(), columns);
+
+    bf16::WordBuffer filters;
+    const int filterPairs = bf16::packFilters(weight.data(), c.filters, g, filters);
+    EXPECT_EQ(filterPairs, rows / 2);
+    const auto convolve = [&] {
+        std::vector<float> result(static_cast<std::size_t>(c.batch) * c.filters * spatial, -9.0f);
+        bf16::convolve(input.data(), c.batch, g, c.filters, filterPairs, filters.data(),
+                       bias.data(), true, result.data());
+        return result;
+    };
+    ::setenv("CALLIGRAPHY_THREADS", "1", 1);
+    const std::vector<float> one = convolve();
+    ::setenv("CALLIGRAPHY_THREADS", "2", 1);
+    const std::vector<float> two = convolve();
+    ::unsetenv("CALLIGRAPHY_THREADS");
+    EXPECT_TRUE(sameBits(one.data(), two.data(), one.size()));
+    double largest = 0;
+    int positive = 0;
+    for (int n = 0; n < c.batch; ++n) {
+        for (int f = 0; f < c.filters; ++f) {
+            for (int s = 0; s < spatial; ++s) {
+                const float v = product[static_cast<std::size_t>(f) * columns + n * spatial + s] +
+                                bias[static_cast<std::size_t>(f)];
+                const float expected = v > 0.0f ? v : 0.0f;
+                const float got = one[(static_cast<std::size_t>(n) * c.filters + f) * spatial + s];
+                largest = std::max(largest, double{std::abs(got - expected)});
+                positive += got > 0.0f;
+            }
+        }
+    }
+    EXPECT_LT(largest, 1e-4) << "a wrong index is off by order 0.1";
+    EXPECT_GT(positive, 0);
+}
+
+// Row tiles of 8 positions, panels of 32 filters, 16 channel pairs a gather: short of, at and
+// past each; strides 1 and 2, pads 0 to 2, odd and even kernels; the auto-encoder's two.
+INSTANTIATE_TEST_SUITE_P(Geometries, ImplicitConvolution,
+                         ::testing::Values(ConvolutionCase{32, 14, 4, 2, 1, 64, 3},
+                                           ConvolutionCase{64, 7, 4, 2, 2, 128, 2},
+                                           ConvolutionCase{2, 9, 3, 1, 0, 5, 1},
+                                           ConvolutionCase{6, 8, 5, 2, 2, 33, 3},
+                                           ConvolutionCase{34, 5, 3, 1, 1, 40, 2},
+                                           ConvolutionCase{16, 14, 3, 2, 1, 32, 7}));
 
 }  // namespace
