@@ -5,6 +5,8 @@ calligraphy_engine_module(SOURCES
   batch_chunks.cpp
   bf16_convolution.cpp
   bf16_gemm.cpp
+  bf16_implicit_product.cpp
+  bf16_transposed_convolution.cpp
   bf16_unfold.cpp
   conv2d.cpp
   conv_transpose2d.cpp
@@ -20,7 +22,7 @@ calligraphy_engine_module(SOURCES
   sequential.cpp
   tensor.cpp
   PUBLIC core
-  PRIVATE_HEADERS bf16_simd.h im2col_avx512.h
+  PRIVATE_HEADERS bf16_implicit_product.h bf16_simd.h im2col_avx512.h
 )
 
 # The GEMM backend (nn/gemm.cpp). OpenBLAS: Debian's libopenblas0-pthread, with run-time CPU

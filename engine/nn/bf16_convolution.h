@@ -27,7 +27,7 @@ int packFilters(const float* weight, int filters, const ConvGeometry& g, WordBuf
 
 /// output (batch NCHW maps: filters × outH × outW) = bias + the convolution of `input` (batch
 /// NCHW maps of g), then max(0, ·) where `relu`. Runs on the engine's threads.
-void convolve(const float* input, int batch, const ConvGeometry& g, int filters, int pairs,
+void convolve(const float* input, int batch, const ConvGeometry& g, int filters,
               const std::uint32_t* packedFilters, const float* bias, bool relu, float* output);
 
 }  // namespace calligraphy::nn::bf16

@@ -135,8 +135,8 @@ void Conv2d::runImplicit(const Tensor& input, Tensor& output, const ConvGeometry
     const bool relu = activation == Activation::Relu;
     forEachChunk(n, chunk, [&](int first, int count) {
         float* target = output.data() + first * outputItem;
-        bf16::convolve(input.data() + first * inputItem, count, g, out_, packedFilters_.pairs(),
-                       filters, bias_.data(), relu, target);
+        bf16::convolve(input.data() + first * inputItem, count, g, out_, filters, bias_.data(),
+                       relu, target);
         if (!relu) {
             activate(activation, target, target, count * outputItem);
         }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "nn/batch_chunks.h"
+#include "nn/bf16_transposed_convolution.h"
 #include "nn/gemm.h"
 
 namespace calligraphy::nn {
@@ -62,6 +63,27 @@ void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precisi
     output.resize(outputShape(input.shape()));
     const std::size_t inputItem = input.shape().itemSize(), outputItem = output.shape().itemSize();
     const int chunk = imagesPerChunk(static_cast<std::size_t>(rows) * spatial);
+    const bf16::TransposedGeometry transposed{
+        in_, input.shape().h, input.shape().w, out_, g.height, g.width, k_, stride_, pad_};
+    if (precision == Precision::Bf16 && bf16::transposesImplicitly(transposed)) {
+        const std::uint32_t* filters =
+            packedFilters_
+                .words([&](bf16::WordBuffer& words) {
+                    bf16::packTransposedFilters(weight_.data(), transposed, words);
+                    return 0;  // the phases' pairs follow from the geometry
+                })
+                .data();
+        const bool relu = activation == Activation::Relu;
+        forEachChunk(n, chunk, [&](int first, int count) {
+            float* target = output.data() + first * outputItem;
+            bf16::convolveTransposed(input.data() + first * inputItem, count, transposed, filters,
+                                     bias_.data(), relu, target);
+            if (!relu) {
+                activate(activation, target, target, count * outputItem);
+            }
+        });
+        return;
+    }
     // Packed here, before the chunks run concurrently.
     const std::uint32_t* packedWeight =
         precision == Precision::Bf16
@@ -97,6 +119,7 @@ void ConvTranspose2d::run(const Tensor& input, Tensor& output, Precision precisi
 void ConvTranspose2d::backward(const Tensor& input, const Tensor& /*output*/,
                                const Tensor& gradOutput, Tensor& gradInput) {
     packedWeight_.markStale();  // an optimiser step follows
+    packedFilters_.markStale();
     const ConvGeometry g = geometry(input.shape());
     const int n = input.shape().n;
     const int spatial = input.shape().h * input.shape().w;
@@ -131,6 +154,7 @@ void ConvTranspose2d::backward(const Tensor& input, const Tensor& /*output*/,
 
 std::vector<Parameter> ConvTranspose2d::parameters() {
     packedWeight_.markStale();  // the caller may write the weights
+    packedFilters_.markStale();
     return {{"weight", {in_, out_, k_, k_}, &weight_, &weightGrad_},
             {"bias", {1, out_, 1, 1}, &bias_, &biasGrad_}};
 }

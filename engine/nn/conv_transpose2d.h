@@ -9,7 +9,8 @@ namespace calligraphy::nn {
 /// 2-D transposed convolution ("deconvolution", the paper's Eq. 2 without the activation):
 /// the adjoint of Conv2d with the same kernel, stride and pad, plus a bias. Weight layout
 /// Cin×Cout×K×K (PyTorch's ConvTranspose2d). Input Cin×H×W → Cout×Ho×Wo with
-/// Ho = (H − 1)·s − 2p + K. Implemented as one matrix product + col2im over the whole batch.
+/// Ho = (H − 1)·s − 2p + K. Implemented as one matrix product + col2im over the whole batch; at
+/// bf16, where bf16::transposesImplicitly, as one implicit product per output phase.
 class ConvTranspose2d : public Layer {
   public:
     ConvTranspose2d(int inChannels, int outChannels, int kernel, int stride, int pad);
@@ -31,8 +32,9 @@ class ConvTranspose2d : public Layer {
 
     int in_, out_, k_, stride_, pad_;
     std::vector<float> weight_, bias_, weightGrad_, biasGrad_;
-    FloatBuffer cols_, channelMajor_;   // scratch
-    bf16::PackedWeights packedWeight_;  // Wᵀ (Cout·K·K × Cin) as pair rows
+    FloatBuffer cols_, channelMajor_;    // scratch
+    bf16::PackedWeights packedWeight_;   // Wᵀ (Cout·K·K × Cin) as pair rows
+    bf16::PackedWeights packedFilters_;  // per output phase (bf16_transposed_convolution.h)
 };
 
 }  // namespace calligraphy::nn

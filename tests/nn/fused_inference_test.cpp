@@ -16,6 +16,7 @@
 #include "nn/activations.h"
 #include "nn/bf16_convolution.h"
 #include "nn/bf16_gemm.h"
+#include "nn/bf16_transposed_convolution.h"
 #include "nn/bf16_unfold.h"
 #include "nn/conv2d.h"
 #include "nn/conv_transpose2d.h"
@@ -256,8 +257,8 @@ TEST_P(ImplicitConvolution, AgreesWithTheUnfoldedProductOnEveryTilingEdge) {
     EXPECT_EQ(filterPairs, rows / 2);
     const auto convolve = [&] {
         std::vector<float> result(static_cast<std::size_t>(c.batch) * c.filters * spatial, -9.0f);
-        bf16::convolve(input.data(), c.batch, g, c.filters, filterPairs, filters.data(),
-                       bias.data(), true, result.data());
+        bf16::convolve(input.data(), c.batch, g, c.filters, filters.data(), bias.data(), true,
+                       result.data());
         return result;
     };
     ::setenv("CALLIGRAPHY_THREADS", "1", 1);
@@ -293,5 +294,62 @@ INSTANTIATE_TEST_SUITE_P(Geometries, ImplicitConvolution,
                                            ConvolutionCase{6, 8, 5, 2, 2, 33, 3},
                                            ConvolutionCase{34, 5, 3, 1, 1, 40, 2},
                                            ConvolutionCase{16, 14, 3, 2, 1, 32, 7}));
+
+}  // namespace
+
+namespace {
+
+struct TransposedCase {
+    int inChannels, side, outChannels, kernel, stride, pad, batch;
+};
+
+class ImplicitTransposedConvolution : public ::testing::TestWithParam<TransposedCase> {};
+
+// The phases against the layer's fp32 forward pass (unfolded product + fold): every output
+// written once, by the right taps. bf16 operands keep about 3 digits; a wrong tap or phase is
+// off by the size of the values.
+TEST_P(ImplicitTransposedConvolution, AgreesWithTheFp32LayerOnEveryPhase) {
+    SKIP_WITHOUT_BF16();
+    const TransposedCase c = GetParam();
+    ConvTranspose2d layer(c.inChannels, c.outChannels, c.kernel, c.stride, c.pad);
+    Random random(static_cast<std::uint64_t>(c.inChannels * 17 + c.outChannels + c.kernel));
+    for (const Parameter& parameter : layer.parameters()) {
+        for (float& v : *parameter.value) {
+            v = static_cast<float>(random.uniform(-0.3, 0.3));
+        }
+    }
+    Tensor input({c.batch, c.inChannels, c.side, c.side});
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        input[i] = static_cast<float>(random.uniform());
+    }
+    Tensor exact, fused, again;
+    layer.forward(input, exact);
+    activate(Activation::Relu, exact.data(), exact.data(), exact.size());
+    const Shape out = exact.shape();
+    ASSERT_TRUE(bf16::transposesImplicitly(
+        {c.inChannels, c.side, c.side, c.outChannels, out.h, out.w, c.kernel, c.stride, c.pad}));
+    ::setenv("CALLIGRAPHY_THREADS", "1", 1);
+    layer.inferActivated(input, fused, Precision::Bf16, Activation::Relu);
+    ::setenv("CALLIGRAPHY_THREADS", "2", 1);
+    layer.inferActivated(input, again, Precision::Bf16, Activation::Relu);
+    ::unsetenv("CALLIGRAPHY_THREADS");
+    ASSERT_EQ(fused.shape(), out);
+    EXPECT_TRUE(sameBits(fused.data(), again.data(), fused.size()));
+    double largest = 0, scale = 0;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+        largest = std::max(largest, std::abs(double{fused[i]} - exact[i]));
+        scale = std::max(scale, std::abs(double{exact[i]}));
+    }
+    EXPECT_GT(scale, 0.1);
+    EXPECT_LT(largest / scale, 1e-2);
+}
+
+// The decoder's two (4 → 7 with k3, 7 → 14 with k4), strides 1 to 3, pads 0 to 2, output
+// channels short of, at and past a panel of 32.
+INSTANTIATE_TEST_SUITE_P(
+    Geometries, ImplicitTransposedConvolution,
+    ::testing::Values(TransposedCase{128, 4, 64, 3, 2, 1, 3}, TransposedCase{64, 7, 32, 4, 2, 1, 2},
+                      TransposedCase{2, 5, 16, 3, 1, 0, 1}, TransposedCase{6, 4, 33, 5, 2, 2, 3},
+                      TransposedCase{4, 3, 40, 3, 3, 1, 2}, TransposedCase{34, 6, 17, 4, 2, 0, 5}));
 
 }  // namespace
