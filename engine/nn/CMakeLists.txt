@@ -7,7 +7,6 @@ calligraphy_engine_module(SOURCES
   bf16_gemm.cpp
   bf16_implicit_product.cpp
   bf16_transposed_convolution.cpp
-  bf16_unfold.cpp
   conv2d.cpp
   conv_transpose2d.cpp
   dense.cpp

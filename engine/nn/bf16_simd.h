@@ -1,6 +1,6 @@
 #pragma once
 
-// Building blocks of the bf16 kernels (bf16_gemm.cpp, bf16_unfold.cpp, bf16_convolution.cpp),
+// Building blocks of the bf16 kernels (bf16_gemm.cpp, bf16_implicit_product.cpp),
 // compiled for AVX512_BF16 function by function; only called where bf16::cpuSupported().
 
 #include <immintrin.h>

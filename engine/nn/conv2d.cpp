@@ -4,7 +4,6 @@
 
 #include "nn/batch_chunks.h"
 #include "nn/bf16_convolution.h"
-#include "nn/bf16_unfold.h"
 #include "nn/gemm.h"
 
 namespace calligraphy::nn {
@@ -79,7 +78,8 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision, Activ
         static thread_local FloatBuffer cols, product;
         static thread_local bf16::WordBuffer packedCols;
         const int columns = count * spatial;
-        const float* images = input.data() + first * inputItem;
+        cols.resize(static_cast<std::size_t>(rows) * columns);
+        im2col(input.data() + first * inputItem, count, g, cols.data());
         float* target = output.data() + first * outputItem;
         if (packedWeight != nullptr) {
             // Straight into the batch's layout, bias and ReLU on the way (one run per image).
@@ -90,13 +90,7 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision, Activ
             store.relu = activation == Activation::Relu;
             store.run = spatial;
             store.runStride = static_cast<std::ptrdiff_t>(outputItem);
-            if (bf16::unfoldsToPanels(g)) {
-                bf16::unfoldToPanels(images, count, g, packedCols);
-            } else {
-                cols.resize(static_cast<std::size_t>(rows) * columns);
-                im2col(images, count, g, cols.data());
-                bf16::packPanels(cols.data(), columns, false, rows, columns, packedCols);
-            }
+            bf16::packPanels(cols.data(), columns, false, rows, columns, packedCols);
             bf16::multiply(out_, columns, packedWeight_.pairs(), packedWeight, packedCols.data(),
                            store);
             if (!store.relu) {
@@ -104,8 +98,6 @@ void Conv2d::run(const Tensor& input, Tensor& output, Precision precision, Activ
             }
             return;
         }
-        cols.resize(static_cast<std::size_t>(rows) * columns);
-        im2col(images, count, g, cols.data());
         // product (F × count·spatial) = W (F × C·K·K) · cols, starting from the bias.
         product.resize(static_cast<std::size_t>(out_) * columns);
         for (int f = 0; f < out_; ++f) {

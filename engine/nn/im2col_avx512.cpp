@@ -14,13 +14,24 @@
 
 namespace calligraphy::nn::avx512 {
 
-PaddedLayout::PaddedLayout(const ConvGeometry& g)
-    : rows((g.outHeight - 1) * g.stride + g.kernel),
-      reached((g.outWidth - 1) * g.stride + g.kernel),
-      heldRows(std::max(0, std::min(g.height, rows - g.pad))),
-      heldColumns(std::max(0, std::min(g.width, reached - g.pad))) {}
-
 namespace {
+
+// A padded map: the rows and columns the kernel reaches, 32 floats a row, the padding zero.
+constexpr int kRowFloats = 32;
+
+struct PaddedLayout {
+    int rows;                   // (outHeight − 1)·stride + kernel
+    int reached;                // columns the kernel reaches: (outWidth − 1)·stride + kernel
+    int heldRows, heldColumns;  // of the map, at (pad, pad)
+
+    explicit PaddedLayout(const ConvGeometry& g)
+        : rows((g.outHeight - 1) * g.stride + g.kernel),
+          reached((g.outWidth - 1) * g.stride + g.kernel),
+          heldRows(std::max(0, std::min(g.height, rows - g.pad))),
+          heldColumns(std::max(0, std::min(g.width, reached - g.pad))) {}
+
+    std::size_t floats() const { return static_cast<std::size_t>(rows) * kRowFloats; }
+};
 
 // One buffer a thread, 64-byte aligned for the row loads.
 float* paddedBuffer(std::size_t floats) {

@@ -11,18 +11,6 @@
 /// definitions).
 namespace calligraphy::nn::avx512 {
 
-/// A padded map: the rows and columns the kernel reaches, 32 floats a row, the padding zero.
-inline constexpr int kRowFloats = 32;
-
-struct PaddedLayout {
-    int rows;                   ///< (outHeight − 1)·stride + kernel
-    int reached;                ///< columns the kernel reaches: (outWidth − 1)·stride + kernel
-    int heldRows, heldColumns;  ///< of the map, at (pad, pad)
-
-    explicit PaddedLayout(const ConvGeometry& g);
-    std::size_t floats() const { return static_cast<std::size_t>(rows) * kRowFloats; }
-};
-
 /// Whether this CPU runs these and `g` fits them: the map row that the kernel reaches,
 /// (outWidth − 1)·stride + kernel, at most 32 floats, and an output row at most 16.
 bool fits(const ConvGeometry& g);

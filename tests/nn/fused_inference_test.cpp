@@ -1,7 +1,7 @@
 // Inference with the work of several passes done in one (nn/activation.h, bf16::ProductStore,
-// nn/bf16_unfold.h): each fused path against the separate passes it replaces, to the bit —
-// the learner's scores must not change with the way they are computed — and our sigmoid
-// against libm's.
+// the implicit convolutions of nn/bf16_convolution.h and nn/bf16_transposed_convolution.h):
+// each fused path against the separate passes it replaces — to the bit where the sums are the
+// same, to fp32 rounding where their order changes — and our sigmoid against libm's.
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,6 @@
 #include "nn/bf16_convolution.h"
 #include "nn/bf16_gemm.h"
 #include "nn/bf16_transposed_convolution.h"
-#include "nn/bf16_unfold.h"
 #include "nn/conv2d.h"
 #include "nn/conv_transpose2d.h"
 #include "nn/dense.h"
@@ -116,44 +115,6 @@ TEST(FusedProductStore, BiasesReluAndRunsGiveTheBitsOfSeparatePasses) {
     dense.columnBias = columnBias.data();
     bf16::multiply(m, n, pairs, packedA.data(), packedB.data(), dense);
     EXPECT_TRUE(sameBits(expected.data(), fused.data(), expected.size()));
-}
-
-struct UnfoldCase {
-    int channels, side, kernel, stride, pad, batch;
-};
-
-class UnfoldToPanels : public ::testing::TestWithParam<UnfoldCase> {};
-
-TEST_P(UnfoldToPanels, GivesTheWordsOfIm2colThenPackPanels) {
-    SKIP_WITHOUT_BF16();
-    const UnfoldCase c = GetParam();
-    const int out = (c.side + 2 * c.pad - c.kernel) / c.stride + 1;
-    const ConvGeometry g{c.channels, c.side, c.side, c.kernel, c.stride, c.pad, out, out};
-    ASSERT_TRUE(bf16::unfoldsToPanels(g));
-    Random random(static_cast<std::uint64_t>(c.channels * 31 + c.batch));
-    const std::vector<float> input = uniformValues(
-        static_cast<std::size_t>(c.batch) * c.channels * c.side * c.side, random, 0, 1);
-    const int rows = c.channels * c.kernel * c.kernel, columns = c.batch * out * out;
-    std::vector<float> cols(static_cast<std::size_t>(rows) * columns);
-    im2col(input.data(), c.batch, g, cols.data());
-    bf16::WordBuffer expected, direct(7, 0xDEADBEEF);
-    bf16::packPanels(cols.data(), columns, false, rows, columns, expected);
-    bf16::unfoldToPanels(input.data(), c.batch, g, direct);
-    ASSERT_EQ(direct.size(), expected.size());
-    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), direct.begin()));
-}
-
-// The auto-encoder's three convolutions (28 → 14 → 7 → 4), at batch sizes whose columns end
-// inside a panel, on a panel's edge, and with images straddling panels.
-INSTANTIATE_TEST_SUITE_P(
-    AutoEncoderConvolutions, UnfoldToPanels,
-    ::testing::Values(UnfoldCase{1, 28, 4, 2, 1, 1}, UnfoldCase{1, 28, 4, 2, 1, 3},
-                      UnfoldCase{32, 14, 4, 2, 1, 1}, UnfoldCase{32, 14, 4, 2, 1, 7},
-                      UnfoldCase{64, 7, 4, 2, 2, 2}, UnfoldCase{64, 7, 4, 2, 2, 5}));
-
-TEST(UnfoldToPanels, OddKernelsAndStridesKeepThePackingPath) {
-    EXPECT_FALSE(bf16::unfoldsToPanels({16, 14, 14, 3, 2, 1, 7, 7}));  // the classifier's
-    EXPECT_FALSE(bf16::unfoldsToPanels({1, 28, 28, 4, 1, 1, 27, 27}));
 }
 
 // Table 1's auto-encoder shape, small weights of both signs so that every ReLU has work.
