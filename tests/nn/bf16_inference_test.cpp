@@ -17,16 +17,12 @@
 #include "nn/conv_transpose2d.h"
 #include "nn/dense.h"
 #include "nn/precision.h"
+#include "support/thread_count.h"
 
 using namespace calligraphy;
 using namespace calligraphy::nn;
 
 namespace {
-
-#define SKIP_WITHOUT_BF16()                            \
-    if (!bf16::cpuSupported()) {                       \
-        GTEST_SKIP() << "this CPU has no AVX512_BF16"; \
-    }
 
 // Values of the form j/8 with |j| ≤ 16 are exact in bf16, and so are their products and sums
 // of a few hundred of them in fp32: the kernel must then match double arithmetic exactly.
@@ -127,11 +123,7 @@ TEST(Bf16Product, SameBitsOnOneThreadAsOnTwo) {
         bf16::multiply(m, n, pairs, packedA.data(), packedB.data(), 0.0f, c.data(), n);
         return c;
     };
-    ::setenv("CALLIGRAPHY_THREADS", "1", 1);
-    const std::vector<float> one = product();
-    ::setenv("CALLIGRAPHY_THREADS", "2", 1);
-    const std::vector<float> two = product();
-    ::unsetenv("CALLIGRAPHY_THREADS");
+    const auto [one, two] = calligraphy::testing::onOneThreadThenTwo(product);
     EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(float)));
 }
 

@@ -22,16 +22,12 @@
 #include "nn/dense.h"
 #include "nn/im2col.h"
 #include "nn/sequential.h"
+#include "support/thread_count.h"
 
 using namespace calligraphy;
 using namespace calligraphy::nn;
 
 namespace {
-
-#define SKIP_WITHOUT_BF16()                            \
-    if (!bf16::cpuSupported()) {                       \
-        GTEST_SKIP() << "this CPU has no AVX512_BF16"; \
-    }
 
 std::vector<float> uniformValues(std::size_t count, Random& random, double low = -1,
                                  double high = 1) {
@@ -222,11 +218,7 @@ TEST_P(ImplicitConvolution, AgreesWithTheUnfoldedProductOnEveryTilingEdge) {
                        result.data());
         return result;
     };
-    ::setenv("CALLIGRAPHY_THREADS", "1", 1);
-    const std::vector<float> one = convolve();
-    ::setenv("CALLIGRAPHY_THREADS", "2", 1);
-    const std::vector<float> two = convolve();
-    ::unsetenv("CALLIGRAPHY_THREADS");
+    const auto [one, two] = calligraphy::testing::onOneThreadThenTwo(convolve);
     EXPECT_TRUE(sameBits(one.data(), two.data(), one.size()));
     double largest = 0;
     int positive = 0;
@@ -283,17 +275,17 @@ TEST_P(ImplicitTransposedConvolution, AgreesWithTheFp32LayerOnEveryPhase) {
     for (std::size_t i = 0; i < input.size(); ++i) {
         input[i] = static_cast<float>(random.uniform());
     }
-    Tensor exact, fused, again;
+    Tensor exact;
     layer.forward(input, exact);
     activate(Activation::Relu, exact.data(), exact.data(), exact.size());
     const Shape out = exact.shape();
     ASSERT_TRUE(bf16::transposesImplicitly(
         {c.inChannels, c.side, c.side, c.outChannels, out.h, out.w, c.kernel, c.stride, c.pad}));
-    ::setenv("CALLIGRAPHY_THREADS", "1", 1);
-    layer.inferActivated(input, fused, Precision::Bf16, Activation::Relu);
-    ::setenv("CALLIGRAPHY_THREADS", "2", 1);
-    layer.inferActivated(input, again, Precision::Bf16, Activation::Relu);
-    ::unsetenv("CALLIGRAPHY_THREADS");
+    const auto [fused, again] = calligraphy::testing::onOneThreadThenTwo([&] {
+        Tensor output;
+        layer.inferActivated(input, output, Precision::Bf16, Activation::Relu);
+        return output;
+    });
     ASSERT_EQ(fused.shape(), out);
     EXPECT_TRUE(sameBits(fused.data(), again.data(), fused.size()));
     double largest = 0, scale = 0;
