@@ -67,7 +67,7 @@ CALLIGRAPHY_BF16_TARGET void packPanelsRowMajor(const float* b, int ldb, int k, 
 // 49 or 196 positions here) at most three.
 struct HalfPanel {
     __mmask16 lanes = 0;  // the half's columns that exist
-    int pieces = 0;
+    int pieces = 0;       // mask and offset hold `pieces` entries, no more
     __mmask16 mask[kHalf];
     std::ptrdiff_t offset[kHalf];
 };
@@ -134,9 +134,9 @@ CALLIGRAPHY_BF16_TARGET void multiplyTile(int pairs, const std::uint32_t* a, int
         for (int h = 0; h < 2; ++h) {
             const HalfPanel& half = halves[h];
             __m512 value = acc[r][h];
-            if (store.accumulate) {  // no runs (multiply() checks): one piece
-                value = _mm512_add_ps(value,
-                                      _mm512_maskz_loadu_ps(half.mask[0], start + half.offset[0]));
+            if (store.accumulate) {  // no runs (multiply() checks): the half's own lanes
+                value = _mm512_add_ps(
+                    value, _mm512_maskz_loadu_ps(half.lanes, start + column + h * kHalf));
             }
             if (store.rowBias != nullptr) {
                 value = _mm512_add_ps(value, _mm512_set1_ps(store.rowBias[row + r]));
