@@ -16,9 +16,9 @@ class Sequential {
     const Tensor& forward(const Tensor& input);
     /// The output alone, for inference: no activations are kept (no backward() may follow),
     /// an activation after a layer is applied by that layer as it stores its output
-    /// (Layer::inferActivated), and other elementwise layers run in place. At fp32 the same values as forward(); at bf16 the
-    /// matrix products round their operands to bf16 (nn/precision.h). Valid until the next
-    /// infer().
+    /// (Layer::inferActivated), and other elementwise layers run in place. At fp32 the same values
+    /// as forward(); at bf16 the matrix products round their operands to bf16 (nn/precision.h).
+    /// Valid until the next infer().
     const Tensor& infer(const Tensor& input, Precision precision = Precision::Fp32);
     /// Back-propagates dL/d(output of the last forward()) and accumulates parameter gradients.
     /// Returns dL/d(input).
