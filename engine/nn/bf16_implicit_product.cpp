@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 
 #include "core/parallel.h"
 #include "nn/bf16_gemm.h"
@@ -38,10 +39,80 @@ CALLIGRAPHY_BF16_TARGET void padImage(const float* image, int inHeight, int inWi
     }
 }
 
+// Where a tile's rows land, as runs of rows whose outputs lie `step` floats apart: a
+// convolution's positions are consecutive within an image (step 1), a transposed convolution's
+// phase takes every stride-th (step 2 for the auto-encoder's decoder). The kernel stores each
+// run of each channel with one masked store: a scatter per row, which this replaced, took
+// about 70 cycles for 16 lanes here — a fifth of the middle layers' time. Any layout works
+// (at worst, runs of one row).
+struct TileRuns {
+    int step = 1;  ///< 1 or 2
+    int count = 0;
+    std::uintptr_t origin[kRowTile];  ///< where the run's row 0 would land (may precede it)
+    __mmask16 lanes[kRowTile];        ///< the lanes of the run's rows, rows spread by `step`
+};
+
 struct TileRows {
     const std::uint32_t* start[kRowTile];
     float* output[kRowTile];
+    TileRuns runs;
 };
+
+TileRuns findRuns(float* const (&output)[kRowTile], int count) {
+    TileRuns runs;
+    for (int r = 1; r < count; ++r) {
+        const std::ptrdiff_t step = output[r] - output[r - 1];
+        if (step == 1 || step == 2) {
+            runs.step = static_cast<int>(step);
+            break;
+        }
+    }
+    for (int r = 0; r < count; ++r) {
+        if (r == 0 || output[r] - output[r - 1] != runs.step) {
+            // As an address, not a pointer: it may lie before the output's first element.
+            runs.origin[runs.count] = reinterpret_cast<std::uintptr_t>(output[r]) -
+                                      static_cast<std::uintptr_t>(r * runs.step) * sizeof(float);
+            runs.lanes[runs.count] = 0;
+            ++runs.count;
+        }
+        runs.lanes[runs.count - 1] =
+            static_cast<__mmask16>(runs.lanes[runs.count - 1] | (1u << (r * runs.step)));
+    }
+    return runs;
+}
+
+// Stores the 8 rows × 16 channels `values` (row r: position r, lane j: channel firstChannel + j,
+// `channels` lanes real) run by run.
+CALLIGRAPHY_BF16_TARGET inline void storeRuns(const TileRuns& runs,
+                                              const __m512 (&values)[kRowTile],
+                                              std::ptrdiff_t firstChannel, __mmask16 channels,
+                                              int outputStride) {
+    __m512 columns[kRowTile];
+    simd::transposeRows(values, columns);
+    // Step 2: lane 2r ← row r of the pair's low or high column.
+    const __m512i spread[2] = {
+        _mm512_setr_epi32(0, 0, 1, 0, 2, 0, 3, 0, 4, 0, 5, 0, 6, 0, 7, 0),
+        _mm512_setr_epi32(8, 0, 9, 0, 10, 0, 11, 0, 12, 0, 13, 0, 14, 0, 15, 0)};
+#pragma GCC unroll 16
+    for (int j = 0; j < kHalf; ++j) {
+        if (((channels >> j) & 1u) == 0) {
+            continue;
+        }
+        const __m512 pair = columns[j / 8 * 4 + j % 4];
+        const bool high = j % 8 >= 4;
+        // Channel j's rows r at lane r·step.
+        const __m512 spaced = runs.step == 2
+                                  ? _mm512_maskz_permutexvar_ps(0x5555, spread[high], pair)
+                              : high ? _mm512_maskz_shuffle_f32x4(0xFFFF, pair, pair, 0xEE)
+                                     : pair;
+        const std::size_t offset =
+            static_cast<std::size_t>(firstChannel + j) * static_cast<std::size_t>(outputStride);
+        for (int k = 0; k < runs.count; ++k) {
+            _mm512_mask_storeu_ps(reinterpret_cast<float*>(runs.origin[k]) + offset, runs.lanes[k],
+                                  spaced);
+        }
+    }
+}
 
 // `Rows` output positions × one panel of 32 output channels (`lanes` of each half real).
 template <int Rows>
@@ -75,28 +146,24 @@ CALLIGRAPHY_BF16_TARGET void tile(const Product& product, const TileRows& rows,
             }
         }
     }
-    // Lane j of half h is output channel `channel + 16h + j`, outputStride floats apart.
-    alignas(64) std::array<int, kHalf> stride{};
-    for (int j = 0; j < kHalf; ++j) {
-        stride[static_cast<std::size_t>(j)] = j * product.outputStride;
-    }
-    const __m512i index = _mm512_load_si512(stride.data());
     __m512 biases[2];
     for (int h = 0; h < 2; ++h) {
         biases[h] = _mm512_maskz_loadu_ps(lanes[h], product.bias + channel + h * kHalf);
     }
+    for (int h = 0; h < 2; ++h) {
+        __m512 values[kRowTile];
 #pragma GCC unroll 8
-    for (int r = 0; r < Rows; ++r) {
-#pragma GCC unroll 2
-        for (int h = 0; h < 2; ++h) {
-            __m512 value = _mm512_add_ps(acc[r][h], biases[h]);
-            if (product.relu) {  // zero-masked: GCC 12's plain max trips -Wmaybe-uninitialized
-                value = _mm512_maskz_max_ps(0xFFFF, value, _mm512_setzero_ps());
-            }
-            float* base = rows.output[r] +
-                          static_cast<std::ptrdiff_t>(channel + h * kHalf) * product.outputStride;
-            _mm512_mask_i32scatter_ps(base, lanes[h], index, value, 4);
+        for (int r = 0; r < kRowTile; ++r) {
+            values[r] = _mm512_setzero_ps();  // rows past `Rows` belong to no run
         }
+#pragma GCC unroll 8
+        for (int r = 0; r < Rows; ++r) {
+            values[r] = _mm512_add_ps(acc[r][h], biases[h]);
+            if (product.relu) {  // zero-masked: GCC 12's plain max trips -Wmaybe-uninitialized
+                values[r] = _mm512_maskz_max_ps(0xFFFF, values[r], _mm512_setzero_ps());
+            }
+        }
+        storeRuns(rows.runs, values, channel + h * kHalf, lanes[h], product.outputStride);
     }
 }
 
@@ -145,6 +212,7 @@ void run(const Product& product, int positions, const PositionAt& at) {
                 for (int r = 0; r < count; ++r) {
                     at(first + r, rows.start[r], rows.output[r]);
                 }
+                rows.runs = findRuns(rows.output, count);
                 for (int q = 0; q < panels; ++q) {
                     const int channel = q * kPanelColumns;
                     const __mmask16 lanes[2] = {laneMask(product.outputs - channel),

@@ -2,7 +2,7 @@
 
 // The machinery of the implicit bf16 products (bf16_convolution.h): images rounded into a
 // padded copy with a word per channel pair, and the kernel that broadcasts an output
-// position's runs of pairs from it against packed filters and scatters its tile into NCHW.
+// position's runs of pairs from it against packed filters and stores its tile into NCHW.
 
 #include <cstddef>
 #include <cstdint>
