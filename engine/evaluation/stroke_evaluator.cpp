@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "evaluation/stroke_score.h"
 
 namespace calligraphy {
@@ -56,10 +57,16 @@ std::vector<double> StrokeEvaluator::score(const std::vector<GrayImage>& images,
         nn::Tensor& batch = batch_;
         imagesToBatch(images, first, count, batch);
         const nn::Tensor& reconstruction = autoEncoder_.reconstruct(batch, precision);
-        for (std::size_t i = 0; i < count; ++i) {
-            scores.push_back(strokeScore(batch.item(static_cast<int>(i)),
-                                         reconstruction.item(static_cast<int>(i)), kPixels));
-        }
+        // On both cores (a generation's 480 scores on one were ~1 % of it, the other idle).
+        const std::size_t offset = scores.size();
+        scores.resize(offset + count);
+        parallelFor(
+            count,
+            [&](std::size_t i) {
+                scores[offset + i] = strokeScore(batch.item(static_cast<int>(i)),
+                                                 reconstruction.item(static_cast<int>(i)), kPixels);
+            },
+            kPixels);
     }
     return scores;
 }

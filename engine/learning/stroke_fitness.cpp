@@ -167,13 +167,15 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
         Random random(base ^ mix64(s));
         const StrokeTrajectory trajectory = sampleTrajectory(models[s / l], order_, random);
         try {
-            WrittenStroke stroke = writer_.write(trajectory, random.next());
+            // One spline for the writing and the motion measure.
+            const SmoothPath path(orderedPoints(trajectory));
+            WrittenStroke stroke = writer_.writeAlong(trajectory, path, random.next());
             written[s] = stroke.blank ? 0 : 1;
             images[s] = std::move(stroke.scored);
             measures[s].inkWidthMm = stroke.inkWidthMm;
             measures[s].inkHeightMm = stroke.inkHeightMm;
             if (guide_.priors != nullptr && written[s]) {
-                const StrokeMotion motion = measureStrokeMotion(trajectory, writer_.setup());
+                const StrokeMotion motion = measureStrokeMotion(path, writer_.setup());
                 measures[s].strokeWidthMm = motion.strokeWidthMm;
                 measures[s].peakWidthMm = motion.peakWidthMm;
                 measures[s].retrace = motion.retrace();
@@ -243,24 +245,30 @@ std::vector<double> StrokeFitness::fitnessFrom(const std::vector<std::vector<dou
     lastPerCandidate_ = perCandidate;
     const std::size_t l = static_cast<std::size_t>(perCandidate);
     std::vector<double> fitness(candidates.size(), 0.0);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        std::vector<double> qualities;
-        for (std::size_t k = 0; k < l; ++k) {
-            qualities.push_back(measures[i * l + k].quality);
-        }
-        if (kind_ == FitnessKind::Class) {
-            const std::vector<GrayImage> own(
-                lastImages_.begin() + static_cast<std::ptrdiff_t>(i * l),
-                lastImages_.begin() + static_cast<std::ptrdiff_t>((i + 1) * l));
-            fitness[i] = classModelFitness(qualities, meanPairwiseDifference(own), *guide_.priors);
-        } else {
-            double sum = 0;
-            for (const double q : qualities) {
-                sum += q;
+    // Per candidate, on both cores: the class fitness compares its l images pairwise, which
+    // on one thread left the other core idle for ~2 % of a generation.
+    parallelFor(
+        candidates.size(),
+        [&](std::size_t i) {
+            std::vector<double> qualities;
+            for (std::size_t k = 0; k < l; ++k) {
+                qualities.push_back(measures[i * l + k].quality);
             }
-            fitness[i] = sum / static_cast<double>(l);  // Eq. 14's expectation, l samples
-        }
-    }
+            if (kind_ == FitnessKind::Class) {
+                const std::vector<GrayImage> own(
+                    lastImages_.begin() + static_cast<std::ptrdiff_t>(i * l),
+                    lastImages_.begin() + static_cast<std::ptrdiff_t>((i + 1) * l));
+                fitness[i] =
+                    classModelFitness(qualities, meanPairwiseDifference(own), *guide_.priors);
+            } else {
+                double sum = 0;
+                for (const double q : qualities) {
+                    sum += q;
+                }
+                fitness[i] = sum / static_cast<double>(l);  // Eq. 14's expectation, l samples
+            }
+        },
+        l * 28 * 28 * l);
     return fitness;
 }
 

@@ -261,7 +261,10 @@ double peakWidthExcess(double peakWidthMm, const StrokePriors& priors, double ma
 }
 
 StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const WritingSetup& setup) {
-    const SmoothPath path(orderedPoints(trajectory));
+    return measureStrokeMotion(SmoothPath(orderedPoints(trajectory)), setup);
+}
+
+StrokeMotion measureStrokeMotion(const SmoothPath& path, const WritingSetup& setup) {
     const StrokeToBoard& mapping = setup.mapping;
     std::vector<double> x(kMotionSamples), y(kMotionSamples), radius(kMotionSamples),
         arc(kMotionSamples);

@@ -6,6 +6,7 @@
 #include "robot/writing_setup.h"
 #include "strokes/stroke_class.h"
 #include "strokes/stroke_dataset.h"
+#include "trajectory/smooth_path.h"
 #include "trajectory/stroke_trajectory.h"
 
 namespace calligraphy {
@@ -96,5 +97,7 @@ struct StrokeMotion {
 /// Measures a trajectory as the writer's set-up would write it (the SmoothPath through its
 /// ordered points, Eq. 15 to millimetres, the brush's radius at each pressure).
 StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const WritingSetup& setup);
+/// The same on the trajectory's SmoothPath, already built (the learner writes along it too).
+StrokeMotion measureStrokeMotion(const SmoothPath& path, const WritingSetup& setup);
 
 }  // namespace calligraphy

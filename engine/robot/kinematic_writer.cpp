@@ -51,7 +51,16 @@ KinematicWriter::KinematicWriter(const WritingSetup& setup, int supersampling)
 
 WrittenStroke KinematicWriter::write(const StrokeTrajectory& trajectory, std::uint64_t) const {
     validateTrajectory(trajectory);
-    const SmoothPath path(orderedPoints(trajectory));
+    return writePath(SmoothPath(orderedPoints(trajectory)));
+}
+
+WrittenStroke KinematicWriter::writeAlong(const StrokeTrajectory& trajectory,
+                                          const SmoothPath& path, std::uint64_t) const {
+    validateTrajectory(trajectory);
+    return writePath(path);
+}
+
+WrittenStroke KinematicWriter::writePath(const SmoothPath& path) const {
     const StrokeToBoard& mapping = setup_.mapping;
     const BrushModel& brush = setup_.brush;
     const NormalizationSpec spec;

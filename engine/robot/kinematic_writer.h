@@ -23,8 +23,12 @@ class KinematicWriter : public StrokeWriter {
     const WritingSetup& setup() const override { return setup_; }
     /// `raw` is the supersampled canvas (28k × 28k) the scored image is averaged from.
     WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const override;
+    WrittenStroke writeAlong(const StrokeTrajectory& trajectory, const SmoothPath& path,
+                             std::uint64_t seed) const override;
 
   private:
+    WrittenStroke writePath(const SmoothPath& path) const;
+
     WritingSetup setup_;
     int supersampling_;
 };

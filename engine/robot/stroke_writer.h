@@ -8,6 +8,7 @@
 #include "core/gray_image.h"
 #include "robot/arm_simulation.h"
 #include "robot/writing_setup.h"
+#include "trajectory/smooth_path.h"
 #include "trajectory/stroke_trajectory.h"
 
 namespace calligraphy {
@@ -49,6 +50,14 @@ class StrokeWriter {
     /// Validates the trajectory (InputError naming the bad point; see validateTrajectory) and
     /// writes it. `seed` drives the camera's sensor noise (the kinematic writer has none).
     virtual WrittenStroke write(const StrokeTrajectory& trajectory, std::uint64_t seed) const = 0;
+    /// The same, along `path`, the trajectory's SmoothPath the caller already built (the
+    /// learner measures the stroke's motion on it too: the spline is built once, not twice).
+    /// Writers that need no more than the path use it; the default writes the trajectory.
+    virtual WrittenStroke writeAlong(const StrokeTrajectory& trajectory, const SmoothPath& path,
+                                     std::uint64_t seed) const {
+        (void)path;
+        return write(trajectory, seed);
+    }
 };
 
 /// A writer of the given kind; checks the set-up first (checkWritingSetup), so every valid
