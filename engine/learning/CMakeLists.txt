@@ -6,6 +6,7 @@ calligraphy_engine_module(SOURCES
   learned_styles.cpp
   path_genome.cpp
   learning_run_folder.cpp
+  median_table.cpp
   model_gallery.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
@@ -27,6 +28,10 @@ target_link_libraries(calligraphy_learning PRIVATE nlohmann_json::nlohmann_json)
 # (Its own flags make a precompiled header of the module's unusable: it parses the headers.)
 set_source_files_properties(stroke_priors.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno"
   SKIP_PRECOMPILE_HEADERS ON)
+# The same for the medians' distances, and no fused multiply-adds: the AVX-512 clone must round
+# every step as the scalar one does (GCC would contract dx·dx + dy·dy where AVX-512 has FMA).
+set_source_files_properties(median_table.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
 # Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
 calligraphy_precompile_headers(calligraphy_learning Eigen/Core nlohmann/json.hpp algorithm filesystem string
   vector)

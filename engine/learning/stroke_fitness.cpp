@@ -101,6 +101,11 @@ StrokeFitness::StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evalua
     }
 }
 
+void StrokeFitness::setGuide(const FitnessGuide& guide) {
+    guide_ = guide;
+    medians_ = guide.priors != nullptr ? MedianTable(guide.priors->medians) : MedianTable();
+}
+
 DeBounds classPathBounds(int points, const StrokePriors& priors, const WritingSetup& setup) {
     DeBounds bounds = pathGenomeBounds(points, strokeBoxScale(priors, setup.mapping.gamma),
                                        segmentHeadingRanges(priors, points));
@@ -179,7 +184,7 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
                 measures[s].strokeWidthMm = motion.strokeWidthMm;
                 measures[s].peakWidthMm = motion.peakWidthMm;
                 measures[s].retrace = motion.retrace();
-                measures[s].direction = directionAgreement(motion.shape, *guide_.priors);
+                measures[s].direction = medians_.directionAgreement(motion.shape);
                 measures[s].turning = totalTurning(motion.shape);
                 measures[s].slant = chordHeading(motion.shape);
             }

@@ -9,6 +9,7 @@
 #include "evaluation/stroke_evaluator.h"
 #include "evaluation/stroke_type_classifier.h"
 #include "learning/de_problem.h"
+#include "learning/median_table.h"
 #include "learning/stroke_priors.h"
 #include "learning/style_archive.h"
 #include "learning/trajectory_model.h"
@@ -116,7 +117,7 @@ class StrokeFitness : public DeProblem {
     /// The class fitness also needs setGuide() before the first fitness().
     StrokeFitness(const StrokeWriter& writer, StrokeEvaluator& evaluator, int points, int samples,
                   PointOrder order, FitnessKind kind = FitnessKind::Paper);
-    void setGuide(const FitnessGuide& guide) { guide_ = guide; }
+    void setGuide(const FitnessGuide& guide);
     FitnessKind kind() const { return kind_; }
 
     TrajectoryEncoding encoding() const { return trajectoryEncodingFor(kind_); }
@@ -175,6 +176,7 @@ class StrokeFitness : public DeProblem {
     PointOrder order_;
     FitnessKind kind_;
     FitnessGuide guide_;
+    MedianTable medians_;  ///< guide_.priors' medians, for every sample's direction
     std::vector<GrayImage> lastImages_;
     std::vector<SampleMeasure> lastMeasures_;
     int lastPerCandidate_ = 0;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/statistics.h"
+#include "learning/median_table.h"
 #include "learning/stroke_type_check.h"
 #include "robot/brush.h"
 #include "strokes/training_sets.h"
@@ -30,19 +31,6 @@ __attribute__((target_clones("avx512f", "default"))) int pointsWithin(
         hits += dx * dx + dy * dy < nearSquared ? 1 : 0;
     }
     return hits;
-}
-
-double shapeDistance(const PathShape& a, const PathShape& b, bool reversed) {
-    double sum = 0;
-    for (int i = 0; i < kShapePoints; ++i) {
-        const int j = reversed ? kShapePoints - 1 - i : i;
-        // sqrt, not hypot: the shapes are unit-sized, so nothing can overflow, and this runs
-        // 2 × 16 times per real median for every sample the class fitness scores.
-        const double dx = a.x[static_cast<std::size_t>(i)] - b.x[static_cast<std::size_t>(j)];
-        const double dy = a.y[static_cast<std::size_t>(i)] - b.y[static_cast<std::size_t>(j)];
-        sum += std::sqrt(dx * dx + dy * dy);
-    }
-    return sum;
 }
 
 // Twice the largest distance from a median point to the outline's edges: the stroke's widest
@@ -209,15 +197,7 @@ std::vector<HeadingRange> segmentHeadingRanges(const StrokePriors& priors, int p
 }
 
 double directionAgreement(const PathShape& shape, const StrokePriors& priors) {
-    if (priors.medians.empty()) {
-        return 1.0;
-    }
-    int forward = 0;
-    for (const PathShape& median : priors.medians) {
-        forward +=
-            shapeDistance(shape, median, false) <= shapeDistance(shape, median, true) ? 1 : 0;
-    }
-    return static_cast<double>(forward) / static_cast<double>(priors.medians.size());
+    return MedianTable(priors.medians).directionAgreement(shape);
 }
 
 double extentExcess(double widthMm, double heightMm, double strokeWidthMm,

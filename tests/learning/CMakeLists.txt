@@ -33,3 +33,6 @@ calligraphy_add_test(NAME stroke_type_cache_test LABELS unit
   SOURCES stroke_type_cache_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME style_archive_test LABELS unit
   SOURCES style_archive_test.cpp LIBS calligraphy_engine)
+
+calligraphy_add_test(NAME median_table_test LABELS unit
+  SOURCES median_table_test.cpp LIBS calligraphy_engine)
