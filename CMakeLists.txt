@@ -11,6 +11,8 @@ option(CALLIGRAPHY_BUILD_UI "Build the Qt studio (ui/ and the GUI half of app/)"
 option(CALLIGRAPHY_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
 option(CALLIGRAPHY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CALLIGRAPHY_FUZZ "Build only the engine and its libFuzzer harnesses (clang; the fuzz preset)" OFF)
+option(CALLIGRAPHY_SANITIZER_FUZZING
+  "With CALLIGRAPHY_SANITIZE (clang): also count coverage for libFuzzer and build the harnesses" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -27,6 +29,9 @@ add_subdirectory(engine)
 if(CALLIGRAPHY_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
+endif()
+if(CALLIGRAPHY_SANITIZE AND CALLIGRAPHY_SANITIZER_FUZZING)
+  add_subdirectory(tests/fuzz)  # CI's short fuzz run, from the sanitizer build's own engine
 endif()
 if(CALLIGRAPHY_BUILD_UI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Charts Svg LinguistTools Test)

@@ -33,6 +33,7 @@ phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude 
 # Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
 # replaying the saved regression inputs (README.md, "Reliability"). With a fixed seed: CI tries
 # the same inputs every run, so that no submission fails on a fault found by chance in a reader
-# it never touched (random exploration is the long runs' job: bash tools/fuzz.sh 3600).
-phase fuzz env FUZZ_SEED=1 bash tools/fuzz.sh 10
+# it never touched (random exploration is the long runs' job: bash tools/fuzz.sh 3600). The
+# harnesses come from the sanitizer build above (FUZZ_TREE=asan): no third engine build.
+phase fuzz env FUZZ_SEED=1 FUZZ_TREE=asan bash tools/fuzz.sh 10
 echo "build-and-test: all tests passed" >&2

@@ -8,8 +8,11 @@
 #
 # The corpora (build/fuzz/corpus/<harness>/) grow across runs: each run starts from what the
 # earlier ones found. FUZZ_SEED=N fixes libFuzzer's random seed (CI's run, from the seeds of a
-# clean clone, then tries the same inputs every time; unset, every run explores afresh). See
-# README.md, "Reliability".
+# clean clone, then tries the same inputs every time; unset, every run explores afresh).
+# FUZZ_TREE=asan runs the harnesses of the sanitizer build instead (the asan preset builds them
+# beside the tests, counting edges only: what CI's short run uses, so that it compiles the engine
+# once less); the default, fuzz, is the fully instrumented build for long runs. See README.md,
+# "Reliability".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,17 +23,22 @@ all=(dataset_file model_file checkpoint run_config trajectory_json learned_model
 harnesses=("${all[@]}")
 [[ $# -eq 0 ]] || harnesses=("$@")
 
-cmake --preset fuzz >/dev/null
-# The preset builds the harnesses and the seed maker with the engine modules they link
-# (target calligraphy_fuzzers); naming harnesses builds just those.
+tree=${FUZZ_TREE:-fuzz}
+case $tree in
+  fuzz) cmake --preset fuzz >/dev/null ;;
+  asan) [[ -f build/asan/CMakeCache.txt ]] || cmake --preset asan >/dev/null ;;
+  *) echo "fuzz: FUZZ_TREE must be fuzz or asan (got '$tree')" >&2; exit 2 ;;
+esac
+# Target calligraphy_fuzzers: the harnesses and the seed maker with the engine modules they
+# link; naming harnesses builds just those.
 if [[ $# -eq 0 ]]; then
-  cmake --build --preset fuzz
+  cmake --build --preset "$tree" --target calligraphy_fuzzers
 else
-  cmake --build --preset fuzz --target fuzz_seeds "${harnesses[@]/#/fuzz_}"
+  cmake --build --preset "$tree" --target fuzz_seeds "${harnesses[@]/#/fuzz_}"
 fi
 
-build=build/fuzz
-bin=$build/tests/fuzz
+build=build/fuzz  # the corpora, seeds and crashes, whichever tree runs
+bin=build/$tree/tests/fuzz
 seeds=$build/seeds
 rm -rf "$seeds"
 "$bin/fuzz_seeds" "$seeds"

@@ -4,6 +4,7 @@
 // refuse them only with InputError (exit status 2 at the command line); any other exception,
 // a crash, a sanitizer report, a leak or a timeout is a bug the fuzzer reports.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <unistd.h>
@@ -48,12 +50,28 @@ inline std::vector<std::uint8_t> resealed(std::vector<std::uint8_t> bytes) {
     return bytes;
 }
 
+/// The scratch files this process wrote, removed when it exits (libFuzzer ends a timed run
+/// with exit(): without this every run left its files in /tmp).
+struct ScratchFiles {
+    std::vector<std::filesystem::path> paths;
+    ~ScratchFiles() {
+        for (const std::filesystem::path& path : paths) {
+            std::error_code ignored;
+            std::filesystem::remove(path, ignored);
+        }
+    }
+};
+
 /// Readers that take a path get the bytes through a file of this process's own (on /tmp).
 inline std::filesystem::path writeScratch(const std::uint8_t* data, std::size_t size,
                                           const char* extension) {
     const std::filesystem::path path =
         std::filesystem::temp_directory_path() /
         ("calligraphy-fuzz-" + std::to_string(::getpid()) + extension);
+    static ScratchFiles written;
+    if (std::find(written.paths.begin(), written.paths.end(), path) == written.paths.end()) {
+        written.paths.push_back(path);
+    }
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (file == nullptr || std::fwrite(data, 1, size, file) != size) {
         std::abort();
