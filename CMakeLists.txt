@@ -19,6 +19,15 @@ include(GNUInstallDirs)
 include(CalligraphyCompileOptions)
 include(CalligraphyPrecompiledHeaders)
 
+# lld where installed (tools/setup.sh installs it): every test executable links the whole
+# engine, and relinking them all took GNU ld 40 s in the release build and 87 s in the
+# sanitizer build, lld 16 s and 19 s (2026-12-18, 2 cores).
+option(CALLIGRAPHY_USE_LLD "Link with lld when it is installed" ON)
+find_program(CALLIGRAPHY_LLD NAMES ld.lld)
+if(CALLIGRAPHY_USE_LLD AND CALLIGRAPHY_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 DEBIAN_PACKAGES=(
-  build-essential cmake ninja-build pkg-config git clang-format clang-14 libclang-rt-14-dev
+  build-essential cmake ninja-build pkg-config git clang-format clang-14 libclang-rt-14-dev lld
   qtbase5-dev qtbase5-dev-tools libqt5charts5-dev libqt5svg5-dev qttools5-dev qttools5-dev-tools
   libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev libbullet-dev nlohmann-json3-dev zlib1g-dev
   libopenblas-dev libopenblas0-pthread
