@@ -18,4 +18,7 @@ add_subdirectory(layering)
 if(CALLIGRAPHY_BUILD_UI)
   add_subdirectory(ui)
 endif()
-add_subdirectory(benchmarks)
+# Timings of a sanitizer build mean nothing: its benchmarks are not built.
+if(NOT CALLIGRAPHY_SANITIZE)
+  add_subdirectory(benchmarks)
+endif()
