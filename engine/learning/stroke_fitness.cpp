@@ -273,7 +273,7 @@ std::vector<double> StrokeFitness::fitnessFrom(const std::vector<std::vector<dou
                 fitness[i] = sum / static_cast<double>(l);  // Eq. 14's expectation, l samples
             }
         },
-        l * 28 * 28 * l);
+        kind_ == FitnessKind::Class ? l * l * 28 * 28 : l);  // the paper's: a mean of l
     return fitness;
 }
 

@@ -18,7 +18,12 @@ namespace {
 constexpr double kSamplesPerPixel = 1.25;
 
 // The mean of each factor×factor block: the supersampled canvas down to the scored image.
-GrayImage averageBlocks(const GrayImage& canvas, int factor) {
+// `Factor` > 0 fixes the factor at compile time (the default supersampling, 2, was 1.7 % of a
+// generation with the factor a variable: its inner loop scalar and unrolled by nothing);
+// the same sums in the same order either way.
+template <int Factor = 0>
+GrayImage averageBlocks(const GrayImage& canvas, int variableFactor) {
+    const int factor = Factor > 0 ? Factor : variableFactor;
     GrayImage result(canvas.width / factor, canvas.height / factor, 0.0f);
     const float weight = 1.0f / static_cast<float>(factor * factor);
     for (int y = 0; y < result.height; ++y) {
@@ -121,7 +126,7 @@ WrittenStroke KinematicWriter::writePath(const SmoothPath& path) const {
     frame.top = 0.5 * (ink.bottom + ink.top) + k * centreY / frame.pixelsPerMm;
     result.raw = GrayImage(k * spec.frameSize, k * spec.frameSize, 0.0f);
     brushPath.stamp(result.raw, frame);
-    result.scored = averageBlocks(result.raw, k);
+    result.scored = k == 2 ? averageBlocks<2>(result.raw, k) : averageBlocks(result.raw, k);
     return result;
 }
 
