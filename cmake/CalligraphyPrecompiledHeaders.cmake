@@ -1,7 +1,7 @@
 # Precompiled headers: the heavy third-party headers parsed once per target instead of once per
 # file. Eigen is in 130 of the 310 files, GoogleTest in every test, Qt Widgets in most of ui/;
-# parsing them is 1 to 4 s a file, up to half of its compile time (README.md, "Notes for
-# developers", has the figures). ON but in the fuzz preset, which compiles the engine without
+# parsing them is 1 to 4 s a file, up to half of its compile time (CONTRIBUTING.md, "CI", has the
+# figures). ON but in the fuzz preset, which compiles the engine without
 # them, so a file that relies on a header it does not include still fails to build there.
 option(CALLIGRAPHY_PRECOMPILE_HEADERS "Precompile the heavy third-party headers" ON)
 

@@ -12,8 +12,8 @@
 #   - An include that climbs out of a folder ("../…") would dodge the roots: the configure step
 #     refuses it.
 # Third-party libraries only a module's .cpp files use are PRIVATE to it, so their types never
-# reach a public header (DESIGN.md); the few headers that do speak them (core/opencv_image.h,
-# plot/plot_text.h) are named PRIVATE_HEADERS and are not installed.
+# reach a public header (CONTRIBUTING.md, "Dependency rules"); the few headers that do speak
+# them (core/opencv_image.h, plot/plot_text.h) are named PRIVATE_HEADERS and are not installed.
 include(GNUInstallDirs)
 set(CALLIGRAPHY_INCLUDE_ROOTS "${CMAKE_CURRENT_BINARY_DIR}/include-roots")
 set(CALLIGRAPHY_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/calligraphy")

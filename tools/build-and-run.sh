@@ -4,7 +4,7 @@
 #
 #   OUT=…      the run folder (default out/run)
 #   PRESET=…   quick (default: a few minutes on two cores) or paper (the paper's settings)
-#   CONFIG=…   a run configuration file instead of a preset (README, "The main job")
+#   CONFIG=…   a run configuration file instead of a preset (docs/configuration.md)
 #   RESUME=1   continue an interrupted run in OUT (Ctrl-C stops one cleanly, exit status 130)
 set -euo pipefail
 cd "$(dirname "$0")/.."

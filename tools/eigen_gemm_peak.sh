@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The machine's single-precision matrix-multiply peak as Eigen reaches it on large matrices,
 # compiled for this CPU (-march=native) with OpenMP on all cores — the yardstick the evaluator's
-# throughput is compared against (README, "Speed"). Not a test, not part of the build: a
+# throughput is compared against (docs/performance.md). Not a test, not part of the build: a
 # native build cannot be shipped, which is why the product uses OpenBLAS's run-time dispatch.
 set -euo pipefail
 work=$(mktemp -d)

@@ -11,8 +11,8 @@
 # clean clone, then tries the same inputs every time; unset, every run explores afresh).
 # FUZZ_TREE=asan runs the harnesses of the sanitizer build instead (the asan preset builds them
 # beside the tests, counting edges only: what CI's short run uses, so that it compiles the engine
-# once less); the default, fuzz, is the fully instrumented build for long runs. See README.md,
-# "Reliability".
+# once less); the default, fuzz, is the fully instrumented build for long runs. See
+# docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -5,7 +5,8 @@
 
 namespace calligraphy::batch {
 
-/// Exit statuses of `calligraphy-studio --batch` (DESIGN.md; a public interface).
+/// Exit statuses of `calligraphy-studio --batch` (docs/cli.md; a public interface: scripts rely on
+/// them).
 enum ExitStatus : int {
     kExitSuccess = 0,
     kExitInternalFailure = 1,  ///< a bug or an environment failure: report it

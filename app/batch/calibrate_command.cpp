@@ -1,4 +1,4 @@
-// `--batch calibrate sheet|measure`: brush calibration (README.md, "Brush calibration"). The
+// `--batch calibrate sheet|measure`: brush calibration (docs/calibration.md). The
 // sheet of test lines at known depths goes out as a simulated image or as a machine program;
 // a photo of it comes back, its line widths are measured and the depth→width law is fitted
 // and saved as a brush profile that `write --brush` and the exports use.
@@ -125,7 +125,7 @@ int calibrationSheetCommand(const std::vector<std::string>& arguments) {
 int calibrationMeasureCommand(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--photo", "PHOTO", "the board camera's photo of the written sheet (PNG, JPEG, ...)"},
-        {"--out", "BRUSH.json", "the brush profile (format in README.md, \"Brush calibration\")"},
+        {"--out", "BRUSH.json", "the brush profile (format in docs/calibration.md)"},
         kDepthsOption,
     };
     const std::optional<ParsedOptions> parsed = parseCommandLine(

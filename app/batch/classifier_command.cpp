@@ -1,5 +1,5 @@
 // `--batch train-classifier`: the stroke-type classifier that says which stroke an image is
-// (issue 13), trained on every stroke type of the dataset and generated fakes.
+// trained on every stroke type of the dataset and generated fakes.
 
 #include <filesystem>
 #include <iomanip>

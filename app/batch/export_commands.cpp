@@ -1,5 +1,5 @@
 // `--batch export gallery|trajectory|joints|program`: what users take away from a run
-// (README.md, "Exports"). `export video` lives with the renderer (render_commands.cpp).
+// (docs/exports.md). `export video` lives with the renderer (render_commands.cpp).
 
 #include <filesystem>
 #include <iostream>
@@ -95,7 +95,7 @@ const std::vector<OptionSpec>& trajectorySpecs() {
     static const std::vector<OptionSpec> specs{
         kRunOption,
         {"--class", "ID", "the class"},
-        {"--out", "FILE", "FILE.csv or FILE.json (layouts in README.md, \"Exports\")"},
+        {"--out", "FILE", "FILE.csv or FILE.json (layouts in docs/exports.md)"},
         {"--samples", "N", "N samples of the model instead of its mean trajectory"},
         {"--seed", "S", "seed of the samples (default: the run's, i.e. the gallery's samples)"},
         kBrushOption,
@@ -180,7 +180,7 @@ int exportProgram(const std::vector<std::string>& arguments) {
          "[--gap MM] [--offset X,Y,Z] [--brush BRUSH.json]",
          "A program for real hardware that writes each class's mean trajectory, with feeds "
          "from the simulated timing. Every point is checked against the work area (exit 2 "
-         "naming the first one outside). Frames in README.md, \"Exports\"."});
+         "naming the first one outside). Frames in docs/exports.md."});
     if (!parsed) {
         return kExitSuccess;
     }

@@ -37,7 +37,7 @@ constexpr int kExitInterrupted = 130;
 
 int runMainJobCommand(const std::vector<std::string>& arguments, const MainJobRunner& runner) {
     const std::vector<OptionSpec> specs{
-        {"--config", "FILE", "the run configuration (JSON; keys in the README, \"The main job\")"},
+        {"--config", "FILE", "the run configuration (JSON; keys in docs/configuration.md)"},
         {"--preset", "NAME",
          "a shipped configuration instead: quick (a few minutes) or paper (the paper's settings)"},
         {"--out", "DIR",

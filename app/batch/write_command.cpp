@@ -21,7 +21,7 @@ namespace {
 
 int writeStroke(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
-        {"--trajectory", "FILE", "the trajectory (JSON; format in README.md, \"Writing\")"},
+        {"--trajectory", "FILE", "the trajectory (JSON; format in docs/robot.md)"},
         {"--writer", "KIND",
          "kinematic (default: exact tip, fast) or simulated (Bullet arm, "
          "paper and camera)"},

@@ -1,5 +1,5 @@
-# Brush calibration (issue 6): the test-line sheet, its photo measured, the depth→width fit and
-# the brush profile file the brush model and the exports use.
+# Brush calibration (docs/calibration.md): the test-line sheet, its photo measured, the
+# depth→width fit and the brush profile file the brush model and the exports use.
 calligraphy_engine_module(SOURCES
   brush_matching.cpp
   brush_profile_file.cpp

@@ -1,6 +1,6 @@
-# Whole characters (issue 15): every stroke type of the dataset, composition of a character from
-# the learned models, the arm writing it in a character box, and its ink measured against the
-# font's glyph. OpenCV only behind the .cpp files (filling, distance transforms).
+# Whole characters (docs/characters.md): every stroke type of the dataset, composition of a
+# character from the learned models, the arm writing it in a character box, and its ink measured
+# against the font's glyph. OpenCV only behind the .cpp files (filling, distance transforms).
 calligraphy_engine_module(SOURCES
   benchmark_set.cpp
   character_composition.cpp

@@ -8,14 +8,15 @@
 
 namespace calligraphy {
 
-/// The optional per-character refinement (issue 15): differential evolution over each placed
-/// stroke's points and pressures against the glyph's own image of that stroke, seeded by the
-/// placement — image-loss trajectory optimisation, as robot painters fit strokes to a target.
-/// Off by default: a placed model is the learnt stroke; a refined one is bent towards the font.
+/// The optional per-character refinement (docs/characters.md, "Refinement"): differential evolution
+/// over each placed stroke's points and pressures against the glyph's own image of that stroke,
+/// seeded by the placement — image-loss trajectory optimisation, as robot painters fit strokes to a
+/// target. Off by default: a placed model is the learnt stroke; a refined one is bent towards the
+/// font.
 struct RefinementSettings {
     bool enabled = false;
     int population = 16;   ///< DE's Np (the placement is one member)
-    int generations = 80;  ///< DE generations per stroke (README, Whole characters)
+    int generations = 80;  ///< DE generations per stroke (docs/characters.md, "Refinement")
     int pixels = 128;      ///< the em square the IoU is measured in while refining
     /// How far each point may move from its placed position, font units (a stroke is about 60
     /// units wide: up to a stroke's width).

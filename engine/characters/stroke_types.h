@@ -9,8 +9,8 @@
 
 namespace calligraphy {
 
-/// Every kind of stroke a character of the dataset needs (issue 15): the nine classes and the
-/// 22 other types of strokes/stroke_class.h, indexed by their StrokeClass value. A type is
+/// Every kind of stroke a character of the dataset needs (docs/characters.md): the nine classes and
+/// the 22 other types of strokes/stroke_class.h, indexed by their StrokeClass value. A type is
 /// written by its own learned model where the run has one, otherwise by its `writtenBy` class
 /// (character_models.h): composition places that model onto the stroke's median, so rotation
 /// and scale come from the stroke itself (竖 is a rotated 横).

@@ -13,7 +13,8 @@ enum class SettingType { Integer, Number, Choice, Boolean };
 /// One user-facing setting: its name in every front end (the run configuration's key, the batch
 /// command line's flag, the paper's symbol), its default and its limits. The rows live in
 /// core/settings_table.h, the one place a default or a limit is written; the configuration
-/// reader, the batch commands, the studio's panels, --help and the README's table read them.
+/// reader, the batch commands, the studio's panels, --help and the manual's configuration table
+/// (docs/configuration.md) read them.
 struct Setting {
     SettingType type = SettingType::Integer;
     std::string_view key;     ///< the run configuration's dotted key: "learning.points"
@@ -46,7 +47,7 @@ struct Setting {
     bool accepts(double value) const;        ///< a Number setting: finite and within the range
     bool acceptsChoice(const std::string& value) const;
 
-    /// "2 … 32", "(0, 2]", "kinematic | simulated", "true | false": what the README and --help
+    /// "2 … 32", "(0, 2]", "kinematic | simulated", "true | false": what the manual and --help
     /// print as the range.
     std::string rangeText() const;
     /// "6", "0.9", "kinematic", "true".

@@ -5,12 +5,13 @@
 
 #include "core/setting.h"
 
-/// Every user-facing setting with a default and a limit, written once (issue 14). The run
+/// Every user-facing setting with a default and a limit, written once. The run
 /// configuration (pipeline/run_config.cpp) reads its keys from these rows, the batch commands
 /// their flags (app/batch), the studio its spin boxes' ranges and defaults (ui/), the engine's own
-/// checks (checkLearnSettings) their limits, and README.md's configuration table is checked
-/// against them (settings_table_test). tests/e2e/settings_bounds_test walks the table and checks
-/// that the configuration and the command line accept and refuse the same values.
+/// checks (checkLearnSettings) their limits, and docs/configuration.md's settings table is
+/// generated from them (calligraphy_update_docs; docs_generated_test and settings_table_test check
+/// it). tests/e2e/settings_bounds_test walks the table and checks that the configuration and the
+/// command line accept and refuse the same values.
 namespace calligraphy::settings {
 
 inline constexpr std::int64_t kMaxSeed = std::int64_t{1} << 62;
@@ -37,7 +38,7 @@ inline constexpr Setting kEvaluatorLearningRate =
 inline constexpr Setting kEvaluatorValidationFraction = numberSetting(
     "evaluator.validation_fraction", "", 0.1, 0, true, 0.5, "held out for early stopping");
 
-// The stroke-type classifier (issue 13).
+// The stroke-type classifier the class fitness reads strokes with.
 inline constexpr Setting kClassifierEpochs =
     onCommandLine(integerSetting("classifier.epochs", "", 8, 1, 1000, "training epochs"),
                   "train-classifier", "--epochs", "N");
@@ -115,7 +116,7 @@ inline constexpr Setting kRenderHeight =
     integerSetting("render.height", "", 540, 64, 4096, "render height in pixels");
 inline constexpr Setting kRenderMoment = numberSetting(
     "render.moment", "", 0.6, 0, false, 1, "how far through the stroke the arm is shown");
-// Whole characters (issue 15): written from the learnt models once all nine classes have one.
+// Whole characters (docs/characters.md), written once all nine classes have a learnt model.
 inline constexpr Setting kCharactersEnabled = booleanSetting(
     "characters.enabled", true,
     "write whole characters from the learnt models: the showcase text placed and refined, and "
@@ -130,7 +131,7 @@ inline constexpr Setting kReportInkOnPaper =
 /// Every row above, in the configuration's key order.
 const std::vector<const Setting*>& allSettings();
 
-/// The README's configuration table rows for every setting: "| `key` | range | default | help |".
+/// The rows of docs/configuration.md's settings table: "| `key` | range | default | help |".
 std::string markdownRows();
 
 }  // namespace calligraphy::settings

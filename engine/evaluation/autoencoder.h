@@ -12,7 +12,7 @@ namespace calligraphy {
 ///
 /// Table 1 as printed cannot be built: a 4×4 kernel with stride 2 and padding 1 takes 7×7 to
 /// 3×3, not 4×4, and three fully connected layers (1024, 512, 1024) cannot feed a 128×4×4
-/// decoder. Our reading (the issue's): the third convolution pads by 2 (7 → 4), a fourth
+/// decoder. Our reading: the third convolution pads by 2 (7 → 4), a fourth
 /// dense layer of 2048 = 128·4·4 units is reshaped for the decoder, and the first transposed
 /// convolution uses a 3×3 kernel (4 → 7):
 ///

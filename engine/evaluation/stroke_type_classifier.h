@@ -24,8 +24,9 @@ struct StrokeTypeReading {
     std::optional<StrokeClass> stroke;  ///< the class of the nine, when accepted and one of them
 };
 
-/// The project's measure of "which stroke is this?" (issue 13): a small convolutional classifier
-/// over every stroke type of the dataset — the nine classes by their ids, every other cnchar name
+/// The project's measure of "which stroke is this?" (docs/learner.md): a small convolutional
+/// classifier over every stroke type of the dataset — the nine classes by their ids, every other
+/// cnchar name
 /// ("竖", "点", "横折", …) — and a `not-a-stroke` label trained on generated fakes, with a
 /// calibrated rejection threshold on the winning probability.
 ///

@@ -19,7 +19,7 @@ struct ClassVerification {
     double aucGoodVsPoor = 0;                    ///< 1 = every good stroke above every poor one
     double spearman = 0;                         ///< ρ between score and grade (0, 1, 2)
 
-    /// The target: medians rise poor < acceptable < good and AUC ≥ 0.95.
+    /// The target: medians rise poor < acceptable < good and AUC ≥ 0.95.
     bool meetsTarget() const;
 };
 

@@ -1,4 +1,4 @@
-# Exports users take away (issue 6, "Exports"): gallery contact sheets (PNG/SVG/PDF through
+# Exports users take away (docs/exports.md): gallery contact sheets (PNG/SVG/PDF through
 # cairo), trajectories and joint angles (CSV/JSON), machine programs (GRBL, uArm Swift Pro,
 # Dobot Magician). cairo only behind gallery_sheet.cpp.
 calligraphy_engine_module(SOURCES

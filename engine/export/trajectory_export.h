@@ -58,7 +58,7 @@ TrajectoryExport buildTrajectoryExport(const WritingSetup& setup, StrokeClass st
                                        const std::vector<StrokeTrajectory>& trajectories,
                                        const std::string& source);
 
-/// CSV (layout in README.md, "Exports"): `#` comment lines (format, class, source, frames), a
+/// CSV (layout in docs/exports.md): `#` comment lines (format, class, source, frames), a
 /// header, then one `point` row per point and one `step` row per time step; numbers as the
 /// shortest text that reads back exactly, a field that does not apply left empty.
 std::string trajectoryExportCsv(const TrajectoryExport& exported);

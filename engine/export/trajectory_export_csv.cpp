@@ -1,4 +1,4 @@
-// The trajectory CSV (README.md, "Exports"): one table for both record kinds, so that a
+// The trajectory CSV (docs/exports.md): one table for both record kinds, so that a
 // spreadsheet or pandas reads it in one go and a `record` filter separates them.
 
 #include <cmath>

@@ -33,7 +33,7 @@ struct DeSettings {
     /// Eq. 7 requires r1, r2, r3 to differ from i. pagmo2's de (2.18) draws them from the whole
     /// population, i included; false reproduces that, for the validation against it only.
     bool donorsExcludeTarget = true;
-    /// The island model (issue 18; pagmo2's archipelago with a ring topology in one
+    /// The island model (pagmo2's archipelago with a ring topology in one
     /// population): `islands` sub-populations of Np members each, held one after another in
     /// DePopulation::members. Eq. 7's donors are drawn from the target's own island; every
     /// `migrationInterval` generations the best member of each island replaces the worst of the

@@ -9,9 +9,9 @@
 
 namespace calligraphy {
 
-/// The class fitness's trajectory model (issue 13): a normal over the pen's *path* rather than
-/// over T free points. A model is a start, T − 1 segments each with its own heading and length,
-/// and T pressures, each a mean with a standard deviation:
+/// The class fitness's trajectory model (docs/learner.md): a normal over the pen's *path* rather
+/// than over T free points. A model is a start, T − 1 segments each with its own heading and
+/// length, and T pressures, each a mean with a standard deviation:
 ///
 ///   point 0 = (x₀, y₀);  point t = point t−1 + ℓ_t (cos h_t, sin h_t)
 ///
@@ -21,8 +21,9 @@ namespace calligraphy {
 /// longer bar, a steeper fold, another slant — its shape holding together. Each segment's
 /// heading is its own (not a turn from the last), so that DE's crossover, which swaps single
 /// coordinates between models, changes one segment and not the whole rest of the stroke: with
-/// turns the population hardly converged (issue 13's note). Still a multivariate normal with a
-/// diagonal Σ (Eq. 12), still 6T numbers learnt by DE; only the coordinates differ.
+/// turns the population hardly converged (measured: 横撇 recognised in 0–8 % of its gallery with
+/// turns, 44–92 % with headings). Still a multivariate normal with a diagonal Σ (Eq. 12), still 6T
+/// numbers learnt by DE; only the coordinates differ.
 ///
 /// The DE vector ω (6T numbers), mean half then spread half, each in the order
 ///   x₀, y₀, h₁ … h_{T−1}, ℓ₁ … ℓ_{T−1}, p₀ … p_{T−1}

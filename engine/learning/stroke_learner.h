@@ -33,10 +33,10 @@ struct LearnSettings {
     /// classes (Np = 30, l = 4, G = 150, seed 1), as-given reached a higher final mean fitness in
     /// 8 of 9 classes (the ninth tied) and its galleries were recognised by the independent check
     /// in every class, while sorted-xy cannot write strokes that double back in x: 横撇 0 %,
-    /// 横折钩 0 %, 长撇 12 % recognised (README.md, "The learner").
+    /// 横折钩 0 %, 长撇 12 % recognised (docs/learner.md, "Point order").
     PointOrder order = PointOrder::AsGiven;
     WriterKind writer = WriterKind::Kinematic;
-    /// The class fitness (issue 13) by default; FitnessKind::Paper is the paper's Eq. 14.
+    /// The class fitness by default; FitnessKind::Paper is the paper's Eq. 14.
     FitnessKind fitness = FitnessKind::Class;
     /// DE populations of Np each learning side by side (DeSettings::islands): 1 is the paper's
     /// one population; I islands write and score I·Np models a generation, in one batch.

@@ -20,8 +20,8 @@ namespace calligraphy {
 ///   μ_x, μ_y ∈ [0, 1]   the stroke frame (see TrajectoryPoint; 1 = γ = 60 mm by default)
 ///   μ_p ∈ [0, 5]        the paper's p_z ∈ (0, 5), closed so the box is one DE can sample
 ///   σ_x, σ_y ∈ [0, kMaxCoordinateSpread × box]   (box: trajectoryModelBounds) 8 % of the box
-///                        the class is learnt in: room for the variety of real strokes (issue 13
-///                        measures the galleries against it); what keeps a sample the stroke is
+///                        the class is learnt in: room for the variety of real strokes (the
+///                        galleries are measured against it); what keeps a sample the stroke is
 ///                        the class fitness
 ///   σ_p ∈ [0, kMaxPressureSpread]
 /// Which coordinates a model's normal lives in.

@@ -9,7 +9,7 @@
 
 namespace calligraphy {
 
-/// The machines a program can be written for (README.md, "Exports", states each one's frame).
+/// The machines a program can be written for (docs/exports.md states each one's frame).
 enum class ProgramDialect {
     Grbl,   ///< GRBL G-code with variable Z: a pen plotter or a GRBL arm; the board frame
     UArm,   ///< uArm Swift Pro G-code (G0/G1 X Y Z F in its base frame)

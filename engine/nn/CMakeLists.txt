@@ -25,7 +25,7 @@ calligraphy_engine_module(SOURCES
 )
 
 # The GEMM backend (nn/gemm.cpp). OpenBLAS: Debian's libopenblas0-pthread, with run-time CPU
-# dispatch; Eigen: portable, compiled for the baseline x86-64 ISA. See README (Speed).
+# dispatch; Eigen: portable, compiled for the baseline x86-64 ISA. See docs/performance.md.
 set(CALLIGRAPHY_GEMM "openblas" CACHE STRING "Matrix-product backend of the network: openblas or eigen")
 set_property(CACHE CALLIGRAPHY_GEMM PROPERTY STRINGS openblas eigen)
 if(CALLIGRAPHY_GEMM STREQUAL "openblas")

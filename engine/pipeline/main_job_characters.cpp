@@ -1,4 +1,4 @@
-// Step 7 of the main job (issue 15): whole characters from the learnt models — the showcase
+// Step 7 of the main job (docs/main-job.md): whole characters from the learnt models — the showcase
 // text placed and refined, and the benchmark set — written by the kinematic arm into
 // DIR/characters/ and measured against the font's glyphs.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The report's whole-characters part (issue 15), private to engine/pipeline.
+// The report's whole-characters part, private to engine/pipeline.
 
 #include <string>
 

@@ -122,7 +122,7 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
 RunConfig loadRunConfig(const std::filesystem::path& file);
 
 /// The presets shipped in resources/config/ (compiled in): "quick", "paper" and "characters"
-/// (every learnable stroke type at the quick settings, issue 15).
+/// (every learnable stroke type at the quick settings).
 /// InputError listing them for another name.
 RunConfig presetRunConfig(std::string_view name);
 std::vector<std::string> presetNames();

@@ -53,7 +53,7 @@ struct ClassRunResult {
     std::optional<std::filesystem::path> render;  ///< the arm-writing PNG, when rendered
 };
 
-/// The characters section (issue 15): whole characters written with the run's learnt models.
+/// The characters section: whole characters written with the run's learnt models.
 struct CharactersRunResult {
     std::string note;                     ///< why there are none (or what went wrong), when set
     std::vector<std::uint32_t> showcase;  ///< the showcase text's characters (dataset indices)

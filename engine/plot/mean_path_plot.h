@@ -8,7 +8,7 @@
 
 namespace calligraphy {
 
-/// A learned model's mean path as a calligraphy teacher reads it (issue 13): the smooth pen
+/// A learned model's mean path as a calligraphy teacher reads it: the smooth pen
 /// path the arm follows, its width growing with pressure (pale), the direction of writing as
 /// arrows along it, every model point numbered in writing order, the start in green and the end
 /// in vermilion. Frame: the stroke frame (x right, y up), framed to the path with a margin.

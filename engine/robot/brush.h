@@ -15,9 +15,9 @@ namespace calligraphy {
 /// fold and the shrinking of the belly at the lift shape the stroke's ends as in brushwork.
 ///
 /// Monotone in δ by construction (r and the tail scale with r); no ink at δ ≤ 0. Parameters are
-/// our choice (no calibration data yet; see `calibrate` in DESIGN.md), picked so that a stroke
-/// of the paper's size at mid pressure has the proportions of the dataset's Kai strokes: at
-/// δ = 2 mm the belly is ≈ 6 mm wide, against a 60 mm stroke box.
+/// our choice (a real brush's k and e can be measured: `--batch calibrate`, docs/calibration.md),
+/// picked so that a stroke of the paper's size at mid pressure has the proportions of the dataset's
+/// Kai strokes: at δ = 2 mm the belly is ≈ 6 mm wide, against a 60 mm stroke box.
 struct BrushModel {
     double radiusGain = 1.8;      ///< k, mm of radius at 1 mm depth
     double radiusExponent = 0.8;  ///< e < 1: hairs splay less per mm the deeper they go

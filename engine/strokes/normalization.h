@@ -4,9 +4,9 @@
 
 namespace calligraphy {
 
-/// The one normalisation every scored image goes through (DESIGN.md): crop to the ink, scale
-/// the longer side to `longerSide` pixels keeping the aspect ratio, centre in a
-/// `frameSize`×`frameSize` frame. The paper's images are 28×28, white ink on black.
+/// The one normalisation every scored image goes through (docs/dataset.md, "The image convention"):
+/// crop to the ink, scale the longer side to `longerSide` pixels keeping the aspect ratio, centre
+/// in a `frameSize`×`frameSize` frame. The paper's images are 28×28, white ink on black.
 struct NormalizationSpec {
     int frameSize = 28;
     int longerSide = 24;        ///< leaves a 2-pixel margin, so a stroke never touches the edge

@@ -85,7 +85,7 @@ constexpr std::array<StrokeClassInfo, kStrokeClassCount> kClasses = [] {
     return classes;
 }();
 
-// The length thresholds of DESIGN.md's table, in font units of the 1024-unit box.
+// The class rules' length thresholds (docs/dataset.md), in font units of the 1024-unit box.
 constexpr double kShortPieMaxLength = 250;
 constexpr double kLongPieMinLength = 450;
 constexpr float kHengPieMinVerticalExtent = 250;

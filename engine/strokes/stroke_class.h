@@ -11,7 +11,7 @@
 namespace calligraphy {
 
 /// Every kind of stroke a character of the dataset needs. The first nine are the stroke classes
-/// of the paper's §4.1 (Fig. 5, rows a–i), in the paper's order; the others (issue 15) are the
+/// of the paper's §4.1 (Fig. 5, rows a–i), in the paper's order; the others are the
 /// rest of the dataset's cnchar names, by frequency, a compound name ("横撇|横钩") split where
 /// the median tells its parts apart. Any of them can be learned like a class; the values are a
 /// public interface (file formats store them), so new ones only ever go at the end.
@@ -51,7 +51,7 @@ enum class StrokeClass : std::uint8_t {
 
 /// The paper's nine classes: the first values of StrokeClass.
 inline constexpr int kStrokeClassCount = 9;
-/// Every stroke type (issue 15): the nine classes and the 22 others.
+/// Every stroke type (docs/characters.md): the nine classes and the 22 others.
 inline constexpr int kStrokeTypeCount = 31;
 
 /// Whether a type is one of the paper's nine classes.
@@ -95,10 +95,11 @@ std::optional<StrokeClass> strokeClassFromId(std::string_view id);
 /// nullopt for a name the table does not know (a dataset built from other packages).
 std::optional<StrokeClass> strokeTypeOfStroke(std::string_view cncharName, const Polyline& median);
 
-/// The class rules of DESIGN.md, on a stroke's cnchar name and its median polyline in font
-/// units: 撇 is short (length < 250) or long (length > 450) and otherwise in no class;
-/// 横撇|横钩 counts as 横撇 only when the median spans at least 250 units vertically.
-/// Returns no class for every other stroke (点, 竖, …): those are types (strokeTypeOfStroke).
+/// The class rules (docs/dataset.md, "How a stroke is classified"), on a stroke's cnchar name and
+/// its median polyline in font units: 撇 is short (length < 250) or long (length > 450) and
+/// otherwise in no class; 横撇|横钩 counts as 横撇 only when the median spans at least 250 units
+/// vertically. Returns no class for every other stroke (点, 竖, …): those are types
+/// (strokeTypeOfStroke).
 std::optional<StrokeClass> classifyStroke(std::string_view cncharName, const Polyline& median);
 
 }  // namespace calligraphy

@@ -16,7 +16,7 @@ target_link_libraries(calligraphy-benchmarks PRIVATE calligraphy_engine benchmar
 target_compile_definitions(calligraphy-benchmarks PRIVATE CALLIGRAPHY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(calligraphy-benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# The island-model measurement of issue 18 (README, "On several processes and machines"): a
+# The island-model measurement (docs/learner.md, "Islands"): a
 # program for people, not a test.
 add_executable(calligraphy-island-experiment island_experiment.cpp)
 calligraphy_target(calligraphy-island-experiment)

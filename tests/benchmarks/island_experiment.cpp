@@ -1,8 +1,8 @@
-// The island model for one stroke (issue 18): does learning.islands — I DE populations of Np
-// learning side by side, the best of each migrating along a ring every K generations and
-// replacing the next island's worst member when better (pagmo2's archipelago, ring topology,
-// "fair" replacement; DeSettings::islands) — reach a better model per wall-clock minute than
-// one population?
+// The island model for one stroke (docs/learner.md, "Islands"): does learning.islands — I DE
+// populations of Np learning side by side, the best of each migrating along a ring every K
+// generations and replacing the next island's worst member when better (pagmo2's archipelago, ring
+// topology, "fair" replacement; DeSettings::islands) — reach a better model per wall-clock minute
+// than one population?
 //
 //   calligraphy-island-experiment CACHE CLASS SEED one|islands|separate [ISLANDS] [G] [K]
 //

@@ -1,6 +1,6 @@
 // The learner's speed. BM_Generation is one generation of Algorithm 1 at the paper's settings
 // (Np = 60, T = 6, l = 8, kinematic writer): 2·Np·l = 960 strokes sampled, written and scored.
-// The target: 9 classes × 2000 generations ≤ 45 min, i.e. ≤ 150 ms per generation.
+// The target: 9 classes × 2000 generations ≤ 45 min, i.e. ≤ 150 ms per generation.
 // BM_GenerationClassFitness is the same generation with the default (class) fitness.
 // Counters: the generation's split into writing, scoring and DE (ms per generation).
 

@@ -1,5 +1,5 @@
-// The bad-input table (issue 16): every row is something a user can feed the batch command
-// line — corrupt, hostile, too large, in the wrong place — and must give exit status 2 with
+// The bad-input table (docs/reliability.md): every row is something a user can feed the batch
+// command line — corrupt, hostile, too large, in the wrong place — and must give exit status 2 with
 // one message naming the thing, never a crash, exit 1, a hang or a lost file. Runs under
 // ASan + UBSan in CI too (label e2e). Then the output-safety cases: device files and links are
 // never replaced, a folder of the user's is never emptied, locks and stale temporaries.

@@ -51,7 +51,7 @@ const fs::path& run() {
     return folder;
 }
 
-// A stroke type beyond the nine goes through the same pipeline as a class (issue 15): its own
+// A stroke type beyond the nine goes through the same pipeline as a class: its own
 // evaluator and its own learnt model, which then writes its strokes instead of the stand-in.
 TEST(BatchWriteText, ATypeLearntOfItsOwnWritesItsStrokes) {
     const fs::path withShu = workFolder() / "run-shu";

@@ -1,4 +1,4 @@
-# libFuzzer harnesses, one per reader of outside bytes (README.md, "Reliability"). Built only by
+# libFuzzer harnesses, one per reader of outside bytes (docs/reliability.md). Built only by
 # the `fuzz` preset (clang-14; the engine with -fsanitize=fuzzer-no-link,address,undefined, the
 # harnesses with -fsanitize=fuzzer), beside the engine and nothing else: no Qt, no tests.
 # tools/fuzz.sh builds them, makes the seed corpora and runs each for a fixed time.

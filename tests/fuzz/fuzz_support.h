@@ -1,6 +1,6 @@
 #pragma once
 
-// Shared by the libFuzzer harnesses (README.md, "Reliability"). A reader of outside bytes may
+// Shared by the libFuzzer harnesses (docs/reliability.md). A reader of outside bytes may
 // refuse them only with InputError (exit status 2 at the command line); any other exception,
 // a crash, a sanitizer report, a leak or a timeout is a bug the fuzzer reports.
 

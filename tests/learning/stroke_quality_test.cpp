@@ -1,4 +1,4 @@
-// What the class fitness and the quality report measure of a stroke (issue 13): the pen path
+// What the class fitness and the quality report measure of a stroke: the pen path
 // against the ink it lays, the direction of writing against real strokes, true-scale size, the
 // stroke-type classifier, and the class fitness as Algorithm 1 learns with it.
 
@@ -73,7 +73,7 @@ TEST(StrokeMotion, AStrokeWrittenOnceHasNoRetraceAndScrubbingIsMeasured) {
         measureStrokeMotion(line({{0.1, 0.5}, {0.5, 0.5}, {0.9, 0.5}}), setup);
     EXPECT_NEAR(once.pathMm, 0.8 * setup.mapping.gamma, 0.5);
     EXPECT_NEAR(once.retrace(), 1.0, 0.02);
-    // Left to right, then back to the middle with the brush down (the issue's 横): the way back
+    // Left to right, then back to the middle with the brush down (a scrubbed 横): the way back
     // lays no new ink.
     const StrokeMotion scrub =
         measureStrokeMotion(line({{0.1, 0.5}, {0.5, 0.5}, {0.9, 0.5}, {0.5, 0.5}}), setup);
@@ -335,7 +335,7 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
 
     // The style archive rides along (learning/style_archive.h): every model scored was offered,
     // a resumed run holds the same elites, and the variants chosen at the end are as good as
-    // the issue asks and different from each other.
+    // the selection demands and different from each other.
     const std::vector<StyleElite>& elites = whole.state().styleElites;
     ASSERT_FALSE(elites.empty());
     ASSERT_EQ(second.state().styleElites.size(), elites.size());
@@ -444,7 +444,7 @@ TEST(ClassFitness, LearnsWithTheClassifierAndResumesBitIdentically) {
     EXPECT_GT(quality.meanLengthMm, 0.0);
 }
 
-// The medium 撇 (issue 15) has no classifier label of its own — its strokes are neither short
+// The medium 撇 has no classifier label of its own — its strokes are neither short
 // nor long, so they train none — and is read as a 撇 when read as the short or the long one:
 // its class probability is theirs together, and the real strokes' size, direction and motion
 // grade it as they grade a class.

@@ -11,7 +11,7 @@ prefix="$SCRATCH/prefix"
 "$CMAKE_COMMAND" --install "$BUILD_DIR" --prefix "$prefix" --component Development >/dev/null
 [[ -f "$prefix/lib/cmake/CalligraphyEngine/CalligraphyEngineConfig.cmake" ]] ||
   fail "no CalligraphyEngineConfig.cmake installed"
-# The private libraries must not show in a public header (DESIGN.md).
+# The private libraries must not show in a public header (CONTRIBUTING.md, "Dependency rules").
 if grep -rlE '#include <(opencv2|Bullet|btBullet|GL/osmesa|cairo|cblas|nlohmann|zlib)' "$prefix/include"; then
   fail "an installed header includes a private dependency (above)"
 fi

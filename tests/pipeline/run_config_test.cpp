@@ -1,5 +1,5 @@
-// The main job's configuration: the presets are what the issue and README promise, and every
-// bad value is refused with a message that names its key.
+// The main job's configuration: the presets are what the manual (docs/configuration.md) promises,
+// and every bad value is refused with a message that names its key.
 
 #include <gtest/gtest.h>
 
@@ -89,7 +89,7 @@ TEST(RunConfig, ClassesKeepThePapersOrderAndPathsResolveAgainstTheConfigFolder) 
 }
 
 TEST(RunConfig, EachBadValueNamesItsKey) {
-    // The issue's example, word for word.
+    // The manual's example, word for word.
     EXPECT_EQ(errorFor(R"({"learning": {"population": 2}})"),
               "config bad.json: \"learning.population\" must be an integer ≥ 4, got 2");
     const std::pair<const char*, const char*> cases[] = {

@@ -95,7 +95,7 @@ TEST(StrokeClass, ShippedStrokesCarryTheClassTheRulesGive) {
     EXPECT_EQ(checked, dataset.strokeCount());
 }
 
-// Every stroke type (issue 15): the nine classes first, then the others with ids of their own;
+// Every stroke type: the nine classes first, then the others with ids of their own;
 // a stroke in no class gets its type from its name, split by the median where it is compound.
 TEST(StrokeType, TheTableExtendsTheNineClasses) {
     const auto& types = strokeTypeTable();

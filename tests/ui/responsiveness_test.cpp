@@ -1,6 +1,6 @@
 // How long the GUI thread stalls while a learning run goes at full speed at the paper's
 // population (Np = 60, l = 8, kinematic writer) with the Evolution panel on screen: a 5 ms
-// QTimer probe records the longest gap between its ticks. The figure is printed (the issue's
+// QTimer probe records the longest gap between its ticks. The figure is printed (the
 // target is under 50 ms); the assertion is deliberately loose (1 s), because a shared CI machine
 // can pause any process for a while, and a test must not flake.
 

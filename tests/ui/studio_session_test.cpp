@@ -161,7 +161,7 @@ TEST(StudioSessionTest, AFinishedRunIsSampledIntoAGalleryWithVariants) {
     }
 }
 
-// The class fitness in the studio (issue 13): the first run trains the stroke-type classifier
+// The class fitness in the studio: the first run trains the stroke-type classifier
 // once and caches it, the run learns the path model with it, and the Evolution panel's live
 // reading and the gallery's say how many strokes the classifier takes for the class. A second
 // session finds the cached classifier instead of training it again.
@@ -227,7 +227,7 @@ TEST(StudioSessionTest, AClassFitnessRunTrainsTheClassifierOnceAndReadsItsStroke
     EXPECT_EQ(liveAgain.count, settings.samples);
 }
 
-// File ▸ Open run folder… (issue 14): what `--batch learn --stop-after 3` leaves — a class's
+// File ▸ Open run folder…: what `--batch learn --stop-after 3` leaves — a class's
 // checkpoint in RUN/<class>/ — comes into the session with its whole history, keeps the
 // session's evaluators (a learn folder has none of its own), and continues to the end.
 TEST(StudioSessionTest, ARunFolderOpensWithItsRunAndContinuesIt) {
@@ -275,8 +275,8 @@ TEST(StudioSessionTest, ARunFolderOpensWithItsRunAndContinuesIt) {
 
 // The studio's gallery is the one `--batch learn` and `run` write (StrokeLearner::gallery, the
 // engine's writeModelGallery): the same model and seed give the same images with the simulated
-// writer too, whose strokes depend on the seed each is written with (before issue 14 the studio
-// wrote sample k with seed + k and its galleries differed from RUN/<class>/gallery).
+// writer too, whose strokes depend on the seed each is written with (the studio once
+// wrote sample k with seed + k, and its galleries differed from RUN/<class>/gallery).
 TEST(StudioSessionTest, TheGalleryIsTheBatchGalleryWithTheSimulatedWriterToo) {
     const auto session = sessionWithEvaluator();
     QSignalSpy ended(session.get(), &StudioSession::learningEnded);

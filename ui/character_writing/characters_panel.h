@@ -17,10 +17,10 @@ namespace calligraphy::ui {
 
 class StudioSession;
 
-/// Whole characters (issue 15): type any of the dataset's characters, see each one's strokes
-/// listed with their types and order, the character the arm wrote beside the font's glyph with
-/// its IoU, and watch the arm write it in the 3D view. The models are this session's learnt runs
-/// or a run folder's; "refine" bends each placed stroke towards the glyph first.
+/// Whole characters (docs/characters.md): type any of the dataset's characters, see each one's
+/// strokes listed with their types and order, the character the arm wrote beside the font's glyph
+/// with its IoU, and watch the arm write it in the 3D view. The models are this session's learnt
+/// runs or a run folder's; "refine" bends each placed stroke towards the glyph first.
 class CharactersPanel : public QWidget {
     Q_OBJECT
 

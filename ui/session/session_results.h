@@ -28,7 +28,7 @@ struct IndividualStroke {
 
 /// What a learning worker reports, at most ~25 times a second (the screen's pace, not the
 /// learner's): the generations finished since the last report and pictures of where it is.
-/// What the stroke-type classifier read a set of a run's strokes as (issue 13), shown beside
+/// What the stroke-type classifier read a set of a run's strokes as, shown beside
 /// them: how many of `count` it recognised as the run's class, and their diversity (mean pairwise
 /// difference) beside 25 real test strokes' of the class. count 0: not read (no classifier).
 struct StrokeReadout {
@@ -85,8 +85,8 @@ struct GallerySample {
     StrokeReadout readout;  ///< the classifier's reading of the images
 };
 
-/// What the Characters panel asks for (issue 15): text composed from learnt models, written by
-/// the kinematic arm in the 60 mm character box and measured against the glyphs.
+/// What the Characters panel asks for (docs/characters.md): text composed from learnt models,
+/// written by the kinematic arm in the 60 mm character box and measured against the glyphs.
 struct CharacterRequest {
     QString text;
     CompositionStyle style = CompositionStyle::Neat;

@@ -102,7 +102,7 @@ class StudioSession : public QObject {
     void stopLearning();
     bool isLearning() const { return activeRun_ >= 0; }
 
-    /// The stroke-type classifier (issue 13) the class fitness learns with and the panels read
+    /// The stroke-type classifier the class fitness learns with and the panels read
     /// strokes by. Worker threads only: the first call loads it from `classifierFolder()` or
     /// trains it there (≈ 17 s on two cores, told through learningNote); each caller decodes
     /// its own copy, for the classifier is not thread-safe.

@@ -1,4 +1,4 @@
-// The session's whole characters (issue 15): the Characters panel's text composed from the
+// The session's whole characters: the Characters panel's text composed from the
 // learnt models, written by the arm and measured against the glyphs, on a worker.
 
 #include <memory>
