@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "core/settings_table.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
 
@@ -24,7 +25,6 @@ using nlohmann::json;
 constexpr const char* kFormat = "calligraphy-studio-project";
 constexpr int kVersion = 1;
 constexpr const char* kDataset = "embedded";  // the only dataset a project can name (version 1)
-constexpr int kMaxEpochs = 1000000;           // training: far beyond any useful run
 
 std::string classId(StrokeClass stroke) {
     return std::string(strokeClassInfo(stroke).id);
@@ -83,6 +83,13 @@ class Section {
         return static_cast<int>(number);
     }
 
+    // An Integer setting of core/settings_table.h, held to the table's range.
+    int integer(const char* key, const Setting& setting) const {
+        static_assert(sizeof(int) >= 4);
+        return integer(key, static_cast<int>(setting.integerMinimum),
+                       static_cast<int>(setting.integerMaximum));
+    }
+
     double number(const char* key) const {
         const json& value = member(key);
         if (!value.is_number()) {
@@ -91,16 +98,17 @@ class Section {
         return value.get<double>();
     }
 
-    // A 64-bit seed, written as decimal text (JSON numbers are doubles).
+    // A seed in the table's range, written as decimal text (JSON numbers are doubles).
     std::uint64_t seed(const char* key) const {
         const std::string text = string(key);
         std::uint64_t value = 0;
         const char* end = text.data() + text.size();
         const auto [stop, error] = std::from_chars(text.data(), end, value);
-        if (text.empty() || error != std::errc() || stop != end) {
-            throw InputError(where_ + ": \"" + key +
-                             "\" must be a whole number from 0 to 18446744073709551615 in a "
-                             "string");
+        const auto low = static_cast<std::uint64_t>(settings::kSeed.integerMinimum);
+        const auto high = static_cast<std::uint64_t>(settings::kSeed.integerMaximum);
+        if (text.empty() || error != std::errc() || stop != end || value < low || value > high) {
+            throw InputError(where_ + ": \"" + key + "\" must be a whole number from " +
+                             std::to_string(low) + " to " + std::to_string(high) + " in a string");
         }
         return value;
     }
@@ -171,20 +179,24 @@ std::vector<StudioProjectEntry> entriesFrom(const json& project, const char* key
 
 LearnSettings learnSettingsFrom(const Section& learn) {
     LearnSettings settings;
-    settings.fitness = FitnessKind::Paper;  // the studio's (ui/evolution/evolution_panel.cpp)
     settings.stroke = classFrom(learn);
-    settings.generations = learn.integer("generations", 1, kMaxStoredGenerations);
-    settings.populationSize = learn.integer("population", 4, kMaxStoredPopulation);
-    settings.samples = learn.integer("samples", 1, kMaxStoredSamples);
-    settings.points = learn.integer("points", 2, kMaxStoredPoints);
+    settings.generations = learn.integer("generations", settings::kGenerations);
+    settings.populationSize = learn.integer("population", settings::kPopulation);
+    settings.samples = learn.integer("samples", settings::kSamples);
+    settings.points = learn.integer("points", settings::kPoints);
     settings.F = learn.number("F");
     settings.Cr = learn.number("Cr");
     settings.seed = learn.seed("seed");
     settings.order = learn.named("order", pointOrderFromName);
     settings.writer = learn.named("writer", writerKindFromName);
+    // Projects saved before the fitness was stored were saved by a studio that learnt with the
+    // paper's fitness alone.
+    settings.fitness =
+        learn.has("fitness") ? learn.named("fitness", fitnessKindFromName) : FitnessKind::Paper;
     if (learn.has("islands")) {  // projects saved before the island model have one population
-        settings.islands = learn.integer("islands", 1, kMaxStoredIslands);
-        settings.migrationInterval = learn.integer("migration_interval", 1, kMaxStoredGenerations);
+        settings.islands = learn.integer("islands", settings::kIslands);
+        settings.migrationInterval =
+            learn.integer("migration_interval", settings::kMigrationInterval);
     }
     try {
         checkLearnSettings(settings);  // F ∈ (0, 2], Cr ∈ [0, 1]
@@ -222,6 +234,7 @@ std::string studioProjectJson(const StudioProjectManifest& manifest) {
           {"seed", std::to_string(learn.seed)},
           {"order", pointOrderName(learn.order)},
           {"writer", writerKindName(learn.writer)},
+          {"fitness", fitnessKindName(learn.fitness)},
           {"islands", learn.islands},
           {"migration_interval", learn.migrationInterval}}},
         {"training",
@@ -258,8 +271,8 @@ StudioProjectManifest parseStudioProjectJson(const std::string& text, const std:
     manifest.learnSettings =
         learnSettingsFrom(Section(project.member("learn"), where + " \"learn\""));
     const Section training(project.member("training"), where + " \"training\"");
-    manifest.trainingOptions.maxEpochs = training.integer("maxEpochs", 1, kMaxEpochs);
-    manifest.trainingOptions.patience = training.integer("patience", 1, kMaxEpochs);
+    manifest.trainingOptions.maxEpochs = training.integer("maxEpochs", settings::kEvaluatorEpochs);
+    manifest.trainingOptions.patience = training.integer("patience", settings::kEvaluatorPatience);
     manifest.trainingOptions.seed = training.seed("seed");
     manifest.evaluators = entriesFrom(document, "evaluators", where);
     for (std::size_t i = 0; i < manifest.evaluators.size(); ++i) {

@@ -33,23 +33,28 @@ struct StudioProjectEntry {
 
 /// What project.json itself holds.
 struct StudioProjectManifest {
-    LearnSettings learnSettings;      ///< the Evolution panel's settings (fitness: Paper)
+    LearnSettings learnSettings;      ///< the Evolution panel's settings
     TrainingOptions trainingOptions;  ///< the Evaluator panel's (maxEpochs, patience, seed)
     std::vector<StudioProjectEntry> evaluators;  ///< at most one per class
     std::vector<StudioProjectEntry> runs;
 };
 
-/// project.json's text (two-space indented, keys sorted). 64-bit seeds travel as decimal text,
-/// since JSON numbers are doubles.
+/// project.json's text (two-space indented, keys sorted). "learn" holds every learning setting
+/// of core/settings_table.h by the last part of its key (`points`, `fitness`, `migration_interval`
+/// …) but the checkpoint interval, which is not a run's. Seeds (up to 2^62) travel as decimal
+/// text, since JSON numbers are doubles.
 std::string studioProjectJson(const StudioProjectManifest& manifest);
 
 /// Parses project.json (core/json_reading.h's limits: 16 MiB, 64 levels). InputError naming
 /// `where` and the key for: not JSON, another "format" or "version", a missing key or one of
-/// the wrong type, an integer that is not whole or out of range, learning settings outside
-/// what `learn` accepts (checkLearnSettings and the checkpoint's bounds), a seed that is not a
-/// 64-bit whole number in decimal, training epochs or patience below 1, an unknown class, a
+/// the wrong type, an integer that is not whole or out of range, settings outside
+/// core/settings_table.h's ranges (what `learn` and `train-evaluator` accept), a seed that is not
+/// a whole number in the table's range in decimal text, an unknown fitness, point order or
+/// writer, an unknown class, a
 /// second evaluator of one class, or a file that is not a plain relative path inside the
-/// project folder (empty, absolute, containing ".." or a NUL).
+/// project folder (empty, absolute, containing ".." or a NUL). A project saved before "fitness"
+/// was stored reads as the paper's fitness (the studio's only one then), one saved before the
+/// islands as one population.
 StudioProjectManifest parseStudioProjectJson(const std::string& text, const std::string& where);
 
 /// Everything a studio project holds: the manifest's settings with the files' contents.

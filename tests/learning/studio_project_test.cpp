@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/settings_table.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
 #include "learning/studio_project.h"
@@ -39,10 +42,10 @@ StudioProjectManifest someManifest() {
     learn.points = 7;
     learn.F = 0.85;
     learn.Cr = 0.3;
-    learn.seed = 18446744073709551615u;  // all 64 bits survive (as text)
+    learn.seed = settings::kMaxSeed;  // the table's largest seed survives (as text)
     learn.order = PointOrder::SortedXY;
     learn.writer = WriterKind::Simulated;
-    learn.fitness = FitnessKind::Paper;
+    learn.fitness = FitnessKind::Class;
     learn.islands = 3;
     learn.migrationInterval = 15;
     manifest.trainingOptions.maxEpochs = 12;
@@ -82,7 +85,7 @@ TEST(StudioProject, ProjectJsonReadsBackWhatItPrints) {
     EXPECT_EQ(b.seed, a.seed);
     EXPECT_EQ(b.order, a.order);
     EXPECT_EQ(b.writer, a.writer);
-    EXPECT_EQ(b.fitness, FitnessKind::Paper);
+    EXPECT_EQ(b.fitness, FitnessKind::Class);
     EXPECT_EQ(b.islands, 3);
     EXPECT_EQ(b.migrationInterval, 15);
     EXPECT_EQ(back.trainingOptions.maxEpochs, 12);
@@ -93,6 +96,31 @@ TEST(StudioProject, ProjectJsonReadsBackWhatItPrints) {
     ASSERT_EQ(back.runs.size(), 1u);
     EXPECT_EQ(back.runs[0].stroke, StrokeClass::Na);
     EXPECT_EQ(back.runs[0].file, "runs/01-na.checkpoint");
+    EXPECT_EQ(b, a);  // every field, those added after this test included
+
+    LearnSettings paper = a;  // the other fitness survives too
+    paper.fitness = FitnessKind::Paper;
+    StudioProjectManifest paperManifest = manifest;
+    paperManifest.learnSettings = paper;
+    EXPECT_EQ(parseStudioProjectJson(studioProjectJson(paperManifest), "p").learnSettings, paper);
+}
+
+// Every learning setting of the table is a key of project.json's "learn" (by its name, as
+// run.json names it under "learning"), so that a saved project reopens on the same settings.
+// The checkpoint interval is not a run's setting: the studio saves its runs with the project.
+TEST(StudioProject, StoresEveryLearningSettingOfTheTable) {
+    const nlohmann::json document = nlohmann::json::parse(studioProjectJson(someManifest()));
+    const nlohmann::json& learn = document.at("learn");
+    EXPECT_TRUE(learn.contains(std::string(settings::kSeed.name())));
+    int learning = 0;
+    for (const Setting* setting : settings::allSettings()) {
+        if (setting->key.substr(0, 9) != "learning." || setting == &settings::kCheckpointEvery) {
+            continue;
+        }
+        ++learning;
+        EXPECT_TRUE(learn.contains(std::string(setting->name()))) << setting->key;
+    }
+    EXPECT_GE(learning, 11);
 }
 
 // What the studio wrote before the reader left Qt (QJsonDocument::toJson: four-space indent,
@@ -133,6 +161,8 @@ TEST(StudioProject, ReadsTheProjectJsonQtWrote) {
     EXPECT_EQ(manifest.learnSettings.generations, 2000);
     EXPECT_EQ(manifest.learnSettings.F, 0.9);
     EXPECT_EQ(manifest.learnSettings.islands, 1);  // saved before the island model
+    // Saved before projects stored the fitness, when the studio learnt with the paper's only.
+    EXPECT_EQ(manifest.learnSettings.fitness, FitnessKind::Paper);
     EXPECT_EQ(manifest.trainingOptions.maxEpochs, 40);
     ASSERT_EQ(manifest.evaluators.size(), 1u);
     EXPECT_EQ(manifest.evaluators[0].stroke, StrokeClass::Heng);
@@ -159,15 +189,21 @@ TEST(StudioProject, BadProjectJsonNamesTheKeyAndTheReason) {
         {edited("\"points\": 7", "\"points\": 1001"), "\"points\" is 1001"},
         {edited("\"F\": 0.85", "\"F\": 3"), "F"},
         {edited("\"Cr\": 0.3", "\"Cr\": null"), "\"Cr\" must be a number"},
-        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": 5"), "\"seed\" must be a string"},
-        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": \"18446744073709551616\""),
+        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": 5"), "\"seed\" must be a string"},
+        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"18446744073709551616\""),
          "\"seed\" must be a whole number"},
-        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": \"-1\""),
+        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"-1\""),
          "\"seed\" must be a whole number"},
-        {edited("\"seed\": \"18446744073709551615\"", "\"seed\": \"\""),
+        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"\""),
          "\"seed\" must be a whole number"},
         {edited("\"sorted-xy\"", "\"random\""), "\"order\": unknown point order 'random'"},
         {edited("\"simulated\"", "\"laser\""), "\"writer\": unknown writer 'laser'"},
+        {edited("\"fitness\": \"class\"", "\"fitness\": \"best\""), "\"fitness\": unknown fitness"},
+        {edited("\"fitness\": \"class\"", "\"fitness\": 1"), "\"fitness\" must be a string"},
+        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"4611686018427387905\""),
+         "\"learn\": \"seed\" must be a whole number from 0 to 4611686018427387904"},
+        {edited("\"seed\": \"9\"", "\"seed\": \"18446744073709551615\""),
+         "\"training\": \"seed\" must be a whole number from 0 to 4611686018427387904"},
         {edited("\"class\": \"hengzhegou\"", "\"class\": \"bogus\""),
          "\"learn\": unknown stroke class \"bogus\""},
         {edited("\"maxEpochs\": 12", "\"maxEpochs\": 0"), "\"training\": \"maxEpochs\" is 0"},
