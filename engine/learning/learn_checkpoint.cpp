@@ -7,6 +7,7 @@
 #include "core/byte_stream.h"
 #include "core/errors.h"
 #include "core/sealed_file.h"
+#include "core/settings_table.h"
 #include "evaluation/autoencoder.h"
 #include "learning/trajectory_model.h"
 
@@ -24,11 +25,30 @@ constexpr std::uint32_t kVersionWithoutIslands = 3;
 // Version 1's bare magic, recognised to say what it is.
 constexpr char kVersion1Magic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
 
-constexpr std::uint64_t kMaxGenerations = kMaxStoredGenerations;
-constexpr std::uint64_t kMaxPopulation = kMaxStoredPopulation;
-constexpr std::uint64_t kMaxSamples = kMaxStoredSamples;
-constexpr std::uint64_t kMaxPoints = kMaxStoredPoints;
+// A generation count or number within one (the population's, a history line's) is bounded
+// by G's range.
+constexpr auto kMaxGenerations = static_cast<std::uint64_t>(settings::kGenerations.integerMaximum);
 constexpr int kImageSide = AutoEncoder::kImageSize;
+
+// An Integer setting of core/settings_table.h as the checkpoint stores it, held to the table's
+// range (what `learn` and run.json accept): "has bad settings: the trajectory points T must be
+// at most 32 (got 1000)", worded as checkLearnSettings words it.
+std::uint64_t getSetting(ByteReader& in, const Setting& setting, const std::string& what) {
+    const std::uint64_t value = in.varint();
+    const auto minimum = static_cast<std::uint64_t>(setting.integerMinimum);
+    const auto maximum = static_cast<std::uint64_t>(setting.integerMaximum);
+    if (value < minimum || value > maximum) {
+        in.fail("has bad settings: " + what + " must be " +
+                (value < minimum ? "at least " + std::to_string(minimum)
+                                 : "at most " + std::to_string(maximum)) +
+                " (got " + std::to_string(value) + ")");
+    }
+    return value;
+}
+int getIntSetting(ByteReader& in, const Setting& setting, const std::string& what) {
+    static_assert(settings::kGenerations.integerMaximum <= std::numeric_limits<int>::max());
+    return static_cast<int>(getSetting(in, setting, what));
+}
 
 double getFinite(ByteReader& in, const std::string& what) {
     const double value = in.f64();
@@ -224,25 +244,30 @@ LearnState decodeCheckpoint(const std::vector<std::uint8_t>& bytes, const std::s
         in.fail("names an unknown stroke class '" + id + "'");
     }
     s.stroke = *stroke;
-    s.generations = static_cast<int>(in.bounded(kMaxGenerations, "generations"));
-    s.populationSize = static_cast<int>(in.bounded(kMaxPopulation, "population size"));
-    s.samples = static_cast<int>(in.bounded(kMaxSamples, "samples"));
-    s.points = static_cast<int>(in.bounded(kMaxPoints, "points"));
+    // Every limited setting is checked as it is read (before it sizes anything), against the
+    // rows `learn` reads its flags from, so a checkpoint holds nothing `learn` would refuse.
+    s.generations = getIntSetting(in, settings::kGenerations, "the number of generations G");
+    s.populationSize = getIntSetting(in, settings::kPopulation, "the population size Np");
+    s.samples = getIntSetting(in, settings::kSamples, "the samples per model l");
+    s.points = getIntSetting(in, settings::kPoints, "the trajectory points T");
     s.F = in.f64();
     s.Cr = in.f64();
-    s.seed = in.varint();
+    s.seed = getSetting(in, settings::kSeed, "the seed");
+    const std::string order = in.string();
+    const std::string writer = in.string();
+    const std::string fitness = in.string();
+    if (withIslands) {
+        s.islands = getIntSetting(in, settings::kIslands, "the number of islands");
+        s.migrationInterval =
+            getIntSetting(in, settings::kMigrationInterval, "the migration interval");
+    } else {
+        s.islands = 1;  // what the interval is then does not matter: there is no migration
+    }
     try {
-        s.order = pointOrderFromName(in.string());
-        s.writer = writerKindFromName(in.string());
-        s.fitness = fitnessKindFromName(in.string());
-        if (withIslands) {
-            s.islands = static_cast<int>(in.bounded(kMaxStoredIslands, "islands"));
-            s.migrationInterval =
-                static_cast<int>(in.bounded(kMaxGenerations, "migration interval"));
-        } else {
-            s.islands = 1;  // what the interval is then does not matter: there is no migration
-        }
-        checkLearnSettings(s);  // G ≥ 1, Np ≥ 4, l ≥ 1, T ≥ 2, F, Cr (NaN included)
+        s.order = pointOrderFromName(order);
+        s.writer = writerKindFromName(writer);
+        s.fitness = fitnessKindFromName(fitness);
+        checkLearnSettings(s);  // F, Cr (NaN included), and the integers once more
     } catch (const InputError& error) {
         in.fail(std::string("has bad settings: ") + error.what());
     }

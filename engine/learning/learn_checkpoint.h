@@ -15,14 +15,6 @@ namespace calligraphy {
 /// version 2 or 3 checkpoint is one population).
 inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 
-/// The largest settings a stored run may hold (a checkpoint, a studio project's settings): the
-/// limits `learn` accepts on its command line (app/batch/learn_command.cpp).
-inline constexpr int kMaxStoredGenerations = 100000000;
-inline constexpr int kMaxStoredPopulation = 100000;
-inline constexpr int kMaxStoredSamples = 100000;
-inline constexpr int kMaxStoredPoints = 1000;
-inline constexpr int kMaxStoredIslands = 64;
-
 /// Checkpoint file: the settings, the population, the history and the images, in the sealed
 /// envelope (magic `CSLEARN` CR LF ^Z). Deliberately no timings, so an interrupted and an
 /// uninterrupted run leave identical checkpoints. InputError when the state is too large for
@@ -31,7 +23,8 @@ std::vector<std::uint8_t> encodeCheckpoint(const LearnState& state);
 
 /// InputError naming `source` for: a bad magic, a version-1 checkpoint (made before the
 /// checksum: start the run afresh), another version, a truncated file, a checksum mismatch,
-/// and any value a run cannot have made — settings outside what `learn` accepts, a member or
+/// and any value a run cannot have made — settings outside core/settings_table.h's ranges (the
+/// ones `learn` and run.json accept, the seed's included), a member or
 /// ω_Δ outside the trajectory model's bounds, a non-finite fitness, a generation beyond G, a
 /// history that is not 1…generation, images that are not the evaluator's 28×28, stages that do
 /// not match the generation, a style archive whose cells are not distinct and in order or whose

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/sealed_file.h"
+#include "core/settings_table.h"
 #include "learning/learn_checkpoint.h"
 #include "support/short_run.h"
 #include "support/test_files.h"
@@ -118,6 +121,64 @@ TEST(LearnCheckpoint, RefusesNonFiniteAndOutOfBoundsValues) {
     state = realState();
     state.settings.Cr = 2;
     EXPECT_TRUE(contains(refusal(state), "bad settings"));
+}
+
+// Every limited setting a checkpoint stores is held to core/settings_table.h's range, the one
+// `learn` and run.json accept: just outside either end, and far outside (1,000 points, 100,000
+// samples, a seed of 2^64 − 1), the checkpoint is refused naming the setting and the table's
+// bound.
+TEST(LearnCheckpoint, RefusesSettingsOutsideTheTable) {
+    struct Row {
+        const Setting& setting;
+        const char* what;
+        void (*set)(LearnSettings&, std::uint64_t);
+    };
+    const std::vector<Row> rows{
+        {settings::kGenerations, "generations G",
+         [](LearnSettings& s, std::uint64_t v) { s.generations = static_cast<int>(v); }},
+        {settings::kPopulation, "population size Np",
+         [](LearnSettings& s, std::uint64_t v) { s.populationSize = static_cast<int>(v); }},
+        {settings::kSamples, "samples per model l",
+         [](LearnSettings& s, std::uint64_t v) { s.samples = static_cast<int>(v); }},
+        {settings::kPoints, "trajectory points T",
+         [](LearnSettings& s, std::uint64_t v) { s.points = static_cast<int>(v); }},
+        {settings::kIslands, "number of islands",
+         [](LearnSettings& s, std::uint64_t v) { s.islands = static_cast<int>(v); }},
+        {settings::kMigrationInterval, "migration interval",
+         [](LearnSettings& s, std::uint64_t v) { s.migrationInterval = static_cast<int>(v); }},
+        {settings::kSeed, "seed", [](LearnSettings& s, std::uint64_t v) { s.seed = v; }},
+    };
+    for (const Row& row : rows) {
+        const auto maximum = static_cast<std::uint64_t>(row.setting.integerMaximum);
+        std::vector<std::uint64_t> above{maximum + 1, maximum * 2 + 1};
+        if (&row.setting == &settings::kSamples) {
+            above.push_back(100000);  // what the checkpoint's own bound let through
+        } else if (&row.setting == &settings::kPoints) {
+            above.push_back(1000);
+        } else if (&row.setting == &settings::kSeed) {
+            above.push_back(std::numeric_limits<std::uint64_t>::max());
+        }
+        for (const std::uint64_t value : above) {
+            LearnState state = realState();
+            row.set(state.settings, value);
+            const std::string message = refusal(state);
+            EXPECT_TRUE(contains(message, "RUN/na/checkpoint: has bad settings: ")) << message;
+            EXPECT_TRUE(contains(
+                message, std::string(row.what) + " must be at most " + std::to_string(maximum)))
+                << row.setting.key << " = " << value << " → " << message;
+        }
+        if (row.setting.integerMinimum > 0) {
+            LearnState state = realState();
+            row.set(state.settings, static_cast<std::uint64_t>(row.setting.integerMinimum - 1));
+            const std::string message = refusal(state);
+            EXPECT_TRUE(contains(message, std::string(row.what) + " must be at least " +
+                                              std::to_string(row.setting.integerMinimum)))
+                << row.setting.key << " → " << message;
+        }
+    }
+    LearnState edge = realState();  // the table's largest seed is a seed a run can have
+    edge.settings.seed = static_cast<std::uint64_t>(settings::kMaxSeed);
+    EXPECT_EQ(decodeCheckpoint(encodeCheckpoint(edge), "c").settings.seed, edge.settings.seed);
 }
 
 TEST(LearnCheckpoint, RefusesInconsistentCounts) {
@@ -231,7 +292,7 @@ TEST(LearnCheckpoint, CarriesTheIslandsAndReadsVersionThree) {
     oneIslandShort.population.fitness = fitness;
     EXPECT_TRUE(contains(refusal(oneIslandShort), "on 3 islands")) << refusal(oneIslandShort);
     LearnState tooMany = realState();
-    tooMany.settings.islands = kMaxStoredIslands + 1;
+    tooMany.settings.islands = static_cast<int>(settings::kIslands.integerMaximum) + 1;
     EXPECT_TRUE(contains(refusal(tooMany), "islands")) << refusal(tooMany);
 
     const LearnState plain = realState();
