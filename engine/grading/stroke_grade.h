@@ -1,0 +1,104 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/gray_image.h"
+#include "grading/grading_models.h"
+#include "grading/pen_stroke.h"
+#include "grading/quiz_check.h"
+#include "robot/writing_setup.h"
+#include "strokes/stroke_dataset.h"
+
+namespace calligraphy::grading {
+
+/// How good the brushwork is, from the image the stroke leaves: the stroke written with the
+/// robot's kinematic writer (the brush model the learner writes its samples with; see
+/// BrushworkSettings for how a student's points and pressure become a trajectory), scored.
+struct BrushworkGrade {
+    GrayImage image;  ///< normalised 28×28, white ink on black, as the models see it
+    double inkWidthMm = 0, inkHeightMm = 0;  ///< true size on the sheet (the writer's box)
+    /// The type's Eq. 10 score (engine/evaluation/stroke_score.h) when the models have its
+    /// evaluator, and its percentile among the type's real test strokes' scores.
+    std::optional<double> score;
+    std::optional<double> percentile;
+    std::size_t referenceCount = 0;  ///< real test strokes the percentile is taken among
+    /// The stroke-type classifier's reading, when the models have one.
+    std::optional<StrokeTypeReading> reading;
+    std::string readingLabel;            ///< its label ("heng", "横折", "not-a-stroke")
+    bool readsAsTarget = false;          ///< accepted, and one of the target type's labels
+    bool classifierKnowsTarget = false;  ///< the classifier has a label for the target type
+};
+
+/// The verdict rules beyond the quiz check's (quiz_check.h), in order after it:
+///   reads as another stroke  the classifier accepts its reading and it is another type's
+///                            label (only when it has one for the target): "this reads as 横折,
+///                            not 横折钩"; not-a-stroke accepted: "this does not read as one
+///                            stroke"
+///   brushwork                the score's percentile among real test strokes of the type is
+///                            below minPercentile: "the brushwork scores below most real
+///                            strokes: …"
+struct GradeRules {
+    QuizRules quiz;
+    BrushworkSettings brushwork;
+    double minPercentile = 2.0;
+};
+
+/// Additional problems of a full grade, after the quiz's; ids as quizProblemId's.
+enum class BrushProblem { None, ReadsAsOther, NotAStroke, LowScore };
+std::string_view brushProblemId(BrushProblem problem);  ///< "none", "reads-as-other", …
+
+/// One written stroke graded against stroke `strokeIndex` of a character.
+struct StrokeGrade {
+    int strokeIndex = 0;
+    std::optional<StrokeClass> targetType;
+    QuizCheck quiz;
+    BrushworkGrade brushwork;
+    BrushProblem brushProblem = BrushProblem::None;
+    bool accepted = false;
+    std::string problem;            ///< the first failing rule's id ("none" when accepted)
+    std::string hint;               ///< one short sentence: what to change
+    std::optional<double> seconds;  ///< from the first point to the last
+};
+
+/// Writes `written` with the kinematic writer of `setup` and reads it with the models (any may
+/// be missing: each figure is then absent). `target` gives the type and the width for the
+/// pressure mapping. InputError for bad points (validatePenStroke).
+BrushworkGrade gradeBrushwork(const PenStroke& written, const StrokeRecord& target,
+                              GradingModels* models, const WritingSetup& setup,
+                              const GradeRules& rules = {});
+/// The same for an image already normalised (a scan or a robot's written stroke) of `type`.
+BrushworkGrade gradeBrushworkImage(const GrayImage& image, StrokeClass type, GradingModels* models);
+
+/// The whole grade: the quiz check (with the character's later strokes) and the brushwork.
+/// `models` may be null: the quiz check alone decides. InputError as checkPathAgainstMedian
+/// and validatePenStroke.
+StrokeGrade gradeStroke(const PenStroke& written, const CharacterRecord& character, int strokeIndex,
+                        GradingModels* models, const WritingSetup& setup = defaultWritingSetup(),
+                        const GradeRules& rules = {});
+
+/// The verdict of a brushwork grade alone (no median: `--batch grade --class`): its problem,
+/// accepted when there is none.
+BrushProblem brushworkVerdict(const BrushworkGrade& brushwork, const GradeRules& rules,
+                              std::optional<StrokeClass> target, std::string& hint);
+
+/// A whole character, stroke after stroke in order.
+struct CharacterGrade {
+    char32_t codepoint = 0;
+    std::vector<StrokeGrade> strokes;
+    int acceptedCount = 0;
+    std::optional<double> meanScore;       ///< over the strokes with a score
+    std::optional<double> meanPercentile;  ///< likewise
+    std::optional<double> seconds;         ///< first point of the first stroke to the last's
+    bool accepted = false;                 ///< every stroke accepted
+};
+
+/// InputError when the count of strokes is not the character's ("N strokes written, 永 has 5"),
+/// or for a bad stroke (naming it).
+CharacterGrade gradeCharacter(const std::vector<PenStroke>& strokes,
+                              const CharacterRecord& character, GradingModels* models,
+                              const WritingSetup& setup = defaultWritingSetup(),
+                              const GradeRules& rules = {});
+
+}  // namespace calligraphy::grading
