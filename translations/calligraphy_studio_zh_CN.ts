@@ -203,6 +203,21 @@
         <translation>无法加载笔画数据集：
 %1</translation>
     </message>
+    <message>
+        <location line="-30"/>
+        <source>Opening %1</source>
+        <translation>正在打开 %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>There is no such file or folder.</source>
+        <translation>没有这个文件或文件夹。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The studio opens a project folder (or the project.json in it), a --batch run folder or a --batch learn folder.</source>
+        <translation>工作室可以打开项目文件夹（或其中的 project.json）、--batch run 运行文件夹或 --batch learn 学习文件夹。</translation>
+    </message>
 </context>
 <context>
     <name>calligraphy::ui::ArmPanel</name>

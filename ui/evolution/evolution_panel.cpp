@@ -205,7 +205,9 @@ QWidget* EvolutionPanel::createSettingsForm() {
     generations_ = settingSpinBox(settings::kGenerations, tr("G: generations (the paper: 2000)"));
     samples_ = settingSpinBox(settings::kSamples,
                               tr("l: strokes sampled per model and generation (Eq. 14)"));
-    seed_ = settingSpinBox(settings::kSeed, tr("The run's seed: the same seed gives the same run"));
+    seed_ =
+        new SeedSpinBox(settings::kSeed, tr("The run's seed: the same seed gives the same run"));
+    seed_->setObjectName(QStringLiteral("learnSeed"));
     F_ = settingDoubleSpinBox(settings::kF,
                               tr("F: the scale factor of the mutation, Eq. 7 (the paper: 0.9)"));
     Cr_ = settingDoubleSpinBox(settings::kCr, tr("Cr: the crossover rate, Eq. 8 (the paper: 0.6)"));
@@ -256,7 +258,7 @@ LearnSettings EvolutionPanel::settings() const {
     settings.F = F_->value();
     settings.Cr = Cr_->value();
     settings.samples = samples_->value();
-    settings.seed = static_cast<std::uint64_t>(seed_->value());
+    settings.seed = seed_->value();
     settings.writer = static_cast<WriterKind>(writer_->currentData().toInt());
     settings.order = static_cast<PointOrder>(order_->currentData().toInt());
     return settings;
@@ -272,7 +274,7 @@ void EvolutionPanel::setSettings(const LearnSettings& settings) {
     F_->setValue(settings.F);
     Cr_->setValue(settings.Cr);
     samples_->setValue(settings.samples);
-    seed_->setValue(static_cast<int>(settings.seed));
+    seed_->setValue(settings.seed);
     writer_->setCurrentIndex(writer_->findData(static_cast<int>(settings.writer)));
     order_->setCurrentIndex(order_->findData(static_cast<int>(settings.order)));
     fitness_->setCurrentIndex(fitness_->findData(static_cast<int>(settings.fitness)));

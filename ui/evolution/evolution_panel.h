@@ -18,6 +18,7 @@ namespace calligraphy::ui {
 
 class FitnessChart;
 class ImageGrid;
+class SeedSpinBox;
 class StudioSession;
 
 /// Learning a stroke (Algorithm 1), watched live: the settings with the paper's values as
@@ -67,7 +68,7 @@ class EvolutionPanel : public QWidget {
     QDoubleSpinBox* F_ = nullptr;
     QDoubleSpinBox* Cr_ = nullptr;
     QSpinBox* samples_ = nullptr;
-    QSpinBox* seed_ = nullptr;
+    SeedSpinBox* seed_ = nullptr;
     QComboBox* writer_ = nullptr;
     QComboBox* order_ = nullptr;
     QComboBox* fitness_ = nullptr;

@@ -9,17 +9,18 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
-#include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <numeric>
 
+#include "core/settings_table.h"
 #include "dataset/display_names.h"
 #include "dataset/gray_image_conversion.h"
 #include "gallery/envelope_view.h"
 #include "session/studio_session.h"
 #include "widgets/empty_state.h"
 #include "widgets/image_grid.h"
+#include "widgets/setting_spin_box.h"
 #include "widgets/stroke_readout_text.h"
 
 namespace calligraphy::ui {
@@ -74,15 +75,13 @@ GalleryPanel::GalleryPanel(StudioSession& session, QWidget* parent)
     compareRun_->setToolTip(tr("A second run to show beside the first"));
     compareEnabled_ = new QCheckBox(tr("Compare with"));
     compareEnabled_->setObjectName(QStringLiteral("compareEnabled"));
-    seed_ = new QSpinBox;
-    seed_->setRange(0, 2147483647);
-    seed_->setValue(1);
-    seed_->setToolTip(tr("The seed the samples are drawn with"));
+    seed_ = new SeedSpinBox(settings::kSeed, tr("The seed the samples are drawn with"));
+    seed_->setObjectName(QStringLiteral("gallerySeed"));
     connect(run_, QOverload<int>::of(&QComboBox::activated), this,
             [this] { showRun(run_->currentData().toInt()); });
     connect(compareRun_, QOverload<int>::of(&QComboBox::activated), this, [this] { resample(); });
     connect(compareEnabled_, &QCheckBox::toggled, this, [this] { resample(); });
-    connect(seed_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this] { resample(); });
+    connect(seed_, &SeedSpinBox::valueChanged, this, [this] { resample(); });
 
     auto* resampleButton = new QToolButton;
     resampleButton->setDefaultAction(resample_);
@@ -234,8 +233,7 @@ void GalleryPanel::showRun(int run) {
     {
         // The run's own seed first: the learner's gallery, stroke for stroke.
         const QSignalBlocker blocker(seed_);
-        seed_->setValue(
-            static_cast<int>(session_.runs()[static_cast<std::size_t>(run)].state.settings.seed));
+        seed_->setValue(session_.runs()[static_cast<std::size_t>(run)].state.settings.seed);
     }
     resample();
 }
@@ -254,7 +252,7 @@ void GalleryPanel::resample() {
     if (run_->currentIndex() < 0) {
         return;
     }
-    const auto seed = static_cast<std::uint64_t>(seed_->value());
+    const std::uint64_t seed = seed_->value();
     session_.sampleGallery(run_->currentData().toInt(), seed, kGallerySize);
     if (compareEnabled_->isChecked() && compareRun_->currentIndex() >= 0) {
         session_.sampleGallery(compareRun_->currentData().toInt(), seed, kGallerySize);
@@ -271,8 +269,7 @@ void GalleryPanel::exportTo(GalleryExportKind kind, const QString& path) {
 }
 
 void GalleryPanel::onSample(const GallerySample& sample) {
-    if (sample.seed != static_cast<std::uint64_t>(seed_->value()) ||
-        static_cast<int>(sample.images.size()) != kGallerySize) {
+    if (sample.seed != seed_->value() || static_cast<int>(sample.images.size()) != kGallerySize) {
         return;  // an older request, or another panel's
     }
     const bool main = run_->currentIndex() >= 0 && sample.run == run_->currentData().toInt();

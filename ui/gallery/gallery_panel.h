@@ -9,13 +9,13 @@ class QAction;
 class QCheckBox;
 class QComboBox;
 class QLabel;
-class QSpinBox;
 class QToolButton;
 
 namespace calligraphy::ui {
 
 class EnvelopeView;
 class ImageGrid;
+class SeedSpinBox;
 class StudioSession;
 
 /// A run's result (the paper's Fig. 10–11): 25 samples of the best model written by the robot,
@@ -53,7 +53,7 @@ class GalleryPanel : public QWidget {
     QComboBox* run_ = nullptr;
     QComboBox* compareRun_ = nullptr;
     QCheckBox* compareEnabled_ = nullptr;
-    QSpinBox* seed_ = nullptr;
+    SeedSpinBox* seed_ = nullptr;
     QAction* resample_ = nullptr;
     ImageGrid* gallery_ = nullptr;
     ImageGrid* compare_ = nullptr;
