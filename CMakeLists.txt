@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(CalligraphyStudio VERSION 0.1.0 LANGUAGES CXX C ASM)
 
-# Configure through CMakePresets.json (release, debug, asan, headless); see README.md.
+# Configure through CMakePresets.json (release, debug, asan, headless); see CONTRIBUTING.md.
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -54,5 +54,8 @@ if(CALLIGRAPHY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# cmake --install, the engine's CMake package and the Debian package (README, "Installing").
+# The manual's generated parts and its checks (docs/cli.md, docs/configuration.md).
+include(CalligraphyDocs)
+
+# cmake --install, the engine's CMake package and the Debian package (docs/installing.md).
 include(CalligraphyInstall)

@@ -8,7 +8,9 @@
 #   share/man/man1/calligraphy-studio.1.gz                   generated from the --help texts
 #   share/calligraphy-studio/{config,trajectories}           example inputs (--config, write)
 #   share/calligraphy-studio/translations/*.qm               translations/CMakeLists.txt
-#   share/doc/calligraphy-studio/                            the dataset's licences
+#   share/doc/calligraphy-studio/                            README, CHANGELOG, CONTRIBUTING,
+#                                                            the manual (docs/), copyright,
+#                                                            the dataset's licences
 #   include/calligraphy/<module>/*.h, lib/libcalligraphy_*.a,
 #   lib/cmake/CalligraphyEngine/                             the engine package (Development)
 # The binary needs none of share/calligraphy-studio at run time: the dataset, the presets and
@@ -46,6 +48,15 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/resources/config"
 install(FILES "${PROJECT_SOURCE_DIR}/resources/dataset/ARPHICPL.TXT"
               "${PROJECT_SOURCE_DIR}/resources/dataset/CNCHAR-LICENSE.txt"
         DESTINATION ${CALLIGRAPHY_DOC_DIR} COMPONENT Runtime)
+# The manual laid out as in the repository (README.md, CHANGELOG.md, CONTRIBUTING.md beside
+# docs/), so that its relative links hold in the installed copy too, and the copyright file
+# Debian looks for: the code under Apache-2.0, the data under their own licences.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs" DESTINATION ${CALLIGRAPHY_DOC_DIR}
+        COMPONENT Runtime FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
+              "${PROJECT_SOURCE_DIR}/CONTRIBUTING.md"
+              "${PROJECT_SOURCE_DIR}/resources/packaging/copyright"
+        DESTINATION ${CALLIGRAPHY_DOC_DIR} COMPONENT Runtime)
 
 # The man page, generated from the built binary's --help texts (cmake/GenerateManPage.cmake),
 # so it cannot drift from them. Not in a sanitizer build (nothing installs from one, and its
@@ -58,6 +69,7 @@ if(NOT CALLIGRAPHY_SANITIZE)
             -DOUTPUT=${CALLIGRAPHY_MAN_PAGE} -DVERSION=${PROJECT_VERSION}
             -P "${PROJECT_SOURCE_DIR}/cmake/GenerateManPage.cmake"
     DEPENDS calligraphy-studio "${PROJECT_SOURCE_DIR}/cmake/GenerateManPage.cmake"
+            "${PROJECT_SOURCE_DIR}/cmake/CalligraphyHelpTexts.cmake"
     COMMENT "Generating the man page from calligraphy-studio's --help texts"
     VERBATIM)
   add_custom_target(calligraphy_man_page ALL DEPENDS "${CALLIGRAPHY_MAN_PAGE}.gz")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is needed, builds, and runs the whole test suite —
+# The README's test command: installs what is needed, checks formatting and licence headers,
+# builds, and runs the whole test suite —
 # the release build (unit, e2e and ui tests; the GUI tests use Qt's offscreen platform), then
 # the .deb installed and run (tools/test-deb.sh), then the engine and batch tests again under
 # AddressSanitizer + UndefinedBehaviorSanitizer, then a short run of each fuzzer.
@@ -17,6 +18,11 @@ phase() {
 }
 
 phase setup bash tools/setup.sh
+# Seconds, before anything is built: every tracked C++ source clang-formatted, every source,
+# script and CMake file with its licence header. (The manual's checks are ctest tests,
+# docs_generated_test and docs_check_test, in the release tests below.)
+phase "format check" bash tools/check-format.sh
+phase "licence check" bash tools/check-spdx.sh
 
 phase "release configure" cmake --preset release
 phase "release build" cmake --build --preset release
@@ -31,7 +37,7 @@ phase "asan build" cmake --build --preset asan
 phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude 'exhaustive|mpi'
 
 # Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
-# replaying the saved regression inputs (README.md, "Reliability"). With a fixed seed: CI tries
+# replaying the saved regression inputs (docs/reliability.md). With a fixed seed: CI tries
 # the same inputs every run, so that no submission fails on a fault found by chance in a reader
 # it never touched (random exploration is the long runs' job: bash tools/fuzz.sh 3600). The
 # harnesses come from the sanitizer build above (FUZZ_TREE=asan): no third engine build.

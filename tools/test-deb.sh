@@ -6,7 +6,7 @@
 #   2. apt-get install -y ./calligraphy-studio_*.deb (apt resolves those dependencies);
 #   3. the installed files checked: /usr/bin/calligraphy-studio, the .desktop file
 #      (desktop-file-validate), the AppStream metainfo (appstreamcli validate --no-net), the
-#      icon, the man page (one section per batch command);
+#      icon, the man page (one section per batch command), the manual and the copyright file;
 #   4. the main job from the installed binary, outside the source tree:
 #        calligraphy-studio --batch run --preset quick --out /tmp/…   (RUN=quick, the default)
 #      or, RUN=tiny (what CI uses: the quick preset costs ~3 CPU-minutes, more than CI's budget
@@ -65,6 +65,13 @@ commands=$(/usr/bin/calligraphy-studio --batch --help | sed -n '/^Commands:/,/^$
 sections=$(zcat /usr/share/man/man1/calligraphy-studio.1.gz | grep -c '^\.SS')
 [[ "$sections" == "$commands" ]] || fail "the man page has $sections command sections, --batch --help lists $commands"
 ls /usr/share/calligraphy-studio/config/quick.json /usr/share/calligraphy-studio/translations/*.qm >/dev/null
+# The manual, the copyright file (the code's licence and the data's) and the data licences.
+doc=/usr/share/doc/calligraphy-studio
+for file in README.md docs/README.md docs/cli.md docs/images/evolution.png copyright ARPHICPL.TXT \
+            CNCHAR-LICENSE.txt; do
+  [[ -s "$doc/$file" ]] || fail "the package has no $doc/$file"
+done
+grep -q '^License: Apache-2.0' "$doc/copyright" || fail "$doc/copyright does not name Apache-2.0"
 
 # Outside the source tree, so nothing can come from it.
 cd "$scratch"

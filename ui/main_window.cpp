@@ -344,12 +344,17 @@ void MainWindow::showAbout() {
            "(via Make Me a Hanzi, extracted from fonts by Arphic Technology), distributed under "
            "the <b>Arphic Public License</b>. Stroke names come from <i>cnchar</i> and "
            "<i>cnchar-order</i>, under the <b>MIT License</b>. Both licence texts ship with "
-           "the studio's dataset.</p>"));
-    // The licence texts themselves, embedded from resources/dataset/ (ui/licences.qrc).
+           "the studio's dataset.</p>"
+           "<p><b>Licence.</b> Calligraphy Studio itself is free software under the "
+           "<b>Apache License 2.0</b>; the data above keep their own licences. The licence "
+           "texts are under Show Details.</p>"));
+    // The licence texts themselves, embedded from LICENSE and resources/dataset/
+    // (ui/licences.qrc).
     initLicenceResources();
     QString licences;
-    for (const QString& name : {QStringLiteral(":/licences/ARPHICPL.TXT"),
-                                QStringLiteral(":/licences/CNCHAR-LICENSE.txt")}) {
+    for (const QString& name :
+         {QStringLiteral(":/licences/LICENSE"), QStringLiteral(":/licences/ARPHICPL.TXT"),
+          QStringLiteral(":/licences/CNCHAR-LICENSE.txt")}) {
         QFile file(name);
         if (file.open(QIODevice::ReadOnly)) {
             licences += QString::fromUtf8(file.readAll()) + QStringLiteral("\n\n");

@@ -5,7 +5,9 @@
 <component type="desktop-application">
   <id>io.github.calligraphystudio.CalligraphyStudio</id>
   <metadata_license>CC0-1.0</metadata_license>
-  <project_license>LicenseRef-proprietary</project_license>
+  <!-- The program is Apache-2.0 (LICENSE); the stroke data compiled into it keep their own
+       licences: Arphic Public License (outlines, medians) and MIT (stroke names). -->
+  <project_license>Apache-2.0 AND Arphic-1999 AND MIT</project_license>
   <name>Calligraphy Studio</name>
   <name xml:lang="zh-CN">书法工作室</name>
   <summary>Watch a simulated robot arm learn Chinese brush strokes</summary>

@@ -1,7 +1,7 @@
 // The one table of settings (core/settings_table.h): the configuration reader takes every row's
-// key with the row's default and range, the engine's structs default to the rows, and README.md's
-// configuration table says what the rows say. (tests/e2e/settings_bounds_test checks the batch
-// command line against the same rows.)
+// key with the row's default and range, the engine's structs default to the rows, and
+// docs/configuration.md's settings table says what the rows say. (tests/e2e/settings_bounds_test
+// checks the batch command line against the same rows.)
 
 #include <gtest/gtest.h>
 
@@ -189,10 +189,11 @@ TEST(SettingsTable, TheEnginesCheckRefusesWhatTheTableRefuses) {
     EXPECT_TRUE(refused(noIsland));
 }
 
-// README.md's configuration table must hold each row as the table writes it (paste the expected
-// rows printed on failure).
-TEST(SettingsTable, TheReadmeTableIsTheTable) {
-    std::ifstream file(std::filesystem::path(CALLIGRAPHY_SOURCE_DIR) / "README.md");
+// docs/configuration.md's settings table must hold each row as the table writes it (run
+// `cmake --build <build-dir> --target calligraphy_update_docs`, or paste the rows printed on
+// failure).
+TEST(SettingsTable, TheManualsTableIsTheTable) {
+    std::ifstream file(std::filesystem::path(CALLIGRAPHY_SOURCE_DIR) / "docs" / "configuration.md");
     const std::string readme((std::istreambuf_iterator<char>(file)),
                              std::istreambuf_iterator<char>());
     ASSERT_FALSE(readme.empty());
@@ -204,6 +205,6 @@ TEST(SettingsTable, TheReadmeTableIsTheTable) {
         all = all && found;
     }
     if (!all) {
-        ADD_FAILURE() << "README.md's rows should be:\n" << settings::markdownRows();
+        ADD_FAILURE() << "docs/configuration.md's rows should be:\n" << settings::markdownRows();
     }
 }

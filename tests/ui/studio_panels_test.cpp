@@ -440,6 +440,9 @@ TEST(StudioPanelsTest, AboutBoxCarriesTheDataLicences) {
     about->trigger();
     auto* box = window->findChild<QMessageBox*>();
     ASSERT_NE(box, nullptr);
+    // The program's own licence, then the data's.
+    EXPECT_TRUE(box->text().contains(QStringLiteral("Apache License 2.0")));
+    EXPECT_TRUE(box->detailedText().contains(QStringLiteral("Apache License")));
     EXPECT_TRUE(box->detailedText().contains(QStringLiteral("ARPHIC PUBLIC LICENSE")));
     EXPECT_TRUE(box->detailedText().contains(QStringLiteral("MIT License")));
     box->close();
