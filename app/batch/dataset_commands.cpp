@@ -218,9 +218,11 @@ int datasetBuild(const std::vector<std::string>& arguments) {
     const std::optional<ParsedOptions> parsed =
         parseCommandLine(arguments, specs,
                          {"dataset build", "--hanzi-writer-data DIR --stroke-names FILE --out FILE",
-                          "Builds the nine-class stroke dataset from the pinned npm "
-                          "packages (tools/rebuild-dataset.sh runs the whole chain). The "
-                          "output is byte-for-byte reproducible."});
+                          "Builds the stroke dataset from the pinned npm packages: every "
+                          "character with as many cnchar names as strokes, each stroke in "
+                          "one of the nine classes or another stroke type "
+                          "(tools/rebuild-dataset.sh runs the whole chain). The output is "
+                          "byte-for-byte reproducible."});
     if (!parsed) {
         return kExitSuccess;
     }

@@ -17,7 +17,7 @@ inline constexpr std::size_t kMaxTextCharacters = 2000;
 /// InputError for an empty text, invalid UTF-8 (naming the byte offset), more than
 /// kMaxTextCharacters characters (with the count), or a character the dataset does not have —
 /// naming it, its code point and its position, e.g. `character 2 of the text, "a" (U+0061), is
-/// not in the dataset (6,785 characters …)`.
+/// not in the dataset (6,807 characters …)`.
 std::vector<std::uint32_t> parseCharacterText(const StrokeDataset& dataset,
                                               const std::string& utf8);
 

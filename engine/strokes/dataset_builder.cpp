@@ -70,7 +70,6 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
 
     std::vector<CharacterRecord> characters;
     std::vector<const std::vector<std::string>*> keptNames;  // cnchar names of each kept character
-    std::size_t usable = 0;
     for (const CharacterNames& entry : entries) {
         const fs::path file = hanziWriterDataDir / (entry.utf8 + ".json");
         std::error_code error;
@@ -83,13 +82,14 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
             throw InputError(file.string() + ": needs \"strokes\" and \"medians\" of equal length");
         }
         if (entry.names.size() != data["strokes"].size()) {
-            continue;  // DESIGN.md: only characters whose name count equals their stroke count
+            continue;  // names and strokes pair up only when there are as many of each
         }
-        ++usable;
         CharacterRecord character;
         character.codepoint = entry.codepoint;
         character.split = splitOfCharacter(entry.codepoint);
-        bool hasClassifiedStroke = false;
+        // Every usable character is kept, also one with no stroke of the nine classes (心, 出):
+        // its strokes are types of their own (StrokeDataset types them), and it adds nothing
+        // to the nine classes' pools, so their sets stay as they were.
         for (std::size_t s = 0; s < entry.names.size(); ++s) {
             StrokeRecord stroke;
             try {
@@ -100,15 +100,12 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
             }
             stroke.median = parseMedian(data["medians"][s], file);
             stroke.stroke = classifyStroke(entry.names[s], stroke.median);
-            hasClassifiedStroke = hasClassifiedStroke || stroke.stroke.has_value();
             character.strokes.push_back(std::move(stroke));
         }
-        if (hasClassifiedStroke) {
-            characters.push_back(std::move(character));
-            keptNames.push_back(&entry.names);
-        }
+        characters.push_back(std::move(character));
+        keptNames.push_back(&entry.names);
     }
-    if (usable == 0) {
+    if (characters.empty()) {
         throw InputError(hanziWriterDataDir.string() +
                          ": no usable characters (is it the hanzi-writer-data package folder?)");
     }
@@ -134,7 +131,7 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
             provenance["npm:" + package] = version.is_string() ? version.get<std::string>() : "";
         }
     }
-    provenance["usable-characters"] = std::to_string(usable);
+    provenance["usable-characters"] = std::to_string(characters.size());
     provenance["split"] = "by character: test when splitmix64(code point) % 5 == 0";
     provenance["licence"] =
         "outlines and medians: Arphic Public License (via hanzi-writer-data / Make Me a Hanzi); "

@@ -16,8 +16,9 @@ Split splitOfCharacter(char32_t codepoint);
 ///    with "strokes" (SVG outlines) and "medians");
 ///  - `strokeNamesJson`: the output of tools/stroke-names.js (cnchar-order's stroke names of
 ///    every character, and the package versions).
-/// A character is used only when cnchar gives as many names as hanzi-writer-data has strokes,
-/// and kept only when at least one of its strokes falls in a class (classifyStroke()).
+/// A character is used only when cnchar gives as many names as hanzi-writer-data has strokes;
+/// every such character is kept, whether or not a stroke of it falls in one of the nine classes
+/// (classifyStroke()): 心 and 出 have none, and are written from the other stroke types.
 /// Throws InputError naming the file on missing or malformed input.
 StrokeDataset buildDataset(const std::filesystem::path& hanziWriterDataDir,
                            const std::filesystem::path& strokeNamesJson);

@@ -43,7 +43,7 @@ TEST(AllCharacters, EveryCharacterComposes) {
         }
         EXPECT_EQ(failed, 0u) << "of " << count << " (" << compositionStyleName(style) << ")";
     }
-    EXPECT_EQ(count, 6785u);
+    EXPECT_EQ(count, 6807u);  // every usable character, 心 and 出 among them
 }
 
 }  // namespace

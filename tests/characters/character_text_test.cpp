@@ -36,8 +36,10 @@ TEST(CharacterText, BadTextIsAClearError) {
     EXPECT_NE(latin.find("character 2"), std::string::npos) << latin;
     EXPECT_NE(latin.find("\"a\" (U+0061)"), std::string::npos) << latin;
     EXPECT_NE(latin.find("not in the dataset"), std::string::npos) << latin;
-    // 心 has no stroke in the nine classes, so the shipped dataset leaves it out.
-    EXPECT_NE(message("心").find("U+5FC3"), std::string::npos);
+    // hanzi-writer-data draws 濛 with 17 strokes and cnchar names 16, so the shipped dataset
+    // leaves it out (心, with no stroke of the nine classes, is in it).
+    EXPECT_NE(message("濛").find("U+6FDB"), std::string::npos);
+    EXPECT_EQ(parseCharacterText(dataset, "心").size(), 1u);
     std::string long_text;
     for (int i = 0; i < 10000; ++i) {
         long_text += "永";

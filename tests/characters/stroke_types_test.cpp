@@ -58,8 +58,8 @@ TEST(StrokeTypes, EveryStrokeOfTheDatasetHasOne) {
     for (const StrokeTypeInfo& type : strokeTypeTable()) {
         EXPECT_GT(counts[type.id], 0u) << type.id;
     }
-    EXPECT_EQ(counts["henggou"] + counts["hengpie"], 1912u);  // all of 横撇|横钩
-    EXPECT_EQ(counts["xiegou"] + counts["wogou"], 327u);
+    EXPECT_EQ(counts["henggou"] + counts["hengpie"], 1918u);  // all of 横撇|横钩
+    EXPECT_EQ(counts["xiegou"] + counts["wogou"], 329u);
     EXPECT_EQ(counts["hengzhezhezhegou"] + counts["hengpiewangou"], 194u);
 }
 

@@ -17,4 +17,31 @@ if ! cmp "$rebuilt" "$root/resources/dataset/strokes.csds"; then
   echo "FAILED: the rebuilt dataset differs from the shipped one" >&2
   exit 1
 fi
+# Every usable character of the packages is kept, counted here apart from the C++ builder: a
+# character of hanzi-writer-data with as many cnchar names as strokes, whatever its strokes' types.
+names=$(mktemp --suffix=.json)
+info=$(mktemp --suffix=.json)
+trap 'rm -f "$rebuilt" "$names" "$info"' EXIT
+node "$root/tools/stroke-names.js" "$names"
+"$studio" --batch dataset info --dataset "$rebuilt" --json >"$info"
+node - "$root/node_modules/hanzi-writer-data" "$names" "$info" <<'JS'
+const fs = require('fs');
+const path = require('path');
+const [dataDir, namesFile, infoFile] = process.argv.slice(2);
+const names = JSON.parse(fs.readFileSync(namesFile, 'utf8')).names;
+let usable = 0;
+for (const [character, strokeNames] of Object.entries(names)) {
+  const file = path.join(dataDir, character + '.json');
+  if (fs.existsSync(file) &&
+      JSON.parse(fs.readFileSync(file, 'utf8')).strokes.length === strokeNames.length) {
+    ++usable;
+  }
+}
+const kept = JSON.parse(fs.readFileSync(infoFile, 'utf8')).characters;
+if (kept !== usable) {
+  console.error(`FAILED: the dataset keeps ${kept} characters of the ${usable} usable ones`);
+  process.exit(1);
+}
+console.log(`every usable character is kept (${kept})`);
+JS
 echo "rebuilt dataset is identical to the shipped one ($(stat -c %s "$rebuilt") bytes)"

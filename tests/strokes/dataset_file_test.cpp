@@ -34,7 +34,7 @@ TEST(DatasetFile, ShippedCountsPerClassAndSplit) {
     // 3.2.6): these are the real strokes of each class on each side of the split. A change
     // here means the data, the rules or the split changed — update README.md's table too.
     const StrokeDataset& dataset = defaultDataset();
-    EXPECT_EQ(dataset.characters().size(), 6785u);
+    EXPECT_EQ(dataset.characters().size(), 6807u);
     EXPECT_EQ(dataset.provenance().at("usable-characters"), "6807");
     EXPECT_EQ(dataset.provenance().at("npm:hanzi-writer-data"), "2.0.1");
     const std::array<std::pair<std::size_t, std::size_t>, kStrokeClassCount> expected{{
@@ -53,6 +53,42 @@ TEST(DatasetFile, ShippedCountsPerClassAndSplit) {
         EXPECT_EQ(dataset.strokesOf(info.stroke, Split::Train).size(), train) << info.id;
         EXPECT_EQ(dataset.strokesOf(info.stroke, Split::Test).size(), test) << info.id;
     }
+}
+
+// Every usable character of the sources (as many cnchar names as hanzi-writer-data strokes:
+// 6,807 of hanzi-writer-data's 9,574) is in the shipped file, also those with no stroke of the
+// nine classes, such as 出 and 心: each of their strokes has a type of its own.
+TEST(DatasetFile, KeepsEveryUsableCharacterWithItsStrokesTyped) {
+    const StrokeDataset& dataset = defaultDataset();
+    EXPECT_EQ(std::to_string(dataset.characters().size()),
+              dataset.provenance().at("usable-characters"));
+    EXPECT_EQ(dataset.strokeCount(), 72547u);
+    std::size_t untyped = 0, withoutClass = 0;
+    for (const CharacterRecord& character : dataset.characters()) {
+        bool hasClass = false;
+        for (const StrokeRecord& stroke : character.strokes) {
+            untyped += stroke.type ? 0 : 1;
+            hasClass = hasClass || stroke.stroke.has_value();
+        }
+        withoutClass += hasClass ? 0 : 1;
+    }
+    EXPECT_EQ(untyped, 0u);
+    EXPECT_EQ(withoutClass, 22u);
+
+    const auto typesOf = [&](const char* utf8) {
+        std::vector<std::string> ids;
+        const auto index = dataset.findCharacter(utf8);
+        EXPECT_TRUE(index.has_value()) << utf8 << " is not in the dataset";
+        if (index) {
+            for (const StrokeRecord& stroke : dataset.characters()[*index].strokes) {
+                EXPECT_FALSE(stroke.stroke.has_value()) << utf8;
+                ids.push_back(stroke.type ? strokeClassId(*stroke.type) : "-");
+            }
+        }
+        return ids;
+    };
+    EXPECT_EQ(typesOf("出"), (std::vector<std::string>{"shuwan", "shu", "shu", "shuwan", "shu"}));
+    EXPECT_EQ(typesOf("心"), (std::vector<std::string>{"zuodian", "wogou", "dian", "dian"}));
 }
 
 TEST(DatasetFile, EncodeDecodeRoundTripIsExact) {

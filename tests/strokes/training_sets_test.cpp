@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <set>
+#include <sstream>
 
 #include "core/errors.h"
 #include "strokes/dataset_builder.h"
@@ -82,6 +84,46 @@ TEST(TrainingSets, EveryClassHasThePapersFiveHundredImages) {
     }
     EXPECT_GT(selectClassSamples(dataset, StrokeClass::HengXieGou).augmentedTrainCount(), 300u);
     EXPECT_EQ(selectClassSamples(dataset, StrokeClass::Heng).augmentedTrainCount(), 0u);
+}
+
+// The nine classes' training and test sets, sample by sample (source character, stroke and
+// augmentation, as `dataset export` writes them to index.csv), pinned by an FNV-1a hash: the
+// evaluators of the presets learn from exactly these. Adding the characters without a stroke of
+// the nine (心, 出) left all of them as they were — the split is by code point and those
+// characters add nothing to the nine classes' pools. A change here changes every preset's
+// learning results: make it deliberately and say so.
+TEST(TrainingSets, TheNineClassesSetsAreUnchangedSampleForSample) {
+    const StrokeDataset& dataset = defaultDataset();
+    const std::array<std::uint64_t, kStrokeClassCount> expected{
+        0x47aa036bdd5d383cull,  // heng
+        0x659310525a905859ull,  // duanpie
+        0x1cfb7de2abc8b982ull,  // changpie
+        0xf95d89d5b73ea72bull,  // na
+        0xcc54dd81d6f655c2ull,  // hengpie
+        0xb799bea530fa339full,  // shuwangou
+        0x3d8ff03b59ecfa9eull,  // hengzhegou
+        0x110d73b2d179e377ull,  // shuzhezhegou
+        0x2b4b65a1232c50f4ull,  // hengxiegou
+    };
+    for (const StrokeClassInfo& info : strokeClassTable()) {
+        const ClassSelection selection = selectClassSamples(dataset, info.stroke);
+        std::ostringstream lines;
+        for (const Split split : {Split::Train, Split::Test}) {
+            for (const SampleSpec& sample :
+                 split == Split::Train ? selection.train : selection.test) {
+                const Augmentation a = sample.augmentation.value_or(Augmentation{});
+                lines << splitName(split) << "," << dataset.character(sample.source).utf8() << ","
+                      << sample.source.stroke << "," << (sample.augmentation ? 1 : 0) << ","
+                      << a.rotationDegrees << "," << a.scaleX << "," << a.scaleY << "," << a.shear
+                      << "," << a.thickness << "\n";
+            }
+        }
+        std::uint64_t hash = 0xcbf29ce484222325ull;
+        for (const char c : lines.str()) {
+            hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+        }
+        EXPECT_EQ(hash, expected[static_cast<std::size_t>(info.stroke)]) << info.id;
+    }
 }
 
 TEST(TrainingSets, AugmentationIsDeterministicForASeed) {
