@@ -11,6 +11,7 @@ add_library(calligraphy_batch STATIC
   batch/dataset_commands.cpp
   batch/evaluator_commands.cpp
   batch/export_commands.cpp
+  batch/grade_command.cpp
   batch/program_options.cpp
   batch/learn_command.cpp
   batch/render_commands.cpp

@@ -32,6 +32,8 @@ std::vector<BatchCommand> exportCommands();
 std::vector<BatchCommand> calibrationCommands();
 /// `write-text` and `character-benchmark` (app/batch/character_commands.cpp): whole characters.
 std::vector<BatchCommand> characterCommands();
+/// `grade` and `grade-text` (app/batch/grade_command.cpp): a student's strokes graded.
+std::vector<BatchCommand> gradingCommands();
 /// `run` (app/batch/run_command.cpp): the main job, the whole pipeline with its report.
 std::vector<BatchCommand> pipelineCommands();
 

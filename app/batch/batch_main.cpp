@@ -14,9 +14,9 @@ namespace {
 
 std::vector<BatchCommand> allCommands() {
     std::vector<BatchCommand> commands = datasetCommands();
-    for (auto group :
-         {evaluatorCommands, classifierCommands, robotCommands, learningCommands, renderCommands,
-          exportCommands, calibrationCommands, characterCommands, pipelineCommands}) {
+    for (auto group : {evaluatorCommands, classifierCommands, robotCommands, learningCommands,
+                       renderCommands, exportCommands, calibrationCommands, characterCommands,
+                       gradingCommands, pipelineCommands}) {
         for (BatchCommand& command : group()) {
             commands.push_back(std::move(command));
         }

@@ -51,3 +51,7 @@ calligraphy_add_test(NAME mpi_run_test LABELS e2e mpi SOURCES mpi_run_test.cpp
   LIBS calligraphy_engine nlohmann_json::nlohmann_json)
 target_include_directories(mpi_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(mpi_run_test PRIVATE CALLIGRAPHY_MPI="$<TARGET_FILE:calligraphy-mpi>")
+
+calligraphy_add_test(NAME batch_grade_test LABELS e2e SOURCES batch_grade_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_include_directories(batch_grade_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
