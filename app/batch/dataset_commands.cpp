@@ -61,7 +61,7 @@ int datasetInfo(const std::vector<std::string>& arguments) {
     report["train_size"] = selectionOptions.trainSize;
     report["test_size"] = selectionOptions.testSize;
     report["selection_seed"] = selectionOptions.seed;
-    // The nine classes, then the other stroke types (issue 15): each learnable one has its sets
+    // The nine classes, then the other stroke types: each learnable one has its sets
     // as a class has; a rarer one only its counts and the class that writes it.
     const auto entryFor = [&](const StrokeClassInfo& info) {
         nlohmann::ordered_json entry;

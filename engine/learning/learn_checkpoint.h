@@ -10,7 +10,7 @@ namespace calligraphy {
 
 /// Version of the checkpoint format. 1 (magic `CSLEARN\n`) had no envelope; 2 is sealed like
 /// the model and dataset files (core/sealed_file.h: magic, version, size, CRC-32) and records
-/// the fitness kind (issue 13); 3 adds the style archive and the chosen style variants (read
+/// the fitness kind; 3 adds the style archive and the chosen style variants (read
 /// from a version 2 checkpoint as empty); 4 adds the islands and their migration interval (a
 /// version 2 or 3 checkpoint is one population).
 inline constexpr std::uint32_t kCheckpointFormatVersion = 4;

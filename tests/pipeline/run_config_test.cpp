@@ -54,7 +54,7 @@ TEST(RunConfig, TheQuickPresetIsTheSamePipelineSmaller) {
         std::string::npos);
 }
 
-// The characters preset learns every stroke type the shipped data can teach (issue 15), at the
+// The characters preset learns every stroke type the shipped data can teach, at the
 // quick preset's settings: the list in characters.json is exactly the learnable types.
 TEST(RunConfig, TheCharactersPresetLearnsEveryLearnableTypeQuickly) {
     const RunConfig characters = presetRunConfig("characters");

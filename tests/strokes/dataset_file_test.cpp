@@ -32,7 +32,7 @@ std::string decodeError(const std::vector<std::uint8_t>& bytes) {
 TEST(DatasetFile, ShippedCountsPerClassAndSplit) {
     // The shipped resources/dataset/strokes.csds (hanzi-writer-data 2.0.1, cnchar-order
     // 3.2.6): these are the real strokes of each class on each side of the split. A change
-    // here means the data, the rules or the split changed — update README.md's table too.
+    // here means the data, the rules or the split changed — update docs/dataset.md's tables too.
     const StrokeDataset& dataset = defaultDataset();
     EXPECT_EQ(dataset.characters().size(), 6807u);
     EXPECT_EQ(dataset.provenance().at("usable-characters"), "6807");

@@ -165,7 +165,7 @@ TEST(TrainingSets, AugmentedImageDiffersFromItsSourceButStaysClose) {
     EXPECT_LT(difference, 1.5 * ink) << "augmentation destroyed the stroke";
 }
 
-// A stroke type is learned from its real strokes like a class (issue 15): 竖 has thousands,
+// A stroke type is learned from its real strokes like a class: 竖 has thousands,
 // 横钩 (the short part of 横撇|横钩) hundreds; one too rare to learn from is refused with what
 // stands in for it.
 TEST(TrainingSets, TypesBeyondTheNineHaveSetsAndTheRareOnesAreRefused) {
