@@ -52,7 +52,8 @@ namespace calligraphy::grading {
 /// Thresholds were set on the shipped dataset's test split (tests/grading/quiz_check_test.cpp):
 /// real medians written by a seeded "hand" (tremor, offset, size and slant) are accepted,
 /// the same reversed are flagged backwards, other types' medians moved onto the stroke are
-/// rejected; the README gives the figures.
+/// rejected (measured when they were set: 99.9 % accepted, 100 % of the reversed flagged
+/// backwards, 98.4 % of the other types' medians rejected).
 struct QuizRules {
     int samples = 48;
     double toleranceFraction = 0.3;
