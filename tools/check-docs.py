@@ -198,7 +198,8 @@ def main():
         print(f"check-docs: {problem}", file=sys.stderr)
     if problems:
         return 1
-    print(f"check-docs: {len(documents())} documents, links and quick start fine", file=sys.stderr)
+    checked = "links" if arguments.links_only else "links and quick start"
+    print(f"check-docs: {len(documents())} documents, {checked} fine", file=sys.stderr)
     return 0
 
 
