@@ -27,9 +27,9 @@ int main(int argc, char** argv) {
         return calligraphy::batch::runBatch({arguments.begin() + 1, arguments.end()});
     }
     if (!arguments.empty() && (arguments[0] == "--help" || arguments[0] == "-h")) {
-        std::cout << "Usage: calligraphy-studio [Qt options] [--lang NAME] [PATH]\n"
-                     "           the studio, opening PATH as File ▸ Open does: a project folder\n"
-                     "           (or its project.json), a --batch run folder or a learn folder\n"
+        // PATH: what File ▸ Open opens (ui/studio_app.h, openPath).
+        std::cout << "Usage: calligraphy-studio [Qt options] [PATH]  the studio, opening PATH: a "
+                     "project, run or learn folder\n"
                      "       calligraphy-studio --batch COMMAND …  headless (--batch --help)\n"
                      "       calligraphy-studio --version\n";
         return 0;

@@ -139,6 +139,35 @@ OptionSpec settingOption(const Setting& setting) {
     return {std::string(setting.flag), std::string(setting.valueName), help};
 }
 
+std::string synopsisOf(const std::string& command, const std::vector<OptionSpec>& specs,
+                       const std::vector<std::string>& required) {
+    constexpr std::size_t kWidth = 100;
+    const std::string indent(8, ' ');
+    std::string synopsis;
+    std::size_t column = std::string("Usage: calligraphy-studio --batch ").size() + command.size();
+    for (const OptionSpec& spec : specs) {
+        std::string word = spec.name + (spec.valueName.empty() ? "" : " " + spec.valueName);
+        if (std::find(required.begin(), required.end(), spec.name) == required.end()) {
+            word = "[" + word + "]";
+        }
+        if (spec.repeatable) {
+            word += "…";
+        }
+        if (!synopsis.empty() && column + 1 + word.size() > kWidth) {
+            synopsis += "\n" + indent;
+            column = indent.size();
+        } else if (!synopsis.empty()) {
+            synopsis += " ";
+            ++column;
+        } else {
+            ++column;  // the space usageText puts before the synopsis
+        }
+        synopsis += word;
+        column += word.size();
+    }
+    return synopsis;
+}
+
 std::string usageText(const std::string& command, const std::string& synopsis,
                       const std::string& description, const std::vector<OptionSpec>& specs) {
     std::ostringstream out;

@@ -52,6 +52,13 @@ class ParsedOptions {
 /// range and the default, "trajectory points T (2 … 32, default 6)".
 OptionSpec settingOption(const Setting& setting);
 
+/// A usage line's synopsis generated from `specs`, the table the parser reads, so that it names
+/// every option the command takes: those in `required` bare ("--out RUN"), the rest in brackets
+/// ("[--seed S]"), a repeatable one with "…" after it; wrapped (continuation lines indented) to
+/// keep "Usage: calligraphy-studio --batch COMMAND " and it within 100 columns.
+std::string synopsisOf(const std::string& command, const std::vector<OptionSpec>& specs,
+                       const std::vector<std::string>& required);
+
 /// "Usage: calligraphy-studio --batch COMMAND [options]" and the options, for --help.
 std::string usageText(const std::string& command, const std::string& synopsis,
                       const std::string& description, const std::vector<OptionSpec>& specs);

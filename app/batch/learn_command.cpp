@@ -95,9 +95,7 @@ int learn(const std::vector<std::string>& arguments) {
     };
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
-        {"learn",
-         "--models MODELS --class ID --out RUN [--generations G --population NP --samples L "
-         "--seed S --writer kinematic|simulated --islands I] [--resume]",
+        {"learn", synopsisOf("learn", specs, {"--models", "--class", "--out"}),
          "Learns the trajectory model of a stroke by differential evolution (the paper's "
          "Algorithm 1) against the class's evaluator, and writes RUN/<class>/history.csv, "
          "gallery/NNN.png (25 samples), stages/NN.png (15), model.json and checkpoint. A resumed "

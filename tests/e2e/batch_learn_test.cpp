@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -154,4 +156,46 @@ TEST(BatchLearn, BadInputGetsAClearError) {
     EXPECT_EQ(result.status, 2);
     EXPECT_NE(result.err.find("--class"), std::string::npos) << result.err;
     EXPECT_EQ(runStudio("--batch learn --help").status, 0);
+}
+
+// `learn --help`'s usage line lists every option the parser takes (the Options section is
+// printed from the parser's own table), so the synopsis cannot leave options out; and each
+// option listed is one the parser knows (not refused as an unknown option, as a made-up one is).
+TEST(BatchLearn, TheUsageLineListsEveryOptionTheParserTakes) {
+    const auto help = runStudio("--batch learn --help");
+    ASSERT_EQ(help.status, 0);
+    const std::string& text = help.out;
+    ASSERT_EQ(text.rfind("Usage: calligraphy-studio --batch learn ", 0), 0u) << text;
+    const std::string usage = text.substr(0, text.find("\n\n"));
+    const auto optionsAt = text.find("\nOptions:\n");
+    ASSERT_NE(optionsAt, std::string::npos) << text;
+    std::istringstream lines(text.substr(optionsAt + 10));
+    std::vector<std::string> options;
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("  --", 0) == 0) {
+            options.push_back(line.substr(2, line.find(' ', 2) - 2));
+        }
+    }
+    EXPECT_GE(options.size(), 19u) << text;  // 18 options and --help
+    for (const std::string& option : options) {
+        if (option == "--help") {
+            continue;
+        }
+        // The option as a whole word of the usage: "--F" must not be found inside "--fitness".
+        bool found = false;
+        for (auto at = usage.find(option); at != std::string::npos && !found;
+             at = usage.find(option, at + 1)) {
+            const auto end = at + option.size();
+            found =
+                end == usage.size() || usage[end] == ' ' || usage[end] == ']' || usage[end] == '\n';
+        }
+        EXPECT_TRUE(found) << option << " is missing from the usage:\n" << usage;
+        const auto probe = runStudio("--batch learn " + option + " 1");
+        EXPECT_EQ(probe.err.find("unknown option"), std::string::npos)
+            << option << ": " << probe.err;
+    }
+    const auto unknown = runStudio("--batch learn --no-such-option 1");
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("unknown option --no-such-option"), std::string::npos)
+        << unknown.err;
 }
