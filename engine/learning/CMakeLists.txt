@@ -1,4 +1,5 @@
 calligraphy_engine_module(SOURCES
+  brushwork.cpp
   differential_evolution.cpp
   learn_checkpoint.cpp
   learn_memory.cpp

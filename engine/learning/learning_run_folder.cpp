@@ -10,6 +10,7 @@
 #include "core/errors.h"
 #include "core/image_grid.h"
 #include "core/json_reading.h"
+#include "core/statistics.h"
 #include "io/image_file.h"
 #include "learning/learn_checkpoint.h"
 #include "learning/learned_model.h"
@@ -43,6 +44,10 @@ std::string numberedPng(int value, int width) {
 namespace {
 
 std::string qualityJson(StrokeClass stroke, const LearningQuality& quality) {
+    WidthProfileMm stations{};
+    for (int k = 0; k < kWidthStations; ++k) {
+        stations[static_cast<std::size_t>(k)] = widthStationFraction(k);
+    }
     nlohmann::ordered_json json = {
         {"class", std::string(strokeClassInfo(stroke).id)},
         {"gallery_mean_score", quality.galleryMeanScore},
@@ -60,6 +65,17 @@ std::string qualityJson(StrokeClass stroke, const LearningQuality& quality) {
         {"mean_stroke_width_mm", quality.meanStrokeWidthMm},
         {"real_stroke_width_mm_5_95", {quality.realWidthLowMm, quality.realWidthHighMm}},
         {"read_as", quality.readAs},
+        {"shape_fidelity", quality.shapeFidelity},
+        {"round_pen_fidelity", quality.roundPenFidelity},
+        {"blob_samples", quality.blobSamples},
+        {"width_profile",
+         {{"agreement", quality.widthAgreement},
+          {"real_agreement", quality.realWidthAgreement},
+          {"stations", stations},
+          {"gallery_median_mm", quality.galleryWidthMm},
+          {"real_10_mm", quality.realWidthBand.low},
+          {"real_50_mm", quality.realWidthBand.median},
+          {"real_90_mm", quality.realWidthBand.high}}},
     };
     return json.dump(2) + "\n";
 }
@@ -118,6 +134,21 @@ LearningQuality judgeGallery(const std::vector<GrayImage>& gallery,
     const StrokeMotion motion = measureStrokeMotion(meanPath, setup);
     quality.meanPathRetrace = motion.retrace();
     quality.meanPathDirection = directionAgreement(motion.shape, priors);
+    if (!measures.empty()) {
+        quality.shapeFidelity = meanShapeFidelity(gallery, priors);
+        quality.roundPenFidelity = priors.brushwork.roundPenFidelity;
+        quality.blobSamples = countInkBlobs(measures, priors);
+        quality.widthAgreement = meanWidthAgreement(measures, priors);
+        quality.realWidthAgreement = priors.brushwork.realWidthAgreement;
+        for (std::size_t k = 0; k < kWidthStations; ++k) {
+            std::vector<double> at;
+            for (const SampleMeasure& m : measures) {
+                at.push_back(m.widthProfileMm[k]);
+            }
+            quality.galleryWidthMm[k] = quantile(at, 0.5);
+        }
+        quality.realWidthBand = priors.brushwork.widthBand;
+    }
     return quality;
 }
 
@@ -204,6 +235,20 @@ LearningQuality readLearningQuality(const fs::path& folder) {
             for (const auto& [name, count] : json.at("read_as").items()) {
                 quality.readAs[name] = count.get<int>();
             }
+        }
+        // Runs before the brushwork measures have none of these: −1, not measured.
+        quality.shapeFidelity = json.value("shape_fidelity", -1.0);
+        quality.roundPenFidelity = json.value("round_pen_fidelity", -1.0);
+        quality.blobSamples = json.value("blob_samples", -1);
+        if (json.contains("width_profile")) {
+            const auto& profile = json.at("width_profile");
+            quality.widthAgreement = profile.at("agreement").get<double>();
+            quality.realWidthAgreement = profile.at("real_agreement").get<double>();
+            quality.galleryWidthMm = profile.at("gallery_median_mm").get<WidthProfileMm>();
+            quality.realWidthBand.low = profile.at("real_10_mm").get<WidthProfileMm>();
+            quality.realWidthBand.median = profile.at("real_50_mm").get<WidthProfileMm>();
+            quality.realWidthBand.high = profile.at("real_90_mm").get<WidthProfileMm>();
+            quality.realWidthBand.measured = true;
         }
         return quality;
     } catch (const nlohmann::json::exception& error) {

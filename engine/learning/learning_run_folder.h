@@ -62,6 +62,15 @@ struct LearningQuality {
     /// What the classifier read each gallery sample as: label → count (the class's own id
     /// included; "unrecognised" for the rejected ones).
     std::map<std::string, int> readAs;
+    /// Brushwork (learning/brushwork.h): the samples' mean overlap with the nearest real test
+    /// stroke, beside the round pen's on the same strokes (−1: not measured).
+    double shapeFidelity = -1, roundPenFidelity = -1;
+    int blobSamples = -1;  ///< gallery samples whose ink is a blob (isInkBlob; −1: not measured)
+    /// The samples' mean widthAgreement with the class's real width band, beside the real test
+    /// strokes' own (−1: not measured).
+    double widthAgreement = -1, realWidthAgreement = -1;
+    WidthProfileMm galleryWidthMm{};  ///< per station, the samples' median width
+    WidthBand realWidthBand;          ///< the class's real 10 / 50 / 90 % widths
 };
 
 /// The samples not read as `stroke`, most frequent first: e.g.

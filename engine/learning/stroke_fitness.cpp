@@ -60,6 +60,29 @@ double shareInTrueSize(const std::vector<SampleMeasure>& samples, const StrokePr
     return static_cast<double>(inRange) / static_cast<double>(samples.size());
 }
 
+int countInkBlobs(const std::vector<SampleMeasure>& samples, const StrokePriors& priors) {
+    return static_cast<int>(
+        std::count_if(samples.begin(), samples.end(), [&](const SampleMeasure& m) {
+            return isInkBlob(m.peakWidthMm, m.centreLineMm, priors.brushwork.blob);
+        }));
+}
+
+double meanWidthAgreement(const std::vector<SampleMeasure>& samples, const StrokePriors& priors) {
+    double sum = 0;
+    for (const SampleMeasure& m : samples) {
+        sum += widthAgreement(m.widthProfileMm, priors.brushwork.widthBand);
+    }
+    return samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
+}
+
+double meanShapeFidelity(const std::vector<GrayImage>& images, const StrokePriors& priors) {
+    double sum = 0;
+    for (const GrayImage& image : images) {
+        sum += shapeFidelity(image, priors.brushwork.realShapes);
+    }
+    return images.empty() ? 0.0 : sum / static_cast<double>(images.size());
+}
+
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors) {
     return sample.score * (0.02 + 0.98 * sample.classProbability) *
            std::exp(-6.0 * extentExcess(sample.inkWidthMm, sample.inkHeightMm, sample.strokeWidthMm,
@@ -183,6 +206,8 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
                 const StrokeMotion motion = measureStrokeMotion(path, writer_.setup());
                 measures[s].strokeWidthMm = motion.strokeWidthMm;
                 measures[s].peakWidthMm = motion.peakWidthMm;
+                measures[s].centreLineMm = motion.centreLineMm;
+                measures[s].widthProfileMm = motion.widthProfileMm;
                 measures[s].retrace = motion.retrace();
                 measures[s].direction = medians_.directionAgreement(motion.shape);
                 measures[s].turning = totalTurning(motion.shape);

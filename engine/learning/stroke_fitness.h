@@ -58,13 +58,15 @@ struct SampleMeasure {
     bool readAsClass = false;  ///< the classifier accepts it as the class (its reading, rejection
                                ///< threshold included: what "recognised" counts)
     double inkWidthMm = 0, inkHeightMm = 0;
-    double strokeWidthMm = 0;  ///< the brush's mean width along the path (StrokeMotion)
-    double peakWidthMm = 0;    ///< the brush's largest width (StrokeMotion)
-    double retrace = 1;        ///< path / centre line (StrokeMotion)
-    double direction = 1;      ///< directionAgreement of its path
-    double turning = 0;        ///< totalTurning of its path's shape
-    double slant = 0;          ///< chordHeading of its path's shape (StrokeStyle)
-    double quality = 0;        ///< the class fitness of this one sample (classSampleQuality)
+    double strokeWidthMm = 0;         ///< the brush's mean width along the path (StrokeMotion)
+    double peakWidthMm = 0;           ///< the brush's largest width (StrokeMotion)
+    double centreLineMm = 0;          ///< the path that lays new ink (StrokeMotion)
+    WidthProfileMm widthProfileMm{};  ///< the brush's width along the path (StrokeMotion)
+    double retrace = 1;               ///< path / centre line (StrokeMotion)
+    double direction = 1;             ///< directionAgreement of its path
+    double turning = 0;               ///< totalTurning of its path's shape
+    double slant = 0;                 ///< chordHeading of its path's shape (StrokeStyle)
+    double quality = 0;               ///< the class fitness of this one sample (classSampleQuality)
 };
 
 /// The share of `samples` the classifier reads as the class (SampleMeasure::readAsClass; 0 for
@@ -75,6 +77,13 @@ double shareReadAsClass(const std::vector<SampleMeasure>& samples);
 /// width inside the 5–95 % ranges (extentExcess 0) and no wider anywhere than the widest real
 /// place (peakWidthExcess 0).
 double shareInTrueSize(const std::vector<SampleMeasure>& samples, const StrokePriors& priors);
+
+/// The brushwork of written samples against the class's real strokes (StrokePriors::brushwork):
+/// how many are blobs (isInkBlob), their mean widthAgreement with the real width band, and the
+/// mean shapeFidelity of their images (0 when there are none, or no real shapes).
+int countInkBlobs(const std::vector<SampleMeasure>& samples, const StrokePriors& priors);
+double meanWidthAgreement(const std::vector<SampleMeasure>& samples, const StrokePriors& priors);
+double meanShapeFidelity(const std::vector<GrayImage>& images, const StrokePriors& priors);
 
 /// The class fitness of one sample: score · (0.02 + 0.98·P(class)) · e^(−6·extent excess, aimed
 /// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside) · e^(−3·turning excess)

@@ -39,22 +39,7 @@ double peakWidth(const StrokeRecord& record) {
     const std::vector<Polyline> polygons = flattenOutline(record.outline);
     double widest = 0;
     for (const Point2& m : record.median) {
-        double nearest = std::numeric_limits<double>::infinity();
-        for (const Polyline& polygon : polygons) {
-            for (std::size_t k = 0; k < polygon.size(); ++k) {
-                const Point2& a = polygon[k];
-                const Point2& b = polygon[(k + 1) % polygon.size()];
-                const double ex = b.x - a.x, ey = b.y - a.y;
-                const double span = ex * ex + ey * ey;
-                const double t =
-                    span > 0 ? std::clamp(((m.x - a.x) * ex + (m.y - a.y) * ey) / span, 0.0, 1.0)
-                             : 0.0;
-                nearest = std::min(nearest, std::hypot(a.x + t * ex - m.x, a.y + t * ey - m.y));
-            }
-        }
-        if (std::isfinite(nearest)) {
-            widest = std::max(widest, 2 * nearest);
-        }
+        widest = std::max(widest, outlineWidthAt(m, polygons));
     }
     return widest;
 }
@@ -146,6 +131,7 @@ StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass strok
     std::vector<SampleSpec> test = selectClassSamples(dataset, stroke).test;
     test.resize(std::min<std::size_t>(test.size(), 25));
     priors.realDiversity = meanPairwiseDifference(renderSamples(dataset, test));
+    priors.brushwork = measureBrushworkReference(dataset, stroke, gammaMm);
     return priors;
 }
 
@@ -247,7 +233,7 @@ StrokeMotion measureStrokeMotion(const StrokeTrajectory& trajectory, const Writi
 StrokeMotion measureStrokeMotion(const SmoothPath& path, const WritingSetup& setup) {
     const StrokeToBoard& mapping = setup.mapping;
     std::vector<double> x(kMotionSamples), y(kMotionSamples), radius(kMotionSamples),
-        arc(kMotionSamples);
+        arc(kMotionSamples), inkRadius(kMotionSamples);
     double radiusSum = 0, radiusPeak = 0;
     int inked = 0;
     for (int i = 0; i < kMotionSamples; ++i) {
@@ -259,6 +245,7 @@ StrokeMotion measureStrokeMotion(const SmoothPath& path, const WritingSetup& set
         arc[k] = s * mapping.gamma;
         // At least half a millimetre: a dry or barely pressed tip still marks where it went.
         const double r = footprintRadius(setup.brush, mapping.depthPerPressure * p.pressure);
+        inkRadius[k] = r;
         if (r > 0) {
             radiusSum += r;
             radiusPeak = std::max(radiusPeak, r);
@@ -285,6 +272,14 @@ StrokeMotion measureStrokeMotion(const SmoothPath& path, const WritingSetup& set
     motion.shape = pathShape(x, y);
     motion.strokeWidthMm = inked > 0 ? 2 * radiusSum / inked : 0.0;
     motion.peakWidthMm = 2 * radiusPeak;
+    for (int station = 0; station < kWidthStations; ++station) {
+        const double at = widthStationFraction(station) * (kMotionSamples - 1);
+        const auto i = static_cast<std::size_t>(at);
+        const double t = at - static_cast<double>(i);
+        motion.widthProfileMm[static_cast<std::size_t>(station)] =
+            2 *
+            (inkRadius[i] + t * (inkRadius[std::min(i + 1, inkRadius.size() - 1)] - inkRadius[i]));
+    }
     return motion;
 }
 

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "learning/brushwork.h"
 #include "learning/path_genome.h"
 #include "robot/writing_setup.h"
 #include "strokes/stroke_class.h"
@@ -39,6 +40,8 @@ struct StrokePriors {
     double turningHigh = 0;
     std::vector<PathShape> medians;  ///< up to 120
     double realDiversity = 0;
+    /// The width profile, blob limits and shapes a written stroke's brushwork is held against.
+    BrushworkReference brushwork;
 };
 
 StrokePriors measureStrokePriors(const StrokeDataset& dataset, StrokeClass stroke,
@@ -91,7 +94,10 @@ struct StrokeMotion {
     double retrace() const { return centreLineMm > 0 ? pathMm / centreLineMm : 1.0; }
     double strokeWidthMm = 0;  ///< twice the brush's mean radius where it inks
     double peakWidthMm = 0;    ///< twice the brush's largest radius
-    PathShape shape;           ///< the path's shape, for directionAgreement
+    /// The brush's width (twice its radius, 0 where it is off the paper) at the width stations
+    /// along the path (widthStationFraction): the stroke's width profile.
+    WidthProfileMm widthProfileMm{};
+    PathShape shape;  ///< the path's shape, for directionAgreement
 };
 
 /// Measures a trajectory as the writer's set-up would write it (the SmoothPath through its

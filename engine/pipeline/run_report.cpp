@@ -215,6 +215,26 @@ footer { margin-top: 48px; font-size: 13px; color: #8a8178; }
 code { font-size: 13px; }
 )css";
 
+// The brushwork columns: shape fidelity beside the round pen's, blob samples, and the width
+// profile's agreement with the real band beside real strokes' own ("–" where not measured).
+std::string brushworkCells(const LearningQuality& quality) {
+    std::ostringstream html;
+    if (quality.shapeFidelity < 0) {
+        html << "<td>–</td><td>–</td>";
+        return html.str();
+    }
+    html << "<td"
+         << (quality.shapeFidelity < quality.roundPenFidelity || quality.blobSamples > 0
+                 ? " class=\"miss\""
+                 : "")
+         << ">" << fixed(quality.shapeFidelity, 2) << " (" << fixed(quality.roundPenFidelity, 2)
+         << "), " << quality.blobSamples << "</td><td"
+         << (quality.widthAgreement < 0.5 * quality.realWidthAgreement ? " class=\"miss\"" : "")
+         << ">" << fixed(quality.widthAgreement * 100, 0) << " % ("
+         << fixed(quality.realWidthAgreement * 100, 0) << " %)</td>";
+    return html.str();
+}
+
 std::string summaryTable(const RunResults& results) {
     std::ostringstream html;
     html << "<table><tr><th class=\"name\">stroke</th><th>evaluator AUC</th>"
@@ -223,7 +243,9 @@ std::string summaryTable(const RunResults& results) {
             "<th>learning time</th><th>recognised as the stroke (k-NN)</th>"
             "<th>mean path: direction, path / centre line</th>"
             "<th>true size: in range, mean length</th>"
-            "<th>diversity (real strokes)</th></tr>\n";
+            "<th>diversity (real strokes)</th>"
+            "<th>shape fidelity (round pen), blobs</th>"
+            "<th>width profile in the real band (real strokes)</th></tr>\n";
     for (const ClassRunResult& r : results.classes) {
         const bool learnt = !r.history.empty();
         html << "<tr><td class=\"name\"><span class=\"hanzi\">" << info(r).hanzi << "</span>"
@@ -253,11 +275,12 @@ std::string summaryTable(const RunResults& results) {
                          ? " class=\"miss\""
                          : "")
                  << ">" << fixed(r.quality.galleryPairwiseDifference, 3) << " ("
-                 << fixed(r.quality.realPairwiseDifference, 3) << ")</td>";
+                 << fixed(r.quality.realPairwiseDifference, 3) << ")</td>"
+                 << brushworkCells(r.quality);
         } else if (!r.failure.empty()) {
-            html << "<td colspan=\"9\" class=\"miss\">failed in " << escape(r.failure) << "</td>";
+            html << "<td colspan=\"11\" class=\"miss\">failed in " << escape(r.failure) << "</td>";
         } else {
-            html << "<td colspan=\"9\">not learnt</td>";
+            html << "<td colspan=\"11\">not learnt</td>";
         }
         html << "</tr>\n";
     }
@@ -548,6 +571,11 @@ std::string runSummaryJson(const RunResults& results) {
             item["gallery"]["knn_recognised_as_class"] = r.quality.knnRecognised;
             item["gallery"]["true_scale_in_range"] = r.quality.extentInRange;
             item["gallery"]["mean_length_mm"] = r.quality.meanLengthMm;
+            item["gallery"]["shape_fidelity"] = r.quality.shapeFidelity;
+            item["gallery"]["round_pen_fidelity"] = r.quality.roundPenFidelity;
+            item["gallery"]["blob_samples"] = r.quality.blobSamples;
+            item["gallery"]["width_profile_agreement"] = r.quality.widthAgreement;
+            item["gallery"]["real_width_profile_agreement"] = r.quality.realWidthAgreement;
             item["mean_path"] = {{"direction_agreement", r.quality.meanPathDirection},
                                  {"retrace", r.quality.meanPathRetrace}};
             const nlohmann::json readAs = r.quality.readAs;

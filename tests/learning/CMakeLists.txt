@@ -36,3 +36,6 @@ calligraphy_add_test(NAME style_archive_test LABELS unit
 
 calligraphy_add_test(NAME median_table_test LABELS unit
   SOURCES median_table_test.cpp LIBS calligraphy_engine)
+
+calligraphy_add_test(NAME brushwork_test LABELS unit
+  SOURCES brushwork_test.cpp LIBS calligraphy_engine)
