@@ -46,6 +46,12 @@ std::vector<OptionSpec> sharedSpecs() {
         {"--writer", "KIND",
          "kinematic (the tip follows the plan; default) or simulated (the arm in Bullet)"},
         {"--refine-points", "N", "resample each placed stroke to N points before refining"},
+        {"--follow-median", "F",
+         "how far each placed model point moves onto the glyph's median, 0 (the rigid fit "
+         "alone) to 1 (default: the placement's, see the manual)"},
+        {"--model-pressure", "W",
+         "how much of the model's own pressure profile survives placement, 0 (the outline's "
+         "width) to 1 (default: the placement's)"},
         kDatasetOption,
     };
 }
@@ -67,6 +73,20 @@ TextJob sharedJob(const ParsedOptions& options) {
         options.integer("--refine-generations", RefinementSettings{}.generations, 0, 10000));
     job.refinement.seed = job.composition.seed;
     job.refinement.points = static_cast<int>(options.integer("--refine-points", 0, 0, 64));
+    const auto fraction = [&](const char* name, double fallback) {
+        if (!options.has(name)) {
+            return fallback;
+        }
+        const double value = parseNumberList(options.required(name), name, 1)[0];
+        if (!(value >= 0 && value <= 1)) {
+            throw InputError(std::string(name) + " " + options.required(name) +
+                             ": must be between 0 and 1");
+        }
+        return value;
+    };
+    PlacementSettings& placement = job.composition.placement;
+    placement.followMedian = fraction("--follow-median", placement.followMedian);
+    placement.modelPressureWeight = fraction("--model-pressure", placement.modelPressureWeight);
     return job;
 }
 
@@ -84,6 +104,9 @@ void printSummary(const std::string& command, const TextJob& job, const TextJobR
         << job.out.string() << "\n";
     line("written (mean)   ", result.written);
     line("round pen (mean) ", result.roundPen);
+    out << "  quiz check       : " << formatFixed(result.quizStrokesAccepted * 100, 1)
+        << " % of strokes, " << formatFixed(result.quizCharactersAccepted * 100, 1)
+        << " % of characters accepted\n";
     std::cout << out.str();
 }
 

@@ -20,7 +20,7 @@ calligraphy_engine_module(SOURCES
   stroke_types.cpp
   text_sheet.cpp
   text_writing.cpp
-  PUBLIC core learning machine robot strokes trajectory PRIVATE io
+  PUBLIC core learning machine robot strokes trajectory PRIVATE grading io
 )
 target_link_libraries(calligraphy_characters PRIVATE opencv_core opencv_imgproc)
 # Most of this module's files include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).

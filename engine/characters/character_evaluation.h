@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "characters/character_writer.h"
@@ -17,6 +18,10 @@ struct StrokeMeasure {
     StrokeClass writtenBy{};
     double fitResidual = 0;  ///< the placement's Procrustes residual
     InkComparison ink;
+    /// The stroke-order quiz check of its path as the arm writes it against the stroke's
+    /// median (grading/quiz_check.h): still the stroke, in its place, its direction, its shape.
+    bool quizAccepted = false;
+    std::string quizProblem;  ///< quizProblemId of the first rule it fails ("none" if accepted)
 };
 
 /// A written character against its glyph, with the round-pen yardstick (round_pen.h) beside it.
@@ -26,6 +31,8 @@ struct CharacterMeasure {
     InkComparison written;   ///< the arm's ink against the glyph
     InkComparison roundPen;  ///< the round pen along the medians against the glyph
     std::vector<StrokeMeasure> strokes;
+    /// Every stroke passes the quiz check, in order: the character is written as strokes.
+    bool quizAccepted() const;
 };
 
 /// Everything one character's writing leaves: the images and the figures.

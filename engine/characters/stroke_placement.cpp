@@ -19,18 +19,22 @@ double pressureForHalfWidth(double halfWidthUnits, const WritingSetup& setup) {
 
 namespace {
 
-// The first `fraction` of the model's path (by arc length) as as many points as the model has,
-// evenly spaced, ends kept: a prefix the writer draws as it would the model up to there.
-std::vector<TrajectoryPoint> modelPrefix(const std::vector<TrajectoryPoint>& model,
-                                         double fraction) {
-    if (fraction >= 1.0) {
+// The points of a model following the median (PlacementSettings::followMedian).
+constexpr std::size_t kFollowPoints = 16;
+
+// The first `fraction` of the model's path (by arc length) as `points` points, evenly spaced,
+// ends kept: a prefix the writer draws as it would the model up to there. The model itself
+// for the whole path at its own number of points.
+std::vector<TrajectoryPoint> modelPrefix(const std::vector<TrajectoryPoint>& model, double fraction,
+                                         std::size_t points) {
+    if (fraction >= 1.0 && points == model.size()) {
         return model;
     }
     const SmoothPath path(model);
     std::vector<TrajectoryPoint> prefix;
-    for (std::size_t i = 0; i < model.size(); ++i) {
-        prefix.push_back(path.at(fraction * path.length() * static_cast<double>(i) /
-                                 static_cast<double>(model.size() - 1)));
+    for (std::size_t i = 0; i < points; ++i) {
+        prefix.push_back(path.at(std::min(fraction, 1.0) * path.length() * static_cast<double>(i) /
+                                 static_cast<double>(points - 1)));
     }
     return prefix;
 }
@@ -66,6 +70,25 @@ double shapeResidual(const std::vector<PlanePoint>& drawn, const std::vector<Pla
            std::max(std::sqrt(spread), 1e-9);
 }
 
+// The model's placed points moved `weight` of the way onto the median, point i of n onto the
+// median's point at the same fraction i / (n − 1) of its length: the correspondence the fit
+// itself uses (both resampled evenly by arc length), so the ends go to the median's ends and
+// the points stay in writing order.
+std::vector<PlanePoint> followMedian(const std::vector<PlanePoint>& placed,
+                                     const std::vector<PlanePoint>& median, double weight) {
+    if (weight <= 0 || median.empty() || placed.size() < 2) {
+        return placed;
+    }
+    const std::vector<PlanePoint> target =
+        resampleByArcLength(median, static_cast<int>(placed.size()));
+    std::vector<PlanePoint> moved;
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        moved.push_back({placed[i].x + weight * (target[i].x - placed[i].x),
+                         placed[i].y + weight * (target[i].y - placed[i].y)});
+    }
+    return moved;
+}
+
 PlacedTrajectory placeWhole(const std::vector<TrajectoryPoint>& model, const WidthProfile& profile,
                             const WritingSetup& setup, const PlacementSettings& settings,
                             double* shape) {
@@ -88,12 +111,13 @@ PlacedTrajectory placeWhole(const std::vector<TrajectoryPoint>& model, const Wid
     std::vector<PlanePoint> corners;
     double meanPressure = 0;
     for (const TrajectoryPoint& p : model) {
-        corners.push_back({p.x, p.y});
+        corners.push_back(placed.placement.apply({p.x, p.y}));
         meanPressure += p.pressure / static_cast<double>(model.size());
     }
+    corners = followMedian(corners, profile.median, settings.followMedian);
     placed.trajectory.order = PointOrder::AsGiven;
     for (std::size_t i = 0; i < model.size(); ++i) {
-        const PlanePoint font = placed.placement.apply(corners[i]);
+        const PlanePoint& font = corners[i];
         const PlanePoint unit = characterFrameOf(font);
         const std::size_t nearest = nearestIndex(profile.median, font);
         double pressure = pressureForHalfWidth(profile.halfWidth[nearest], setup);
@@ -115,12 +139,17 @@ PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const Wi
         throw std::invalid_argument(
             "placeStroke: a model of 2 points or more, a median and a prefix to try");
     }
+    // Following the median, the model is written as the spline it draws, evenly resampled:
+    // enough points to take the glyph's folds where the glyph has them.
+    const std::size_t points = settings.followMedian > 0
+                                   ? std::max<std::size_t>(kFollowPoints, model.size())
+                                   : model.size();
     PlacedTrajectory best;
     double bestShape = std::numeric_limits<double>::infinity();
     for (const double fraction : settings.prefixes) {
         double shape = 0;
         PlacedTrajectory placed =
-            placeWhole(modelPrefix(model, fraction), profile, setup, settings, &shape);
+            placeWhole(modelPrefix(model, fraction, points), profile, setup, settings, &shape);
         if (shape < bestShape) {
             bestShape = shape;
             best = std::move(placed);

@@ -20,6 +20,15 @@ struct PlacementSettings {
     /// the outline's width times the model's pressure over its mean). Measured on the benchmark
     /// set (README, Characters).
     double modelPressureWeight = 0.0;
+    /// How far each of the model's points moves from where the similarity put it onto the
+    /// character's median (0: the rigid fit alone; 1: onto the median). The glyph says where
+    /// its strokes run — a 横折钩 of 永 has a short bar, one of 司 a long one, which no
+    /// similarity of one learnt path can both match — while the model's points keep their own
+    /// spacing along the stroke, its writing order and its pressures. Each point goes to its
+    /// own nearest median point, in order along the median (a monotone matching: the points
+    /// stay in writing order), the first and last to the median's ends. Measured on the
+    /// benchmark set (README, Characters).
+    double followMedian = 0.8;
     /// The leading fractions of the model's path to try (by arc length); the one whose placed
     /// path lies closest to the median, both ways, is kept. {1}: the whole model. A class that
     /// stands in for a type with less to it (横折钩 writing 横折, without the hook) tries shorter
@@ -44,7 +53,8 @@ struct PlacedTrajectory {
 ///   2. the least-squares similarity (no reflection) maps the model's points into font units,
 ///      then refined by symmetric closest points (refineByClosestPoints), so that a model whose
 ///      path runs over itself still lies along the median;
-///   3. each point's pressure comes from the outline's half-width where the median passes
+///   3. each point moves settings.followMedian of the way onto its matched median point;
+///   4. each point's pressure comes from the outline's half-width where the median passes
 ///      nearest to it, turned into the brush depth whose belly has that radius in the
 ///      character box of `setup` (font units × γ / 1024 mm), times the model's relative pressure
 ///      to the power settings.modelPressureWeight; clamped to the writable range, as are the

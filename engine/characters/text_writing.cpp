@@ -51,7 +51,7 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
     metrics << "character,codepoint,strokes,iou,chamfer_units,xor_pixels,round_pen_iou,"
                "round_pen_chamfer_units,round_pen_xor_pixels\n";
     strokes << "character,codepoint,stroke,type,written_by,fit_residual,iou,chamfer_units,"
-               "xor_pixels\n";
+               "xor_pixels,quiz\n";
     for (const CharacterMeasure& m : result.measures) {
         const std::string name = dataset.characters()[m.character].utf8();
         const std::string code = codepointLabel(m.codepoint);
@@ -62,7 +62,8 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
             strokes << name << "," << code << "," << s + 1 << ","
                     << strokeTypeTable()[stroke.type].id << ","
                     << strokeClassInfo(stroke.writtenBy).id << ","
-                    << formatCsvNumber(stroke.fitResidual) << "," << inkColumns(stroke.ink) << "\n";
+                    << formatCsvNumber(stroke.fitResidual) << "," << inkColumns(stroke.ink) << ","
+                    << stroke.quizProblem << "\n";
         }
     }
     types << "type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels\n";
@@ -73,7 +74,16 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
     }
     summary << "what,count,iou,chamfer_units,xor_pixels\n"
             << "written," << summaryColumns(result.written) << "\n"
-            << "round_pen," << summaryColumns(result.roundPen) << "\n";
+            << "round_pen," << summaryColumns(result.roundPen) << "\n"
+            << "what,count,accepted\n";
+    std::size_t strokeCount = 0;
+    for (const CharacterMeasure& m : result.measures) {
+        strokeCount += m.strokes.size();
+    }
+    summary << "quiz_strokes," << strokeCount << "," << formatCsvNumber(result.quizStrokesAccepted)
+            << "\n"
+            << "quiz_characters," << result.measures.size() << ","
+            << formatCsvNumber(result.quizCharactersAccepted) << "\n";
     writeFileAtomically(job.out / "metrics.csv", metrics.str());
     writeFileAtomically(job.out / "strokes.csv", strokes.str());
     writeFileAtomically(job.out / "types.csv", types.str());
@@ -158,6 +168,18 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     }
     result.written = summarise(written);
     result.roundPen = summarise(roundPen);
+    std::size_t strokes = 0, strokesAccepted = 0, charactersAccepted = 0;
+    for (const CharacterMeasure& m : result.measures) {
+        for (const StrokeMeasure& stroke : m.strokes) {
+            ++strokes;
+            strokesAccepted += stroke.quizAccepted ? 1 : 0;
+        }
+        charactersAccepted += m.quizAccepted() ? 1 : 0;
+    }
+    result.quizStrokesAccepted =
+        strokes > 0 ? static_cast<double>(strokesAccepted) / static_cast<double>(strokes) : 0.0;
+    result.quizCharactersAccepted =
+        count > 0 ? static_cast<double>(charactersAccepted) / static_cast<double>(count) : 0.0;
     for (const auto& [type, comparisons] : byType) {
         result.types.push_back({type, writerOfType[type], summarise(comparisons)});
     }

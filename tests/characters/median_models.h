@@ -5,6 +5,7 @@
 // spreads — a stroke of the right shape and direction, as a well-learnt model would be. With
 // `own`, a class the character `own` has takes its stroke from there (a perfect model of it).
 
+#include "characters/character_composition.h"
 #include "characters/character_models.h"
 #include "learning/stroke_type_training.h"
 #include "strokes/stroke_dataset.h"
@@ -32,6 +33,14 @@ inline CharacterModels medianModels(const StrokeDataset& dataset, const char* ow
         models.byType[static_cast<std::size_t>(info.stroke)] = learned;
     }
     return models;
+}
+
+// Composition by the rigid fit alone (no following of the glyph's median): what the refinement
+// tests start from, so that the refinement has the outline left to fill.
+inline CompositionSettings rigidComposition() {
+    CompositionSettings settings;
+    settings.placement.followMedian = 0;
+    return settings;
 }
 
 }  // namespace calligraphy::testing

@@ -20,10 +20,12 @@ namespace {
 const std::vector<TrajectoryPoint> kModel{{0.1, 0.8, 1.0}, {0.35, 0.82, 2.0}, {0.6, 0.8, 2.0},
                                           {0.7, 0.6, 2.0}, {0.6, 0.35, 2.0},  {0.45, 0.2, 1.0}};
 
-// Placement with the outline's width alone (no model pressure).
+// Placement by the rigid fit with the outline's width alone (no model pressure, no following
+// of the median).
 PlacementSettings outlineOnly() {
     PlacementSettings settings;
     settings.modelPressureWeight = 0;
+    settings.followMedian = 0;
     return settings;
 }
 
@@ -143,6 +145,51 @@ TEST(Placement, AStandInWithMoreToItPlacesOnlyThePartTheStrokeHas) {
                                  return none;
                              }()),
                  std::invalid_argument);
+}
+
+TEST(Placement, FollowingTheMedianTakesTheGlyphsFoldWhereTheGlyphHasIt) {
+    // The bent model onto an L-shaped median whose bar is much longer than the model's: no
+    // similarity fits both parts, so the rigid fit cuts across; following the median, the
+    // placed stroke runs along it, ends on its ends and keeps its writing order.
+    WidthProfile ell;
+    for (int i = 0; i <= 100; ++i) {  // right along y = 800 for 600 units, then down 200
+        const double t = i / 100.0;
+        ell.median.push_back(t < 0.75 ? PlanePoint{100 + 800 * t, 800}
+                                      : PlanePoint{700, 800 - 800 * (t - 0.75)});
+        ell.halfWidth.push_back(30);
+    }
+    ell.typicalHalfWidth = 30;
+    const WritingSetup setup = characterWritingSetup();
+    const auto farthestFromMedian = [&](const PlacedTrajectory& placed) {
+        double farthest = 0;
+        for (const TrajectoryPoint& p : placed.trajectory.points) {
+            const PlanePoint font = fontUnitsOf({p.x, p.y});
+            const PlanePoint& q = ell.median[nearestIndex(ell.median, font)];
+            farthest = std::max(farthest, std::hypot(font.x - q.x, font.y - q.y));
+        }
+        return farthest;
+    };
+    PlacementSettings follow = outlineOnly();
+    follow.followMedian = 1;
+    const PlacedTrajectory rigid = placeStroke(kModel, ell, setup, outlineOnly());
+    const PlacedTrajectory along = placeStroke(kModel, ell, setup, follow);
+    EXPECT_GT(farthestFromMedian(rigid), 60);
+    EXPECT_LT(farthestFromMedian(along), 12);
+    ASSERT_GT(along.trajectory.points.size(), kModel.size());  // resampled to take the fold
+    const PlanePoint first =
+        fontUnitsOf({along.trajectory.points.front().x, along.trajectory.points.front().y});
+    const PlanePoint last =
+        fontUnitsOf({along.trajectory.points.back().x, along.trajectory.points.back().y});
+    EXPECT_NEAR(first.x, 100, 2);
+    EXPECT_NEAR(first.y, 800, 2);
+    EXPECT_NEAR(last.x, 700, 2);
+    EXPECT_NEAR(last.y, 600, 2);
+    // Halfway: each point half the way from the rigid fit's spline to the median.
+    PlacementSettings half = follow;
+    half.followMedian = 0.5;
+    const double between = farthestFromMedian(placeStroke(kModel, ell, setup, half));
+    EXPECT_GT(between, farthestFromMedian(along));
+    EXPECT_LT(between, farthestFromMedian(rigid));
 }
 
 TEST(Placement, PressureLaysTheOutlinesWidth) {

@@ -27,8 +27,8 @@ struct Fixture {
 
     std::uint32_t character(const char* utf8) const { return *dataset.findCharacter(utf8); }
     EvaluatedCharacter evaluate(std::uint32_t c, const RefinedCharacter* elsewhere) const {
-        return evaluateCharacter(dataset, c, models, setup, CompositionSettings{}, 128, refinement,
-                                 WriterKind::Kinematic, elsewhere);
+        return evaluateCharacter(dataset, c, models, setup, testing::rigidComposition(), 128,
+                                 refinement, WriterKind::Kinematic, elsewhere);
     }
 };
 
@@ -39,7 +39,7 @@ TEST(RefinedCharacter, RefinedElsewhereAndCarriedAsBytesItWritesTheSameInkAsRefi
         const std::uint32_t index = fixture.character(c);
         refined[index] =
             refineComposedCharacter(fixture.dataset, index, fixture.models, fixture.setup,
-                                    CompositionSettings{}, fixture.refinement);
+                                    testing::rigidComposition(), fixture.refinement);
     }
     const RefinedCharacters carried =
         decodeRefinedCharacters(encodeRefinedCharacters(refined), "test");
@@ -61,8 +61,9 @@ TEST(RefinedCharacter, RefinedElsewhereAndCarriedAsBytesItWritesTheSameInkAsRefi
         // And not the ink of the placement alone.
         RefinementSettings off = fixture.refinement;
         off.enabled = false;
-        const EvaluatedCharacter placed = evaluateCharacter(
-            fixture.dataset, index, fixture.models, fixture.setup, CompositionSettings{}, 128, off);
+        const EvaluatedCharacter placed =
+            evaluateCharacter(fixture.dataset, index, fixture.models, fixture.setup,
+                              testing::rigidComposition(), 128, off);
         EXPECT_NE(placed.written.ink.pixels, elsewhere.written.ink.pixels);
     }
 }
@@ -71,7 +72,7 @@ TEST(RefinedCharacter, ARefinementOfAnotherStrokeCountIsRefused) {
     const Fixture fixture;
     const RefinedCharacter yong =
         refineComposedCharacter(fixture.dataset, fixture.character("永"), fixture.models,
-                                fixture.setup, CompositionSettings{}, fixture.refinement);
+                                fixture.setup, testing::rigidComposition(), fixture.refinement);
     EXPECT_THROW(fixture.evaluate(fixture.character("九"), &yong), InputError);
 }
 
@@ -80,7 +81,7 @@ TEST(RefinedCharacter, TheDecoderRefusesEveryTruncationAndForeignBytes) {
     RefinedCharacters refined;
     const std::uint32_t jiu = fixture.character("九");
     refined[jiu] = refineComposedCharacter(fixture.dataset, jiu, fixture.models, fixture.setup,
-                                           CompositionSettings{}, fixture.refinement);
+                                           testing::rigidComposition(), fixture.refinement);
     const std::string bytes = encodeRefinedCharacters(refined);
     for (std::size_t size = 0; size < bytes.size(); ++size) {
         EXPECT_THROW(decodeRefinedCharacters(bytes.substr(0, size), "cut"), InputError) << size;

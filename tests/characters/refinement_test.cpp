@@ -26,7 +26,8 @@ Composed composedYong(const WritingSetup& setup) {
     const StrokeDataset& dataset = defaultDataset();
     const std::uint32_t yong = *dataset.findCharacter("永");
     return {&dataset.characters()[yong],
-            composeCharacter(dataset, yong, testing::medianModels(dataset), setup)};
+            composeCharacter(dataset, yong, testing::medianModels(dataset), setup,
+                             testing::rigidComposition())};
 }
 
 double strokeIou(const WritingSetup& setup, const StrokeTrajectory& trajectory,
@@ -82,9 +83,9 @@ TEST(StrokeRefinement, EveryStrokeOfACharacterIsAtLeastAsGoodAndTheCharacterBett
     const std::uint32_t index = *dataset.findCharacter("永");
     const CharacterModels models = testing::medianModels(dataset);
     const EvaluatedCharacter plain =
-        evaluateCharacter(dataset, index, models, setup, CompositionSettings{}, 128);
-    const EvaluatedCharacter refined =
-        evaluateCharacter(dataset, index, models, setup, CompositionSettings{}, 128, settings);
+        evaluateCharacter(dataset, index, models, setup, testing::rigidComposition(), 128);
+    const EvaluatedCharacter refined = evaluateCharacter(
+        dataset, index, models, setup, testing::rigidComposition(), 128, settings);
     EXPECT_TRUE(plain.refinement.empty());
     EXPECT_EQ(refined.refinement.size(), results.size());
     EXPECT_GT(refined.measure.written.iou, plain.measure.written.iou + 0.02);
