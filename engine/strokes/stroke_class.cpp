@@ -91,7 +91,7 @@ constexpr double kLongPieMinLength = 450;
 constexpr float kHengPieMinVerticalExtent = 250;
 
 // The splits of the other compound names, on the median's extent in font units: the two parts
-// of each name fall into separate clusters of the 6,785 characters' medians with a gap at these
+// of each name fall into separate clusters of the 6,807 characters' medians with a gap at these
 // values (斜钩 as in 戈 spans 350–850 units vertically, 卧钩 as in 心 100–320; 横折折折钩 as in 乃
 // spans 300–600 units across, 横撇弯钩 as in 阝 100–250).
 constexpr float kXieGouMinHeight = 330;
