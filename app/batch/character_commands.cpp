@@ -1,6 +1,6 @@
-// `--batch write-text` and `--batch character-benchmark` (issue 15): whole characters composed
-// from a run's learned models, written by the arm in a character box and measured against the
-// font's glyphs.
+// `--batch write-text` and `--batch character-benchmark` (docs/characters.md): whole characters
+// composed from a run's learned models, written by the arm in a character box and measured against
+// the font's glyphs.
 
 #include <iostream>
 #include <optional>

@@ -14,11 +14,11 @@ struct PlacementSettings {
     /// Points along both paths for the fit, spaced by arc length.
     int fitSamples = 64;
     /// Rounds of symmetric closest-point refinement after the arc-length fit (0: the arc-length
-    /// Procrustes fit alone). Measured on the benchmark set (README, Characters).
+    /// Procrustes fit alone). Measured on the benchmark set (docs/characters.md).
     int closestPointIterations = 10;
     /// How much of the model's own pressure profile survives (0: the width the outline has; 1:
     /// the outline's width times the model's pressure over its mean). Measured on the benchmark
-    /// set (README, Characters).
+    /// set (docs/characters.md).
     double modelPressureWeight = 0.0;
     /// How far each of the model's points moves from where the similarity put it onto the
     /// character's median (0: the rigid fit alone; 1: onto the median). The glyph says where
@@ -27,7 +27,7 @@ struct PlacementSettings {
     /// spacing along the stroke, its writing order and its pressures. Each point goes to its
     /// own nearest median point, in order along the median (a monotone matching: the points
     /// stay in writing order), the first and last to the median's ends. Measured on the
-    /// benchmark set (README, Characters).
+    /// benchmark set (docs/characters.md).
     double followMedian = 0.8;
     /// The leading fractions of the model's path to try (by arc length); the one whose placed
     /// path lies closest to the median, both ways, is kept. {1}: the whole model. A class that

@@ -85,7 +85,7 @@ double turningExcess(double turning, const StrokePriors& priors);
 /// 95 % widest place, narrowed by `margin`; 0 inside or when either is unknown.
 double peakWidthExcess(double peakWidthMm, const StrokePriors& priors, double margin = 0.0);
 
-/// The pen path against the ink it leaves (issue 13's "written once, without retracing").
+/// The pen path against the ink it leaves (a stroke is written once, without retracing).
 struct StrokeMotion {
     double pathMm = 0;        ///< length of the whole path the brush tip travels on the paper
     double centreLineMm = 0;  ///< the part of it that lays new ink: not within half a brush
