@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 # The headless command line: engine only, no Qt (tests drive it through the executable).

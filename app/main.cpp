@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // calligraphy-studio: the desktop studio, or with --batch the headless command line.
 //
 // As in QGIS's qgis_process, --version, --help and the whole --batch path are answered before

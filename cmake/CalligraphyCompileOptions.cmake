@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Warning and sanitizer flags for the project's own targets (never for third-party code).
 add_library(calligraphy_compile_options INTERFACE)
 target_compile_options(calligraphy_compile_options INTERFACE

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Included by the scripts that turn calligraphy-studio's own help texts into documentation
 # (GenerateManPage.cmake: the man page; GenerateDocs.cmake: docs/cli.md), so that both find the
 # same commands the same way. Needs STUDIO, the calligraphy-studio binary.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # What `cmake --install` installs, and the Debian package (cpack -G DEB) made from it.
 # Paths follow GNUInstallDirs and Debian's layout:
 #   bin/calligraphy-studio                                   the studio and --batch (Runtime)

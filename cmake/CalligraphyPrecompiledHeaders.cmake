@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Precompiled headers: the heavy third-party headers parsed once per target instead of once per
 # file. Eigen is in 130 of the 310 files, GoogleTest in every test, Qt Widgets in most of ui/;
 # parsing them is 1 to 4 s a file, up to half of its compile time (CONTRIBUTING.md, "CI", has the

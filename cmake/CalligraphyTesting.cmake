@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # calligraphy_add_test(NAME <name> LABELS <label>… SOURCES <file>… [LIBS <target>…])
 # One GoogleTest executable per concept, registered with CTest under its labels:
 #   unit (engine, fast), ui (Qt, offscreen), e2e (the calligraphy-studio binary), gl, slow.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cmake -DSTUDIO=<calligraphy-studio> -DOUTPUT=<file.1> -DVERSION=<x.y.z> -P GenerateManPage.cmake
 #
 # Writes calligraphy-studio(1) from the binary's own help texts: `--help`, `--batch --help`

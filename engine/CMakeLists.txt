@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The learning engine, no Qt: one static library per folder (calligraphy::core, ::nn, …), each
 # naming the modules it may use, and calligraphy::engine (calligraphy_engine) linking them all for
 # app/, ui/ and tests/.

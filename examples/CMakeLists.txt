@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A program of someone else's that uses the installed engine: find_package(CalligraphyEngine)
 # and one target, calligraphy::engine (or a module alone, e.g. calligraphy::evaluation).
 #

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // score_stroke: loads a trained stroke evaluator (a .cae file written by
 // `calligraphy-studio --batch train-evaluator`) and scores one image of a stroke with it —
 // any PNG/JPEG, any size, either polarity, normalised exactly as the dataset is (§3.1) and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The README's main-job command: installs what is needed, builds the release preset, and runs
 # the main job headless (`--batch run`, the quick preset by default) into out/run.
 #

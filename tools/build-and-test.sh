@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The README's test command: installs what is needed, checks formatting and licence headers,
 # builds, and runs the whole test suite —
 # the release build (unit, e2e and ui tests; the GUI tests use Qt's offscreen platform), then

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The machine's single-precision matrix-multiply peak as Eigen reaches it on large matrices,
 # compiled for this CPU (-march=native) with OpenMP on all cores — the yardstick the evaluator's
 # throughput is compared against (docs/performance.md). Not a test, not part of the build: a

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds the libFuzzer harnesses (CMake preset `fuzz`: clang-14, ASan + UBSan), makes their seed
 # corpora from the repository's real files, replays the saved regressions, then runs each
 # harness for SECONDS (default 20). Exits non-zero on the first crash, leak, timeout or

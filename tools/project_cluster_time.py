@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Projects a calligraphy-mpi run's wall time on more cores from the per-task times of a run
 (DIR/tasks.json, best measured with one thread per rank):
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Rebuilds the shipped dataset from the pinned npm packages (package-lock.json):
 #   tools/rebuild-dataset.sh [STUDIO_BINARY] [OUT_FILE]
 # Defaults: build/release/bin/calligraphy-studio, resources/dataset/strokes.csds.

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: Apache-2.0
 # Screenshots of every studio panel with real data, for a person to look at (not committed).
 #
 #   bash tools/screenshots.sh [BUILD_DIR] [OUT_DIR] [--lang zh_CN] [--character-models RUN]

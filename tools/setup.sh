@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs everything Calligraphy Studio needs on a fresh Debian 12 machine (run as root).
 # Idempotent: a second run only checks and returns in seconds.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Scores images with our evaluator and with the same network in PyTorch, alternating, round by
 round, and prints each round's throughputs and their ratio, then the median and the worst ratio:
 

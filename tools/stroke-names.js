@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: Apache-2.0
 // Writes the cnchar stroke names of every character that hanzi-writer-data has, as JSON:
 //   {"sources": {...package versions...}, "names": {"永": ["点", "横折钩", ...], ...}}
 // The C++ dataset builder (`calligraphy-studio --batch dataset build`) reads this file; cnchar's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The Debian package, tested as a user meets it (run as root on a Debian 12 machine, after the
 # release build; tools/build-and-test.sh runs it in CI):
 #   1. cpack -G DEB in the build folder → calligraphy-studio_<version>_<arch>.deb, its runtime

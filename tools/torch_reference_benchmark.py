@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """The evaluator's network (engine/evaluation/autoencoder.h, Table 1 as we read it) in PyTorch,
 timed the way calligraphy-benchmarks times ours, so the two can be compared side by side:
 

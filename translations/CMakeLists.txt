@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Qt Linguist translations of the studio. Each .ts is compiled to .qm at build time and
 # embedded (a generated .qrc) in the static library calligraphy_translations, which
 # calligraphy_ui links: the studio finds :/translations/calligraphy_studio_<locale>.qm

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Qt Widgets studio. Depends on the engine's public headers only (never OpenCV, Eigen or
 # Bullet). User-visible strings go through tr(); translations/ scans this folder with lupdate.
 set(CMAKE_AUTOMOC ON)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch calibrate sheet|measure`: brush calibration (docs/calibration.md). The
 // sheet of test lines at known depths goes out as a simulated image or as a machine program;
 // a photo of it comes back, its line widths are measured and the depth→width law is fitted

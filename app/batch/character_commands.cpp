@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch write-text` and `--batch character-benchmark` (docs/characters.md): whole characters
 // composed from a run's learned models, written by the arm in a character box and measured against
 // the font's glyphs.

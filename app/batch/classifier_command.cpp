@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch train-classifier`: the stroke-type classifier that says which stroke an image is
 // trained on every stroke type of the dataset and generated fakes.
 

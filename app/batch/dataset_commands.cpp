@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch dataset info | export | build`: the shipped stroke dataset, headless.
 
 #include <cstdio>

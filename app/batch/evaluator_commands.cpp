@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch train-evaluator` and `--batch score`: the stroke evaluators (§3.2), headless.
 
 #include <algorithm>

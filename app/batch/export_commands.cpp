@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch export gallery|trajectory|joints|program`: what users take away from a run
 // (docs/exports.md). `export video` lives with the renderer (render_commands.cpp).
 

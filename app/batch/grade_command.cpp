@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch grade` and `--batch grade-text`: a student's stroke or character graded — against
 // the character's medians (right stroke, right way, right order) and, with the models, how good
 // the brushwork is (Eq. 10 score and its percentile among real strokes, the classifier's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch learn`: Algorithm 1 for one or more stroke classes, with checkpoints and --resume.
 //
 // It writes RUN/<class>/ (history.csv, gallery/, stages/, model.json, checkpoint, gallery.png,

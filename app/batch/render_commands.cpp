@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch render` (one moment of the arm writing a run's learned stroke, as a PNG) and
 // `--batch export video` (the whole movement as MP4 or AVI): the 3D scene through OSMesa.
 

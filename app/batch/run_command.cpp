@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch run`: the main job (engine/pipeline/main_job.h), every step for the configured
 // classes with a report, interruptible with Ctrl-C and resumable.
 //

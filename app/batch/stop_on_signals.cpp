@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "batch/stop_on_signals.h"
 
 #include <csignal>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch write`: one trajectory file written by the robot (kinematic or simulated) to the
 // 28×28 image the evaluator scores.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // calligraphy-mpi: the main job (`--batch run`) across the processes of an MPI job, on one
 // machine or several:
 //

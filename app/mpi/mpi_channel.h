@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // calligraphy-mpi's messages between rank 0 (the scheduler, which alone touches the run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The payloads of calligraphy-mpi's messages (mpi_channel.h), encoded with the engine's byte

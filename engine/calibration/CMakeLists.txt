@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Brush calibration (docs/calibration.md): the test-line sheet, its photo measured, the
 # depth→width fit and the brush profile file the brush model and the exports use.
 calligraphy_engine_module(SOURCES

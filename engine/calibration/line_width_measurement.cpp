@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "calibration/line_width_measurement.h"
 
 #include <algorithm>

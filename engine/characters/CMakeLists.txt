@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Whole characters (docs/characters.md): every stroke type of the dataset, composition of a
 # character from the learned models, the arm writing it in a character box, and its ink measured
 # against the font's glyph. OpenCV only behind the .cpp files (filling, distance transforms).

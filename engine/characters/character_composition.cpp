@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "characters/character_composition.h"
 
 #include "characters/stroke_types.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "characters/character_models.h"
 
 #include "core/errors.h"

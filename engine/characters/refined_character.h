@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A character's refinement (stroke_refinement.h) as data: what refining it changed, so that the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Foundations every module may use: errors, images, files written atomically, the thread pool,
 # statistics, CSV numbers. Uses no other module.
 calligraphy_engine_module(SOURCES

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to the engine's .cpp files: views a GrayImage as an OpenCV matrix without copying.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Which machine this is and whether a process of it still runs: what the run folder's lock and

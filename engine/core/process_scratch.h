@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Scratch folders that belong to one process of one machine, and the removal of those whose

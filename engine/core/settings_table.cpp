@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "core/settings_table.h"
 
 namespace calligraphy::settings {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "evaluation/model_file.h"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Exports users take away (docs/exports.md): gallery contact sheets (PNG/SVG/PDF through
 # cairo), trajectories and joint angles (CSV/JSON), machine programs (GRBL, uArm Swift Pro,
 # Dobot Magician). cairo only behind gallery_sheet.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "export/gallery_samples.h"
 
 #include "core/random.h"

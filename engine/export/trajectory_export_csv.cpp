@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trajectory CSV (docs/exports.md): one table for both record kinds, so that a
 // spreadsheet or pandas reads it in one go and a `record` filter separates them.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Grading what a student writes: the stroke-order quiz check against the character's medians
 # (no model: path_measures, quiz_check), and the brushwork grade — the stroke written with the
 # robot's brush, read by the evaluators and the stroke-type classifier. Below characters/, so

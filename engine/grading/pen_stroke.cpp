@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "grading/pen_stroke.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Image files (PNG, JPEG, BMP, TIFF, PNM in; PNG out), grey and colour.
 calligraphy_engine_module(SOURCES
   color_image_file.cpp

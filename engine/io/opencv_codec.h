@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to io/ (not installed: it speaks OpenCV): the one decoder and the one PNG encoder

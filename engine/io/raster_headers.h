@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The dimensions in the headers of the formats besides PNG and JPEG (whose readers also walk

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/learn_checkpoint.h"
 
 #include <cmath>

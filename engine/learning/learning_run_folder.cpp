@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/learning_run_folder.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/model_gallery.h"
 
 #include "core/seed_salts.h"

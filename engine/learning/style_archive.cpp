@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/style_archive.h"
 
 #include <algorithm>

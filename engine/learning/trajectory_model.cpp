@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/trajectory_model.h"
 
 #include "core/errors.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The machinery of the implicit bf16 products (bf16_convolution.h): images rounded into a

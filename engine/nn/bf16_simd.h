@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Building blocks of the bf16 kernels (bf16_gemm.cpp, bf16_implicit_product.cpp),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "nn/bf16_transposed_convolution.h"
 
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "nn/im2col_avx512.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The main job (`--batch run`): configuration, steps, figures and the report. No Qt: the studio
 # reuses it.
 

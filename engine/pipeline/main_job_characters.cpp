@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Step 7 of the main job (docs/main-job.md): whole characters from the learnt models — the showcase
 // text placed and refined, and the benchmark set — written by the kinematic arm into
 // DIR/characters/ and measured against the font's glyphs.

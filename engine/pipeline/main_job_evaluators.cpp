@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Steps 1 and 2 of the main job: the dataset, the evaluators (cached or trained) and the
 // stroke-type classifier.
 

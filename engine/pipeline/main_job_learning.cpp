@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Step 4 of the main job: Algorithm 1 for each class, with checkpoints, resumable.
 
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Steps 5, 6 and 8 of the main job: style variants, renders of the arm writing, the report.
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The main job's steps (main_job.h) over one context. Each step reports its own progress; a

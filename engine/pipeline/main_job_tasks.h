@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The main job's independent tasks — the stroke-type classifier's training, each class's

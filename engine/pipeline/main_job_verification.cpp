@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Step 3 of the main job: each evaluator against graded test strokes (the paper's Fig. 6).
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // What the report's parts share (private to engine/pipeline): HTML text helpers and the

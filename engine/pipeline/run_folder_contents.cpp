@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "pipeline/run_folder_contents.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "plot/mean_path_plot.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to plot/ (not installed: it speaks OpenCV): the text of the figures.

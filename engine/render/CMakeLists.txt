@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The 3D scene (the paper's Fig. 3 / Fig. 9): arm, board with ink, table, drawn with OpenGL 3.3
 # core through a table of loaded entry points (never gl* by name), so that the same code draws
 # in the studio's QOpenGLWidget and headless in OSMesa. The engine links libOSMesa, never libGL.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The OpenGL 3.3 core entry points the renderer uses, as a table of function pointers loaded

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // What a context's owner hands the renderer, free of any GL header (Qt code may include it).

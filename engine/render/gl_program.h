@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to engine/render: a linked GLSL program with its uniform locations cached.

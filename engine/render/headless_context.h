@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to engine/render: an OpenGL 3.3 core context with no window, for OffscreenRenderer.

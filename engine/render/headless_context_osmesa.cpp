@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The headless backend: an OSMesa (Mesa llvmpipe, CPU) OpenGL 3.3 core-profile context.
 
 #include <GL/osmesa.h>

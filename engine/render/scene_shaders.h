@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to engine/render: the GLSL 330 core sources of the scene's three programs.

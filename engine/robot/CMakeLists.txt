@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The robot that writes (§3.4): the arm of Table 2 and its kinematics, the Bullet simulation,
 # the brush, the paper and the camera, and the two writers behind one interface.
 calligraphy_engine_module(SOURCES

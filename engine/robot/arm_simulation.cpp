@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "robot/arm_simulation.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "robot/stroke_writer.h"
 
 #include "core/errors.h"

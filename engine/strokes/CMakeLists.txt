@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_engine_module(SOURCES
   augmentation.cpp
   dataset_builder.cpp

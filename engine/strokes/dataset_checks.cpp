@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "strokes/dataset_checks.h"
 
 #include "strokes/training_sets.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "strokes/embedded_dataset.h"
 
 // The build passes CALLIGRAPHY_EMBEDDED_DATASET, the absolute path of the dataset file, and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Trajectories: the sampled points of the paper's Eq. 11, their ordering, the smooth timed path
 # the arm follows, and Eq. 15 (stroke frame → board frame).
 calligraphy_engine_module(SOURCES

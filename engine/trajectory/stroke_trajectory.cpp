@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "trajectory/stroke_trajectory.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "trajectory/timed_path.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # calligraphy-benchmarks: one Google Benchmark executable for the whole project, built with the
 # tests but never run as a test (timings are for people, not assertions). Later modules add
 # their benchmark files here.

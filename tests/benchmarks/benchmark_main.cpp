@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The benchmarks' main(): the engine's start-up set-up (nn/gemm.h), as app/main.cpp does it,
 // then Google Benchmark's own main.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Dataset costs the studio pays at start-up and while training: decoding the embedded file,
 // rendering a stroke to the scored 28×28 image, importing a user's picture.
 

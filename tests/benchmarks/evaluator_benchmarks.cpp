@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The evaluator's speed (issue: ≥ 1.5× PyTorch's scoring throughput at batch 60 and 480,
 // ≥ 5× at batch 1, an epoch of 4,500 images no slower than PyTorch's). Items = images.
 // tools/torch_reference_benchmark.py measures the same network in PyTorch, side by side.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The island model for one stroke (docs/learner.md, "Islands"): does learning.islands — I DE
 // populations of Np learning side by side, the best of each migrating along a ring every K
 // generations and replacing the next island's worst member when better (pagmo2's archipelago, ring

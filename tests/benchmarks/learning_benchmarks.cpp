@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The learner's speed. BM_Generation is one generation of Algorithm 1 at the paper's settings
 // (Np = 60, T = 6, l = 8, kinematic writer): 2·Np·l = 960 strokes sampled, written and scored.
 // The target: 9 classes × 2000 generations ≤ 45 min, i.e. ≤ 150 ms per generation.

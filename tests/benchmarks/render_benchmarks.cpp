@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 3D renderer's costs, headless (OSMesa llvmpipe, on the CPU's cores): one 1280×720 frame
 // of the writing scene with 4× MSAA, including the shadow pass, the resolve and the readback
 // into an RGB image (what `render` and every video frame pay); and a video frame, which also

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The robot's writing costs: the kinematic writer runs about a thousand times per learning
 // generation; the simulated writer (Bullet arm + paper + camera) is the full path. One stroke
 // per iteration, one core (the learner parallelises over strokes).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Brush calibration: a sheet written with a known brush, photographed by the studio's camera
 // (perspective, blur, sensor noise), measured and fitted, gives that brush back; profiles
 // round-trip; the brush model's inverse and the width matching hold.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 foreach(test stroke_types type_models placement orientation character_text refinement
              refined_character text_sheet
              simulated_writing)

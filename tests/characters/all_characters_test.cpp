@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every character of the dataset can be composed: each stroke has a type, its model is placed
 // on it, and every placed trajectory is one the writers accept (placement only, no writing).
 

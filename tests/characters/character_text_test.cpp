@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The text a user gives, and the benchmark set: bad text is a clear error naming what and why.
 
 #include <gtest/gtest.h>

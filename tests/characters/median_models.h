@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Models for the composition tests without learning: each class's "learned" model is one real

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Orientation end to end: 永 and 乙, whose strokes have no mirror symmetry, composed, written by
 // the arm and imaged in the em square, must lie on their glyph — not on its mirror image, not
 // upside down — in the written image and in the side-by-side picture.

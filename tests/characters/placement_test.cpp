@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Placement: the Procrustes fit recovers a known similarity, keeps the writing direction, never
 // mirrors, and turns the outline's width into the brush's pressure.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A character refined in another process (calligraphy-mpi's ranks): the refinement as bytes,
 // put back into the composition, writes exactly the ink of a character refined in place; the
 // decoder refuses what its encoder did not make.

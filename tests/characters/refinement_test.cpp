@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The per-character refinement: differential evolution bends each placed stroke towards the
 // glyph's own stroke, never makes it worse, repeats itself from the same seed and refuses
 // settings outside their sense.

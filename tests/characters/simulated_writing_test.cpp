@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulated arm writes a whole character: in Bullet, through the whole movement, its ink
 // where its tip went — close to the plan (the arm tracks it within a millimetre or so) but its
 // own, and the same every time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stroke-type table: every stroke of the dataset has a type, the nine classes keep their
 // ids, compound names split by the median, and each type without a model is written by the
 // class whose real medians fit its own best (the table's figures, recomputed).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A text on one board: rows left to right or columns right to left, every box reachable (or a
 // clear refusal naming the character), the arm's movement through every stroke in order with
 // pen-up travel between them, and a machine program whose points all lie in the work area.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whose model writes a stroke: a type the run has learnt writes its own strokes; one
 // it has not is written by its stand-in class, and only then is just the part of the stand-in's
 // path that fits the stroke placed.

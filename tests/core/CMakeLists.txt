@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME statistics_test LABELS unit SOURCES statistics_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME parallel_test LABELS unit SOURCES parallel_test.cpp LIBS calligraphy_engine)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FileBundle: the files calligraphy-mpi's ranks send each other. What a rank sends must arrive
 // byte for byte, and bytes that are not a bundle, or a path that would climb out of the run
 // folder, must be refused before anything is written.

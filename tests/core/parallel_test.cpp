@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The engine's thread pool (core/parallel.h): every parallel loop of the network, the writer and
 // the learner goes through it, so it must hand out each index exactly once, never lose a job
 // between its spinning and sleeping waits, and survive exceptions and nested or concurrent use.

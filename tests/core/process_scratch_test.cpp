@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scratch folders of processes (core/process_scratch.h): a killed process's folder goes; a
 // live one's, another host's or one named otherwise stays. (Another user's stays too, by its
 // owner: not tested here, where the tests may run as root with no second user.)

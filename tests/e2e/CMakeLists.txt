@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME batch_dataset_test LABELS e2e SOURCES batch_dataset_test.cpp
   LIBS calligraphy_engine nlohmann_json::nlohmann_json)
 target_include_directories(batch_dataset_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bad-input table (docs/reliability.md): every row is something a user can feed the batch
 // command line — corrupt, hostile, too large, in the wrong place — and must give exit status 2 with
 // one message naming the thing, never a crash, exit 1, a hang or a lost file. Runs under

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch calibrate sheet|measure` through the real binary: a sheet written with a known
 // brush, photographed by the simulated camera, measured back into that brush's profile, which
 // `write --brush` then uses; the sheet as a program; bad photos exit 2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // train-evaluator → score → evaluate through the real binary, on one class with a short
 // training (the full nine-class training is the main job's, not CI's).
 

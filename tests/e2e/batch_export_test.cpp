@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch export gallery|trajectory|joints|program` through the real binary, on a run folder
 // written directly (model.json files; no learning): every format parses back, programs stay
 // inside the work area, and bad input exits 2 with a reason.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch grade` and `--batch grade-text` through the real binary: the shipped example of 永
 // graded with tiny real models (a one-epoch 捺 evaluator and a tiny classifier), one stroke by
 // image and by trajectory, and every kind of bad input refused with exit status 2 and a reason.

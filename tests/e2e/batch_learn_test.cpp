@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch learn` through the real binary on a tiny job: the run folder's layout, resume
 // bit-identical to an uninterrupted run, thread-count independence and bad input.
 

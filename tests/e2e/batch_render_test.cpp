@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch render` and `--batch export video` end to end, from a tiny run folder whose
 // model.json is written directly (no learning needed).
 

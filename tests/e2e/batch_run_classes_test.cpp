@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch run` class by class: two runs of one configuration and seed, each training its own
 // evaluators and classifier from nothing, write byte-identical models; and a class that fails
 // does not stop the others: the job finishes them, lists the failure in summary.json and the

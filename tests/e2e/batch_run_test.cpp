@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch run`, the main job, through the real binary on a tiny configuration of all nine
 // classes: the report, every figure and summary.json; bad configurations; and an interrupted
 // run, reusing the cached evaluators, that --resume finishes with nothing lost.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--batch write-text` and `character-benchmark` through the real binary, with models that a
 // tiny real learning run makes (heng only: 一二三 and 十 need no other class, since 竖 is
 // written by heng's model; then 竖 learnt as a type of its own, which takes over), and bad

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Rebuilds the dataset from the pinned npm packages and compares it byte for byte with the
 # shipped resources/dataset/strokes.csds.
 set -euo pipefail

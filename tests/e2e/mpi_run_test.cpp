@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // calligraphy-mpi through mpirun, on a tiny two-class configuration: on 1, 2 and 3 ranks it
 // writes the files of the single-process `--batch run`; a rank killed with SIGKILL ends the
 // job naming the rank and its task, and --resume keeps the finished tasks and ends with the same

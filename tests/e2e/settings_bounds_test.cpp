@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Walks core/settings_table.h and checks that every batch command taking a row's flag accepts
 // exactly the row's range, as the run configuration does (tests/pipeline/settings_table_test):
 // a value outside it exits 2 naming the flag and the range, a value at either end passes the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME trajectory_export_test LABELS unit
   SOURCES trajectory_export_test.cpp LIBS calligraphy_engine nlohmann_json::nlohmann_json)
 calligraphy_add_test(NAME gallery_samples_test LABELS unit

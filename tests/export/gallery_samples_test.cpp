@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The gallery sheet shows the gallery's own samples: the trajectories re-sampled from model.json
 // with the run's seed, written again, give the learner's gallery images pixel for pixel.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The gallery contact sheet in its three formats: the PNG is a real image of the expected
 // size, the SVG is well-formed XML (parsed with expat, a test-only dependency), the PDF has
 // one page per class; unknown formats and missing runs are refused.

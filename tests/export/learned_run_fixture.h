@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A run folder written directly (RUN/<class>/model.json in trajectoryModelJson's format), so the

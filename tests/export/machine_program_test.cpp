@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Machine programs: every point of every dialect stays inside the work area (parsed back from
 // the text), the stroke keeps its direction, the dip macro comes every N strokes, side-by-side
 // strokes do not overlap, and a work area that is too small is refused naming the point.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trajectory and joint-angle exports: the CSV reads back exactly, the frames agree with
 // Eq. 15 and the robot placement, the stroke's order and direction are kept, bad files are
 // refused with the line named.

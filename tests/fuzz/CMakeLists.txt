@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer harnesses, one per reader of outside bytes (docs/reliability.md). Built only by
 # the `fuzz` preset (clang-14; the engine with -fsanitize=fuzzer-no-link,address,undefined, the
 # harnesses with -fsanitize=fuzzer), beside the engine and nothing else: no Qt, no tests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the brush profile `write --brush` reads (calibration/brush_profile_file.h).
 #include "calibration/brush_profile_file.h"
 #include "fuzz_support.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the photo `calibrate measure` reads: decoded, then (at the camera's size)
 // measured and fitted as the command does.
 #include "calibration/brush_profile_file.h"

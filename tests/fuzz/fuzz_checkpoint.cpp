@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the learning checkpoint (learning/learn_checkpoint.h). What decodes must
 // encode to bytes that decode again to the same state (the validation accepts everything the
 // writer writes; not byte-equality with the input, whose varints need not be minimal).

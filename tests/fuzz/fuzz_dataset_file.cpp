@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the dataset file (strokes/dataset_file.h decodeDataset).
 #include "fuzz_support.h"
 #include "strokes/dataset_checks.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the bundles of files calligraphy-mpi's ranks send rank 0
 // (core/file_bundle.h). What decodes has only safe paths and encodes to bytes that decode to the
 // same files.

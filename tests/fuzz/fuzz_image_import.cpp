@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: a user's image through the import path `score` and the studio use
 // (strokes/image_import.h importStrokeImage: header checks, decoding, normalisation).
 #include "fuzz_support.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: a run's model.json (learning/learned_model.h parseLearnedModelJson).
 #include "fuzz_support.h"
 #include "learning/learned_model.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the evaluator model file (evaluation/model_file.h decodeEvaluator).
 #include "evaluation/model_file.h"
 #include "fuzz_support.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the studio's project.json (learning/studio_project.h
 // parseStudioProjectJson, the parser the studio's Open Project runs). A project that is accepted
 // must print (studioProjectJson) to a project.json that reads back the same. The files it names

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the run configuration (pipeline/run_config.h parseRunConfig). A config
 // that is accepted must print (runConfigJson) to a config that reads back the same.
 #include <cstdlib>

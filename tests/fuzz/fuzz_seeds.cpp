@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes the fuzzers' seed corpora that the repository holds no real file of, made by the
 // engine's own writers from real data: a small dataset file (the first characters of the
 // shipped one), an evaluator model, learning checkpoints and a model.json of a short real run,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Shared by the libFuzzer harnesses (docs/reliability.md). A reader of outside bytes may

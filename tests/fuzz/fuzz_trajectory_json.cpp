@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the trajectory JSON `write --trajectory` reads
 // (trajectory/trajectory_json.h), written back and read again.
 #include "fuzz_support.h"

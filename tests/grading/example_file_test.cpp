@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // resources/examples/yong_strokes.json is derived from the dataset's medians of 永 (see
 // example_strokes.h), not typed by hand: it must be exactly that derivation, and its strokes
 // pass the quiz check. CALLIGRAPHY_REFRESH_EXAMPLES=1 rewrites it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // How resources/examples/yong_strokes.json is made from the dataset: each of 永's real medians

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stroke-order quiz check (grading/quiz_check.h) on the shipped dataset's test split: real
 // medians written by a seeded hand are accepted, the same reversed are flagged backwards,
 // other types' medians moved onto the stroke are rejected, and known bad attempts get the

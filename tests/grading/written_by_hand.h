@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A student's hand for the grading tests: a real median written as a person would trace it —

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The gate before any image decoder: which formats are read, the dimensions each header gives,
 // and the refusals (a format the studio does not read, a header cut short, too many pixels),
 // each an InputError naming the file. The DICOM case is the fuzzer's find: OpenCV handed it to

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The layering holds (engine/CMakeLists.txt): compiled with strokes' include directories, an
 # include of a module strokes may use (core, io) compiles and one of a module above it
 # (learning, pipeline) does not. The same directories the build gives strokes' own sources.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # engine_layering_test: COMPILER, then the include directories calligraphy_strokes compiles with.
 set -euo pipefail
 compiler=$1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME differential_evolution_test LABELS unit
   SOURCES differential_evolution_test.cpp LIBS calligraphy_engine)
 

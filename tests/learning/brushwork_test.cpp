@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The brushwork measures a written stroke is held against real strokes with: the width profile
 // along the stroke against the class's real band, the blob check, and shape fidelity beside the
 // round pen's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DE/rand/1/bin (Eq. 4–9): convergence on a known optimum, bounds, determinism, resume and
 // preconditions.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The checkpoint codec (learning/learn_checkpoint.h): sealed like the model and dataset files,
 // and every value a run cannot have made refused on reading, with the reason.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The class fitness's direction measure on eight medians at once (learning/median_table.h)
 // against the same measure a median at a time, written out here: the learner's results must
 // not depend on the CPU's vector width.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Validation against a real peer: pagmo2's de (variant 7, rand/1/bin) and ours at equal F, Cr,
 // Np and evaluation budget, 25 seeds each, on sphere, Rosenbrock, Rastrigin and Ackley in 10 and
 // 30 dimensions. Configured as pagmo draws its donors (see DeSettings::donorsExcludeTarget), the

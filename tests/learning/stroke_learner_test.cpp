@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The trajectory model (Eq. 11–13), the Eq. 14 fitness and Algorithm 1 on a small real
 // evaluator (one class, trained for 2 epochs on 120 strokes: enough to rank strokes, small
 // enough for the sanitiser build).

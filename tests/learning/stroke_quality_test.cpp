@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the class fitness and the quality report measure of a stroke: the pen path
 // against the ink it lays, the direction of writing against real strokes, true-scale size, the
 // stroke-type classifier, and the class fitness as Algorithm 1 learns with it.

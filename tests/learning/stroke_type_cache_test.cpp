@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stroke-type classifier kept between runs (learning/stroke_type_cache.h): trained once and
 // loaded after, trained again when the cached one was made with other settings or is damaged,
 // each time saying why.

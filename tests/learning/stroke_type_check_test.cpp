@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The independent stroke-type check recognises real strokes it has not seen (the training
 // split's real strokes against the test split's references), and the diversity measure.
 

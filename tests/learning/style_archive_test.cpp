@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The style variants' machinery (learning/stroke_style.h, learning/style_archive.h): a style in
 // units of the class's real range, the MAP-Elites archive that keeps the best model of each
 // style, and the choice of variants that are both good and different.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bf16 inference path (nn/bf16_gemm.h, nn/precision.h): the kernel's products against an
 // exact reference on every edge of its tiling, its rounding, its independence from the thread
 // count, the layers' bf16 passes against fp32, repacking after the weights change, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Inference with the work of several passes done in one (nn/activation.h, bf16::ProductStore,
 // the implicit convolutions of nn/bf16_convolution.h and nn/bf16_transposed_convolution.h):
 // each fused path against the separate passes it replaces — to the bit where the sums are the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every backward pass against central finite differences (tiny-dnn's gradient_check): random
 // inputs, weights and upstream gradients R; the loss is L = Σ R ⊙ layer(x). Probes are random
 // entries of the input, the weights and the biases.

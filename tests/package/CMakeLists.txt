@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The engine as others use it: installed into a scratch prefix, examples/ configured against it
 # with find_package(CalligraphyEngine), built and run on a real evaluator and image, and its
 # score compared with `--batch score`'s (test_installed_engine.sh).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # engine_package_test (CTest, label `package`): the installed engine package, used as a stranger
 # would. Needs CMAKE_COMMAND, BUILD_DIR, SOURCE_DIR, STUDIO, GENERATOR, SCRATCH (CMakeLists.txt).
 set -euo pipefail

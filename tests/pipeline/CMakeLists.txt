@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME run_config_test LABELS unit
   SOURCES run_config_test.cpp LIBS calligraphy_engine)
 

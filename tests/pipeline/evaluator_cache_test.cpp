@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The evaluator cache key: equal for the same data and settings, different when either changes,
 // and a cache hit gives back the very model that was stored.
 

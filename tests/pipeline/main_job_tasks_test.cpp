@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The main job's tasks (pipeline/main_job_tasks.h), as calligraphy-mpi's ranks run them, in
 // this process: each in a scratch folder of its own, its files carried back and placed, then
 // the rest of the job. The run must come out the same as runMainJob's, file for file.

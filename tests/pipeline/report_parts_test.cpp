@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pieces the main job's report is made of: base64 for the embedded images, the k-means
 // styles of Fig. 11, the fitness plot of Fig. 8 and the throttled progress lines.
 

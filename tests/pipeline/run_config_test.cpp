@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The main job's configuration: the presets are what the manual (docs/configuration.md) promises,
 // and every bad value is refused with a message that names its key.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one table of settings (core/settings_table.h): the configuration reader takes every row's
 // key with the row's default and range, the engine's structs default to the rows, and
 // docs/configuration.md's settings table says what the rows say. (tests/e2e/settings_bounds_test

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The 3D renderer (engine/render), headless through OSMesa: no display needed. Labelled unit
 # (so the ASan job runs them too) and gl.
 calligraphy_add_test(NAME gl_functions_test LABELS unit gl SOURCES gl_functions_test.cpp

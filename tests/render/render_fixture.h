@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The scene the render tests and the benchmark draw: a 横折钩 (horizontal, fold and hook) —

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The renderer's golden image, its sensitivity, and its determinism (also across threads).
 //
 // Thresholds (why not zero): the golden image is rendered by Mesa's llvmpipe; another Mesa or

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME trajectory_test LABELS unit SOURCES trajectory_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME arm_kinematics_test LABELS unit SOURCES arm_kinematics_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME arm_simulation_test LABELS unit SOURCES arm_simulation_test.cpp LIBS calligraphy_engine)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 calligraphy_add_test(NAME stroke_class_test LABELS unit SOURCES stroke_class_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME outline_test LABELS unit SOURCES outline_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME dataset_file_test LABELS unit SOURCES dataset_file_test.cpp LIBS calligraphy_engine ZLIB::ZLIB)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The inputs fuzz_dataset_file once crashed on (tests/fuzz/regressions/dataset_file/), read as
 // the harness reads them — as they are and with the envelope's size and CRC made right — must
 // now be refused with an InputError or read. Under the ASan + UBSan preset this also catches

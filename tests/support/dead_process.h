@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A process id that no process has: a child forked, exited and reaped (the kernel does not hand

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Comparing two main-job run folders file by file: what must be the same whatever the number of

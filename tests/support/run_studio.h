@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Runs the real calligraphy-studio binary, as scripts and CI do, and captures what it says.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // A real learning state for the tests of what carries one (checkpoints, project files): a short

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Small file helpers the tests share: scratch folders, shell quoting, reading lines back, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The main() of every GoogleTest executable (calligraphy_add_test links it instead of
 // gtest_main): the engine's start-up set-up, as app/main.cpp does it, then the tests.
 

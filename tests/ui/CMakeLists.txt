@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # ui tests: GoogleTest executables that run the studio's widgets on the offscreen platform
 # with throwaway settings (ui_test_application.h).
 add_library(calligraphy_ui_test_support STATIC ui_test_application.cpp)

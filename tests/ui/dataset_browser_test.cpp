@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The dataset browser: the whole dataset is shown, the three filters give exactly the rows
 // the engine's index predicts, thumbnails are real evaluator images rendered on demand, and
 // selecting a stroke fills the detail panel.

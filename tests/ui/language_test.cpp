@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The studio's language: how it is chosen (--lang, CALLIGRAPHY_LANG, the system), that the
 // embedded zh_CN translation loads and reaches the widgets, and that the .ts file has a
 // finished translation for every string.

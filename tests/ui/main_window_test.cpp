@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The main window: its docks, View menu and status bar, a dock layout that survives closing the
 // studio and starting it again (in throwaway settings, ui_test_application.h), its seed boxes,
 // and `calligraphy-studio PATH` opening a project, a learn folder or a run folder.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How long the GUI thread stalls while a learning run goes at full speed at the paper's
 // population (Np = 60, l = 8, kinematic writer) with the Evolution panel on screen: a 5 ms
 // QTimer probe records the longest gap between its ticks. The figure is printed (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // calligraphy-screenshot-tour OUTDIR [--lang zh_CN] [--character-models RUN]: opens the studio,
 // fills every panel with real data — an evaluator of 横 trained for a few epochs on 100 images, its
 // reconstructions, its Fig. 6 verification, a dropped picture scored, a learning run of 40

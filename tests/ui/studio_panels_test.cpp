@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The studio's work panels with real data, driven as a user drives them: training an evaluator
 // from the Evaluator panel (loss curve, reconstructions, the Fig. 6 box plot, a dropped
 // picture scored), a small learning run from the Evolution panel (the chart receives every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The session object: training an evaluator on a worker, a small learning run that reports
 // generations and answers pause, resume and stop, its continuation, the gallery's samples, and a
 // project that saves and reopens with everything in it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "arm/arm_view.h"
 
 #include <QMouseEvent>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "character_writing/characters_panel.h"
 
 #include <QCheckBox>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "dataset/gray_image_conversion.h"
 
 #include <algorithm>

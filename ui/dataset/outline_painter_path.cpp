@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "dataset/outline_painter_path.h"
 
 #include <cstddef>

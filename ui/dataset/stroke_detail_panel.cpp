@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "dataset/stroke_detail_panel.h"
 
 #include <QFormLayout>

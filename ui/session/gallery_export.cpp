@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "session/gallery_export.h"
 
 #include <QTemporaryDir>

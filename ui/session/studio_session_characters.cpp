@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The session's whole characters: the Characters panel's text composed from the
 // learnt models, written by the arm and measured against the glyphs, on a worker.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "session/worker_threads.h"
 
 #include <QMetaObject>

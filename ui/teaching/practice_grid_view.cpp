@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "teaching/practice_grid_view.h"
 
 #include <QPainter>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "teaching/teaching_window.h"
 
 #include <QAction>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "widgets/empty_state.h"
 
 namespace calligraphy::ui {
