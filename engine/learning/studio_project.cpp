@@ -14,6 +14,7 @@
 #include "core/settings_table.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/learn_setting_fields.h"
 
 namespace calligraphy {
 
@@ -177,26 +178,44 @@ std::vector<StudioProjectEntry> entriesFrom(const json& project, const char* key
     return entries;
 }
 
+// True for a setting `learn` is from before: a version-1 project saved before the islands has
+// neither them nor their interval (one population; an interval alone is ignored), one saved
+// before the fitness has none (the paper's, see learnSettingsFrom).
+bool savedBefore(const LearnSettingField& field, const Section& learn) {
+    const auto lacks = [&](const Setting& setting) {
+        return !learn.has(std::string(setting.name()).c_str());
+    };
+    if (field.setting == &settings::kIslands || field.setting == &settings::kMigrationInterval) {
+        return lacks(settings::kIslands);
+    }
+    return field.setting == &settings::kFitness && lacks(settings::kFitness);
+}
+
 LearnSettings learnSettingsFrom(const Section& learn) {
     LearnSettings settings;
     settings.stroke = classFrom(learn);
-    settings.generations = learn.integer("generations", settings::kGenerations);
-    settings.populationSize = learn.integer("population", settings::kPopulation);
-    settings.samples = learn.integer("samples", settings::kSamples);
-    settings.points = learn.integer("points", settings::kPoints);
-    settings.F = learn.number("F");
-    settings.Cr = learn.number("Cr");
-    settings.seed = learn.seed("seed");
-    settings.order = learn.named("order", pointOrderFromName);
-    settings.writer = learn.named("writer", writerKindFromName);
+    for (const LearnSettingField& field : learnSettingFields()) {
+        const std::string key(field.setting->name());
+        if (savedBefore(field, learn)) {
+            continue;  // the LearnSettings default, or the fallback below
+        }
+        if (field.integer != nullptr) {
+            settings.*field.integer = learn.integer(key.c_str(), *field.setting);
+        } else if (field.seed != nullptr) {
+            settings.*field.seed = learn.seed(key.c_str());
+        } else if (field.number != nullptr) {
+            settings.*field.number = learn.number(key.c_str());
+        } else {
+            learn.named(key.c_str(), [&](const std::string& name) {
+                field.setChoice(settings, name);
+                return 0;
+            });
+        }
+    }
     // Projects saved before the fitness was stored were saved by a studio that learnt with the
     // paper's fitness alone.
-    settings.fitness =
-        learn.has("fitness") ? learn.named("fitness", fitnessKindFromName) : FitnessKind::Paper;
-    if (learn.has("islands")) {  // projects saved before the island model have one population
-        settings.islands = learn.integer("islands", settings::kIslands);
-        settings.migrationInterval =
-            learn.integer("migration_interval", settings::kMigrationInterval);
+    if (!learn.has(std::string(settings::kFitness.name()).c_str())) {
+        settings.fitness = FitnessKind::Paper;
     }
     try {
         checkLearnSettings(settings);  // F ∈ (0, 2], Cr ∈ [0, 1]
@@ -214,29 +233,32 @@ json entriesJson(const std::vector<StudioProjectEntry>& entries) {
     return list;
 }
 
+json learnJson(const LearnSettings& settings) {
+    json learn = {{"class", classId(settings.stroke)}};
+    for (const LearnSettingField& field : learnSettingFields()) {
+        json& value = learn[std::string(field.setting->name())];
+        if (field.integer != nullptr) {
+            value = settings.*field.integer;
+        } else if (field.seed != nullptr) {
+            value = std::to_string(settings.*field.seed);  // JSON numbers are doubles
+        } else if (field.number != nullptr) {
+            value = settings.*field.number;
+        } else {
+            value = field.choiceName(settings);
+        }
+    }
+    return learn;
+}
+
 }  // namespace
 
 std::string studioProjectJson(const StudioProjectManifest& manifest) {
-    const LearnSettings& learn = manifest.learnSettings;
     const TrainingOptions& training = manifest.trainingOptions;
     const json document = {
         {"format", kFormat},
         {"version", kVersion},
         {"dataset", kDataset},
-        {"learn",
-         {{"class", classId(learn.stroke)},
-          {"generations", learn.generations},
-          {"population", learn.populationSize},
-          {"samples", learn.samples},
-          {"points", learn.points},
-          {"F", learn.F},
-          {"Cr", learn.Cr},
-          {"seed", std::to_string(learn.seed)},
-          {"order", pointOrderName(learn.order)},
-          {"writer", writerKindName(learn.writer)},
-          {"fitness", fitnessKindName(learn.fitness)},
-          {"islands", learn.islands},
-          {"migration_interval", learn.migrationInterval}}},
+        {"learn", learnJson(manifest.learnSettings)},
         {"training",
          {{"maxEpochs", training.maxEpochs},
           {"patience", training.patience},

@@ -15,6 +15,7 @@
 #include "core/settings_table.h"
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
+#include "learning/learn_setting_fields.h"
 #include "learning/studio_project.h"
 #include "support/short_run.h"
 #include "support/test_files.h"
@@ -125,6 +126,41 @@ TEST(StudioProject, StoresEveryLearningSettingOfTheTable) {
 
 // What the studio wrote before the reader left Qt (QJsonDocument::toJson: four-space indent,
 // sorted keys, integral numbers without a fraction) still opens.
+// The binding the project's "learn" section loops over (learning/learn_setting_fields.h):
+// every setting a run holds bound once, to a member of the row's type.
+TEST(StudioProject, EveryRunSettingOfTheTableIsBoundOnce) {
+    std::vector<const Setting*> expected{&settings::kSeed};
+    for (const Setting* setting : settings::allSettings()) {
+        if (setting->key.substr(0, 9) == "learning." && setting != &settings::kCheckpointEvery) {
+            expected.push_back(setting);
+        }
+    }
+    std::vector<const Setting*> bound;
+    for (const LearnSettingField& field : learnSettingFields()) {
+        bound.push_back(field.setting);
+        const int accessors = (field.integer != nullptr) + (field.seed != nullptr) +
+                              (field.number != nullptr) + (field.choiceName != nullptr);
+        EXPECT_EQ(accessors, 1) << field.setting->key;
+        switch (field.setting->type) {
+            case SettingType::Integer:
+                EXPECT_TRUE(field.integer != nullptr || field.seed != nullptr)
+                    << field.setting->key;
+                break;
+            case SettingType::Number:
+                EXPECT_NE(field.number, nullptr) << field.setting->key;
+                break;
+            case SettingType::Choice:
+                EXPECT_TRUE(field.choiceName != nullptr && field.setChoice != nullptr)
+                    << field.setting->key;
+                break;
+            case SettingType::Boolean:
+                ADD_FAILURE() << field.setting->key << ": no run setting is a boolean";
+                break;
+        }
+    }
+    EXPECT_EQ(bound, expected);
+}
+
 TEST(StudioProject, ReadsTheProjectJsonQtWrote) {
     const std::string qtWritten = R"({
     "dataset": "embedded",
