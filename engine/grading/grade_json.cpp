@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "grading/grade_json.h"
 
 #include <iomanip>
@@ -89,6 +90,8 @@ Json brushworkObject(const BrushworkGrade& grade) {
     Json object = Json::object();
     putOptional(object, "score", grade.score);
     putOptional(object, "percentile", grade.percentile);
+    putOptional(object, "brush_percentile", grade.brushPercentile);
+    putOptional(object, "low_score_limit", grade.lowScoreLimit);
     if (grade.score) {
         object["reference_strokes"] = grade.referenceCount;
     }
@@ -97,6 +100,9 @@ Json brushworkObject(const BrushworkGrade& grade) {
                              {"probability", grade.reading->probability},
                              {"accepted", grade.reading->accepted},
                              {"reads_as_target", grade.readsAsTarget}};
+        if (grade.targetProbability) {
+            object["reading"]["target_probability"] = *grade.targetProbability;
+        }
     }
     if (grade.inkWidthMm > 0 || grade.inkHeightMm > 0) {
         object["ink_mm"] = {grade.inkWidthMm, grade.inkHeightMm};

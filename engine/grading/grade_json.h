@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <filesystem>
@@ -51,7 +52,9 @@ std::string writtenStrokesToJson(const std::vector<WrittenCharacter>& characters
 ///    "median": {"accepted", "problem", "start_distance", "end_distance", "tolerance",
 ///               "length_ratio", "shape_distance", "reversed_shape_distance", "frechet_units",
 ///               "matches_stroke" (1-based, only for wrong-order)},
-///    "brushwork": {"score", "percentile", "reference_strokes", "reading": {"label",
+///    "brushwork": {"score", "percentile" (among the real test strokes' outlines),
+///                  "brush_percentile" (among their medians written with the brush; the
+///                  verdict's), "low_score_limit", "reference_strokes", "reading": {"label",
 ///                  "probability", "accepted", "reads_as_target"}, "ink_mm": [w, h]},
 ///    "seconds"}
 /// — a figure the models could not give is left out. A character: {"character": "永",

@@ -1,9 +1,12 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "grading/grading_models.h"
 
 #include <algorithm>
 
 #include "core/errors.h"
 #include "evaluation/model_file.h"
+#include "grading/pen_stroke.h"
+#include "robot/kinematic_writer.h"
 #include "strokes/training_sets.h"
 
 namespace calligraphy::grading {
@@ -70,6 +73,44 @@ const std::vector<double>& GradingModels::referenceScores(StrokeClass type) {
         scores = scorer->score(renderSamples(*dataset_, selection.test));
         std::sort(scores.begin(), scores.end());
     }
+    return scores;
+}
+
+const std::vector<double>& GradingModels::brushReferenceScores(StrokeClass type) {
+    const auto known = brushReferences_.find(type);
+    if (known != brushReferences_.end()) {
+        return known->second;
+    }
+    std::vector<double>& scores = brushReferences_[type];
+    StrokeEvaluator* scorer = evaluator(type);
+    if (!scorer || !dataset_ || dataset_->strokesOf(type, Split::Test).empty() ||
+        !isLearnable(*dataset_, type)) {
+        return scores;
+    }
+    const WritingSetup setup = defaultWritingSetup();
+    const KinematicWriter writer(setup);
+    std::vector<GrayImage> images;
+    for (const SampleSpec& sample : selectClassSamples(*dataset_, type).test) {
+        const StrokeRecord& stroke = dataset_->stroke(sample.source);
+        const Path median = toPath(stroke.median);
+        if (median.size() < 2 || pathLength(median) <= 0) {
+            continue;
+        }
+        const int count = std::max(2, static_cast<int>(pathLength(median) / 10) + 1);
+        PenStroke pen;
+        for (const PathPoint& point : resampleEvenly(median, count)) {
+            pen.push_back({point.x, point.y, 0.5, std::nullopt});
+        }
+        const WrittenStroke ink = writer.write(
+            trajectoryOfPenStroke(pen, meanHalfWidth(stroke, BrushworkSettings{}.fallbackHalfWidth),
+                                  setup),
+            1);
+        if (!ink.blank) {
+            images.push_back(ink.scored);
+        }
+    }
+    scores = scorer->score(images);
+    std::sort(scores.begin(), scores.end());
     return scores;
 }
 

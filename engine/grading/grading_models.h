@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <array>
@@ -18,7 +19,11 @@ namespace calligraphy::grading {
 ///  - the stroke-type classifier (MODELS/stroke-types.cls), when there is one;
 ///  - per type, the Eq. 10 scores of the type's real test-split strokes (the test set of
 ///    selectClassSamples, up to 100, which no evaluator trained on), worked out the first time
-///    the type is graded and kept: what a score's percentile is taken among.
+///    the type is graded and kept: what a score's percentile is taken among;
+///  - per type, the scores of the same strokes' medians written with the robot's kinematic
+///    brush as a student's stroke is (pen pressure 0.5, a point every 10 font units; see
+///    BrushworkSettings): brush against brush, the yardstick the verdict uses, since the
+///    brush's even width scores below the font's outlines whoever holds it.
 /// Not thread-safe (the networks keep their activations): one per thread.
 class GradingModels {
   public:
@@ -40,12 +45,14 @@ class GradingModels {
     /// The sorted scores of the type's real test strokes under its evaluator; empty without
     /// an evaluator or test strokes.
     const std::vector<double>& referenceScores(StrokeClass type);
+    /// The sorted scores of the same strokes' medians written with the brush (see above).
+    const std::vector<double>& brushReferenceScores(StrokeClass type);
 
   private:
     const StrokeDataset* dataset_ = nullptr;
     std::map<StrokeClass, StrokeEvaluator> evaluators_;
     std::optional<StrokeTypeClassifier> classifier_;
-    std::map<StrokeClass, std::vector<double>> references_;
+    std::map<StrokeClass, std::vector<double>> references_, brushReferences_;
 };
 
 /// The percentage (0–100) of `sorted` at or below `value` (ties count half): where a score

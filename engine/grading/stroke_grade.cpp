@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "grading/stroke_grade.h"
 
 #include <algorithm>
@@ -32,7 +33,8 @@ std::string labelWords(const std::string& label) {
     return label;
 }
 
-void readImage(BrushworkGrade& grade, std::optional<StrokeClass> type, GradingModels* models) {
+void readImage(BrushworkGrade& grade, std::optional<StrokeClass> type, GradingModels* models,
+               const GradeRules& rules) {
     if (!models) {
         return;
     }
@@ -44,10 +46,16 @@ void readImage(BrushworkGrade& grade, std::optional<StrokeClass> type, GradingMo
             if (!references.empty()) {
                 grade.percentile = percentileAmong(references, *grade.score);
             }
+            const std::vector<double>& brushed = models->brushReferenceScores(*type);
+            if (!brushed.empty()) {
+                grade.brushPercentile = percentileAmong(brushed, *grade.score);
+                grade.lowScoreLimit = brushed.front() - rules.lowScoreMargin;
+            }
         }
     }
     if (StrokeTypeClassifier* classifier = models->classifier()) {
-        grade.reading = classifier->read({grade.image}).front();
+        const std::vector<double> probabilities = classifier->probabilities({grade.image}).front();
+        grade.reading = classifier->reading(probabilities);
         if (grade.reading->label >= 0) {
             grade.readingLabel =
                 classifier->labels()[static_cast<std::size_t>(grade.reading->label)];
@@ -56,6 +64,10 @@ void readImage(BrushworkGrade& grade, std::optional<StrokeClass> type, GradingMo
             const std::vector<int> labels = classifier->labelsOf(*type);
             grade.classifierKnowsTarget = !labels.empty();
             grade.readsAsTarget = StrokeTypeClassifier::readsAs(*grade.reading, labels);
+            if (grade.classifierKnowsTarget) {
+                grade.targetProbability =
+                    StrokeTypeClassifier::probabilityOf(probabilities, labels);
+            }
         }
     }
 }
@@ -77,15 +89,15 @@ BrushworkGrade gradeBrushwork(const PenStroke& written, const StrokeRecord& targ
     if (ink.blank) {
         throw InputError("the written stroke left no ink: every pressure is 0");
     }
-    readImage(grade, target.type, models);
+    readImage(grade, target.type, models, rules);
     return grade;
 }
 
-BrushworkGrade gradeBrushworkImage(const GrayImage& image, StrokeClass type,
-                                   GradingModels* models) {
+BrushworkGrade gradeBrushworkImage(const GrayImage& image, StrokeClass type, GradingModels* models,
+                                   const GradeRules& rules) {
     BrushworkGrade grade;
     grade.image = image;
-    readImage(grade, type, models);
+    readImage(grade, type, models, rules);
     return grade;
 }
 
@@ -96,16 +108,18 @@ BrushProblem brushworkVerdict(const BrushworkGrade& brushwork, const GradeRules&
             hint = "this does not read as one stroke: write a single clear stroke";
             return BrushProblem::NotAStroke;
         }
-        if (brushwork.classifierKnowsTarget && !brushwork.readsAsTarget) {
+        if (brushwork.classifierKnowsTarget && !brushwork.readsAsTarget &&
+            brushwork.targetProbability.value_or(0) < rules.maxTargetProbability) {
             hint = "this reads as " + labelWords(brushwork.readingLabel) + ", not " +
                    (target ? std::string(strokeClassInfo(*target).hanzi) : std::string("it"));
             return BrushProblem::ReadsAsOther;
         }
     }
-    if (brushwork.percentile && *brushwork.percentile < rules.minPercentile) {
+    const double limit = std::max(brushwork.lowScoreLimit.value_or(rules.minScore), rules.minScore);
+    if (brushwork.score && *brushwork.score < limit) {
         hint =
-            "the brushwork scores below most real strokes of its type: press into the "
-            "stroke evenly and lift the brush at its end";
+            "the brushwork scores below real strokes of its type: follow the stroke's line "
+            "steadily, press into it evenly and lift the brush at its end";
         return BrushProblem::LowScore;
     }
     return BrushProblem::None;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <optional>
@@ -24,25 +25,42 @@ struct BrushworkGrade {
     std::optional<double> score;
     std::optional<double> percentile;
     std::size_t referenceCount = 0;  ///< real test strokes the percentile is taken among
+    /// The score's percentile among the same real strokes' medians written with the brush
+    /// (GradingModels::brushReferenceScores): what the verdict judges by.
+    std::optional<double> brushPercentile;
+    /// Scores below this are poor brushwork (GradeRules::lowScoreMargin).
+    std::optional<double> lowScoreLimit;
     /// The stroke-type classifier's reading, when the models have one.
     std::optional<StrokeTypeReading> reading;
-    std::string readingLabel;            ///< its label ("heng", "横折", "not-a-stroke")
-    bool readsAsTarget = false;          ///< accepted, and one of the target type's labels
-    bool classifierKnowsTarget = false;  ///< the classifier has a label for the target type
+    std::string readingLabel;                 ///< its label ("heng", "横折", "not-a-stroke")
+    bool readsAsTarget = false;               ///< accepted, and one of the target type's labels
+    bool classifierKnowsTarget = false;       ///< the classifier has a label for the target type
+    std::optional<double> targetProbability;  ///< the classifier's probability of the target
 };
 
 /// The verdict rules beyond the quiz check's (quiz_check.h), in order after it:
-///   reads as another stroke  the classifier accepts its reading and it is another type's
-///                            label (only when it has one for the target): "this reads as 横折,
-///                            not 横折钩"; not-a-stroke accepted: "this does not read as one
+///   reads as another stroke  the classifier accepts its reading, it is another type's label
+///                            (only when it has one for the target) and the target's own
+///                            probability is below maxTargetProbability — the median check has
+///                            passed, so the classifier must be sure: "this reads as 横折, not
+///                            横折钩"; not-a-stroke accepted: "this does not read as one
 ///                            stroke"
-///   brushwork                the score's percentile among real test strokes of the type is
-///                            below minPercentile: "the brushwork scores below most real
-///                            strokes: …"
+///   brushwork                the score lies below every one of the type's real test strokes'
+///                            medians written with the same brush, by more than lowScoreMargin
+///                            (BrushworkGrade::lowScoreLimit), or below minScore: "the
+///                            brushwork scores below real strokes…". (A Tukey fence, Q1 −
+///                            1.5·IQR, was tried: the scores' long lower tail put it above the
+///                            lowest real strokes, and it turned away 16 % of real 横 medians.)
+///                            The percentile among the font's outlines is reported beside it
+///                            but not judged by: the brush's even width scores below the
+///                            font's outlines whoever writes, so nearly every brush stroke
+///                            would fall at its bottom.
 struct GradeRules {
     QuizRules quiz;
     BrushworkSettings brushwork;
-    double minPercentile = 2.0;
+    double lowScoreMargin = 0;  ///< score units below the lowest brush-written real stroke
+    double minScore = 0;        ///< and a floor of one's own (a teacher's setting)
+    double maxTargetProbability = 0.05;
 };
 
 /// Additional problems of a full grade, after the quiz's; ids as quizProblemId's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The whole grade (grading/stroke_grade.h): the quiz check plus the brushwork — the stroke
 // written with the robot's brush and read by an evaluator and the stroke-type classifier.
 // The models are tiny real ones (a few seconds of training), so the test checks what the
@@ -103,6 +104,11 @@ TEST(StrokeGrade, ModelsGiveTheScoreItsPercentileAndTheReading) {
     EXPECT_LE(*grade.brushwork.percentile, 100.0);
     EXPECT_EQ(grade.brushwork.referenceCount,
               selectClassSamples(defaultDataset(), StrokeClass::Na).test.size());
+    ASSERT_TRUE(grade.brushwork.lowScoreLimit);
+    ASSERT_TRUE(grade.brushwork.brushPercentile);
+    EXPECT_GE(*grade.brushwork.brushPercentile, 0.0);
+    EXPECT_LE(*grade.brushwork.brushPercentile, 100.0);
+    EXPECT_EQ(models.brushReferenceScores(StrokeClass::Na).size(), grade.brushwork.referenceCount);
     ASSERT_TRUE(grade.brushwork.reading);
     EXPECT_FALSE(grade.brushwork.readingLabel.empty());
     EXPECT_TRUE(grade.brushwork.classifierKnowsTarget);
@@ -130,7 +136,7 @@ TEST(StrokeGrade, TheVerdictTakesTheQuizFirstThenTheBrushwork) {
     EXPECT_EQ(back.hint, "written backwards: start at the left end");
 
     GradeRules strict;
-    strict.minPercentile = 101;  // no score can reach it
+    strict.minScore = 2;  // no score can reach it
     const StrokeGrade low =
         gradeStroke(yongWritten()[4], yong(), 4, &models, defaultWritingSetup(), strict);
     EXPECT_TRUE(low.quiz.accepted);
