@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "batch/batch_command.h"
+#include "batch/stop_on_signals.h"
 #include "core/errors.h"
 
 namespace calligraphy::batch {
@@ -44,6 +45,62 @@ bool matches(const BatchCommand& command, const std::vector<std::string>& argume
         }
     }
     return true;
+}
+
+// Bytes of quoted text a reason shows before it is cut (more than any path or value a reason
+// quotes in earnest).
+constexpr std::size_t kMaxQuotedBytes = 240;
+
+// The reason as one short line, whatever the input held: what it quotes ("…" or '…') is cut to
+// kMaxQuotedBytes (at a character boundary, with the full length said), so that a 10 MB JSON
+// key is not printed whole, and line breaks and other control characters are written as
+// escapes.
+std::string oneLineReason(const std::string& reason) {
+    std::string out;
+    std::size_t i = 0;
+    const auto appendEscaped = [&out](unsigned char c) {
+        if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c < 0x20 || c == 0x7F) {
+            static const char* digits = "0123456789abcdef";
+            out += "\\x";
+            out += digits[c >> 4];
+            out += digits[c & 15];
+        } else {
+            out += static_cast<char>(c);
+        }
+    };
+    while (i < reason.size()) {
+        const char quote = reason[i];
+        // A single quote opens a quotation only after a space, a bracket or at the start (not
+        // the apostrophe of "the user's").
+        const bool opens =
+            quote == '"' ||
+            (quote == '\'' && (i == 0 || reason[i - 1] == ' ' || reason[i - 1] == '('));
+        const std::size_t close = opens ? reason.find(quote, i + 1) : std::string::npos;
+        if (close != std::string::npos && close - i - 1 > kMaxQuotedBytes) {
+            std::size_t cut = i + 1 + kMaxQuotedBytes;
+            while (cut > i + 1 && (static_cast<unsigned char>(reason[cut]) & 0xC0) == 0x80) {
+                --cut;  // not inside a UTF-8 sequence
+            }
+            out += quote;
+            for (std::size_t k = i + 1; k < cut; ++k) {
+                appendEscaped(static_cast<unsigned char>(reason[k]));
+            }
+            out += "…";
+            out += quote;
+            out += " (" + std::to_string(close - i - 1) + " bytes)";
+            i = close + 1;
+            continue;
+        }
+        appendEscaped(static_cast<unsigned char>(reason[i]));
+        ++i;
+    }
+    return out;
 }
 
 }  // namespace
@@ -88,10 +145,13 @@ int runBatch(const std::vector<std::string>& arguments) {
         throw InputError("unknown batch command '" + given +
                          "' (calligraphy-studio --batch --help lists them)");
     } catch (const InputError& error) {
-        std::cerr << "calligraphy-studio: error: " << error.what() << "\n";
+        std::cerr << "calligraphy-studio: error: " << oneLineReason(error.what()) << "\n";
         return kExitBadInput;
+    } catch (const StoppedBySignal& stopped) {
+        std::cerr << "calligraphy-studio: " << stopped.what() << "\n";
+        return kExitStoppedBySignal;
     } catch (const std::exception& error) {
-        std::cerr << "calligraphy-studio: internal error: " << error.what() << "\n";
+        std::cerr << "calligraphy-studio: internal error: " << oneLineReason(error.what()) << "\n";
         return kExitInternalFailure;
     }
 }

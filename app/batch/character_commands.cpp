@@ -12,6 +12,7 @@
 #include "batch/command_line.h"
 #include "batch/common_options.h"
 #include "batch/program_options.h"
+#include "batch/stop_on_signals.h"
 #include "characters/benchmark_set.h"
 #include "characters/character_text.h"
 #include "characters/text_sheet.h"
@@ -27,6 +28,8 @@ namespace calligraphy::batch {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr double kMinCharacterBoxMm = 5;
 
 // The options both commands share: the models, where to write, and how.
 std::vector<OptionSpec> sharedSpecs() {
@@ -65,6 +68,13 @@ TextJob sharedJob(const ParsedOptions& options) {
     job.composition.seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
     if (options.has("--size")) {
         job.boxMm = parseNumberList(options.required("--size"), "--size", 1)[0];
+        // Below a few millimetres the brush's own footprint is bigger than the character: a
+        // "character" of 1 nm is no size to send a machine.
+        if (!(job.boxMm >= kMinCharacterBoxMm)) {
+            throw InputError("--size " + options.required("--size") +
+                             ": the character box must be at least " +
+                             formatFixed(kMinCharacterBoxMm, 0) + " mm");
+        }
     }
     job.pixels = static_cast<int>(options.integer("--pixels", 256, 32, 2048));
     job.columns = static_cast<int>(options.integer("--columns", 10, 1, 100));
@@ -120,52 +130,106 @@ TextJobResult runWithProgress(const StrokeDataset& dataset, const TextJob& job,
     });
 }
 
-// The whole text on one board: its machine program and the video of the arm writing it.
-void writeBoardOutputs(const ParsedOptions& options, const TextJob& job,
-                       const TextJobResult& result) {
-    if (!options.has("--program") && !options.has("--video")) {
-        return;
+// The whole text on one board, settled before any character is composed: its layout (which
+// refuses a box the arm cannot reach), the program's options and the places both go, so that a
+// refusal comes at once, not after the composing.
+struct BoardPlan {
+    std::optional<TextSheet> sheet;
+    std::optional<ProgramOptions> program;
+    fs::path programFile;
+    std::optional<render::VideoOptions> video;
+    fs::path videoFile;
+};
+
+BoardPlan planBoard(const ParsedOptions& options, const TextJob& job) {
+    BoardPlan plan;
+    const bool program = options.has("--program"), video = options.has("--video");
+    if (!program && !video) {
+        for (const char* name : {"--layout", "--per-line"}) {
+            if (options.has(name)) {
+                throw InputError(std::string("write-text: ") + name +
+                                 " lays out the board of --program or --video; give one of them");
+            }
+        }
+    }
+    if (!program) {
+        for (const OptionSpec& spec : programChoiceSpecs()) {
+            if (options.has(spec.name)) {
+                throw InputError("write-text: " + spec.name +
+                                 " is an option of the machine program; give --program too");
+            }
+        }
+    }
+    if (!video) {
+        for (const char* name : {"--video-size", "--video-fps", "--video-speed"}) {
+            if (options.has(name)) {
+                throw InputError(std::string("write-text: ") + name + " goes with --video FILE");
+            }
+        }
+    }
+    if (!program && !video) {
+        return plan;
     }
     TextSheetLayout layout;
     layout.direction = textDirectionFromName(options.value("--layout", "rows"));
     layout.perLine = static_cast<int>(options.integer("--per-line", 0, 0, 1000));
     layout.boxMm = job.boxMm;
-    const TextSheet sheet = layTextSheet(result.composed.size(), layout);
-    if (options.has("--program")) {
-        ProgramOptions program;
-        program.dialect = programDialectFromName(options.required("--program"));
+    plan.sheet = layTextSheet(job.characters.size(), layout);
+    if (program) {
+        ProgramOptions settings;
+        settings.dialect = programDialectFromName(options.required("--program"));
         const ProgramChoices choices = programChoices(options);
-        program.programFromBoard = programFrame(program.dialect, sheet.board, choices.offset);
-        program.workArea =
-            choices.workArea.value_or(defaultWorkArea(sheet.board, program.programFromBoard));
-        program.dip = choices.dip;
-        program.travelFeed = choices.travelFeed;
-        program.headerLines.push_back("text written from the models of " + job.models.string() +
-                                      ", " + textDirectionName(layout.direction) + ", " +
-                                      formatFixed(job.boxMm, 0) + " mm boxes");
-        const std::vector<ToolPath> paths = textToolPaths(sheet, result.composed);
-        const fs::path file =
-            job.out / (program.dialect == ProgramDialect::Dobot ? "program.csv" : "program.gcode");
-        writeFileAtomically(file, machineProgram(paths, program));
-        std::cout << "wrote " << file.string() << " (" << programDialectName(program.dialect)
-                  << ", " << paths.size() << " strokes, " << sheet.board.board.width << " × "
-                  << sheet.board.board.height << " mm board)\n";
+        settings.programFromBoard =
+            programFrame(settings.dialect, plan.sheet->board, choices.offset);
+        settings.workArea = choices.workArea.value_or(
+            defaultWorkArea(plan.sheet->board, settings.programFromBoard));
+        checkWorkArea(settings.workArea, "write-text: the work area");
+        settings.dip = choices.dip;
+        settings.travelFeed = choices.travelFeed;
+        settings.headerLines.push_back("text written from the models of " + job.models.string() +
+                                       ", " + textDirectionName(layout.direction) + ", " +
+                                       formatFixed(job.boxMm, 0) + " mm boxes");
+        plan.programFile =
+            job.out / (settings.dialect == ProgramDialect::Dobot ? "program.csv" : "program.gcode");
+        checkWritableFile(plan.programFile, "write-text --program");
+        plan.program = settings;
     }
-    if (options.has("--video")) {
-        render::VideoOptions video;
-        video.frame.width = 640;
-        video.frame.height = 360;
+    if (video) {
+        render::VideoOptions settings;
+        settings.frame.width = 640;
+        settings.frame.height = 360;
         if (options.has("--video-size")) {
-            parseSize(options.required("--video-size"), video.frame.width, video.frame.height,
+            parseSize(options.required("--video-size"), settings.frame.width, settings.frame.height,
                       "--video-size");
         }
-        video.fps = parseNumber(options, "--video-fps", 15, 1, 120);
-        video.speed = parseNumber(options, "--video-speed", 1, 0.05, 20);
-        const CharacterMotion motion = planTextMotion(sheet, result.composed);
+        settings.fps = parseNumber(options, "--video-fps", 15, 1, 120);
+        settings.speed = parseNumber(options, "--video-speed", 1, 0.05, 20);
+        plan.videoFile = options.required("--video");
+        render::checkVideoOutput(plan.videoFile, "write-text --video");
+        plan.video = settings;
+    }
+    return plan;
+}
+
+// The whole text on one board: its machine program and the video of the arm writing it.
+void writeBoardOutputs(const BoardPlan& plan, const TextJobResult& result) {
+    if (plan.program) {
+        const std::vector<ToolPath> paths = textToolPaths(*plan.sheet, result.composed);
+        writeFileAtomically(plan.programFile, machineProgram(paths, *plan.program));
+        std::cout << "wrote " << plan.programFile.string() << " ("
+                  << programDialectName(plan.program->dialect) << ", " << paths.size()
+                  << " strokes, " << plan.sheet->board.board.width << " × "
+                  << plan.sheet->board.board.height << " mm board)\n";
+    }
+    if (plan.video) {
+        const CharacterMotion motion = planTextMotion(*plan.sheet, result.composed);
         int lastDecile = -1;
+        // Ctrl-C or SIGTERM stops between two frames, and the half-written video goes.
+        const StopOnSignals handlers;
         const render::VideoResult written = render::writeWritingVideo(
-            sheet.board, motion.motion, options.required("--video"), video,
+            plan.sheet->board, motion.motion, plan.videoFile, *plan.video,
             [&](int done, int total) {
+                throwIfStopRequested();
                 const int decile = 10 * done / total;
                 if (decile != lastDecile) {
                     std::cerr << "video: frame " << done << "/" << total << "\n";
@@ -218,9 +282,12 @@ int writeText(const std::vector<std::string>& arguments) {
     const StrokeDataset& dataset = chooseDataset(*parsed, storage);
     TextJob job = sharedJob(*parsed);
     job.characters = parseCharacterText(dataset, parsed->required("--text"));
+    // Every place written and every number of the board checked before the composing.
+    checkWritableFolder(job.out, "write-text --out");
+    const BoardPlan board = planBoard(*parsed, job);
     const TextJobResult result = runWithProgress(dataset, job, "write-text");
     printSummary("write-text", job, result);
-    writeBoardOutputs(*parsed, job, result);
+    writeBoardOutputs(board, result);
     return kExitSuccess;
 }
 
@@ -242,6 +309,7 @@ int characterBenchmark(const std::vector<std::string>& arguments) {
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(*parsed, storage);
     TextJob job = sharedJob(*parsed);
+    checkWritableFolder(job.out, "character-benchmark --out");
     job.characters = characterBenchmarkSet(dataset);
     job.characterImages = !parsed->has("--no-images");
     if (job.characters.empty()) {

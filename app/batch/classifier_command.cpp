@@ -56,6 +56,7 @@ int trainClassifier(const std::vector<std::string>& arguments) {
     }
     const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
+    checkWritableFolder(out, "train-classifier --out");
     StrokeTypeTrainingOptions training;
     training.epochs = static_cast<int>(options.integer(settings::kClassifierEpochs));
     training.perLabel = static_cast<std::size_t>(options.integer(settings::kClassifierPerType));

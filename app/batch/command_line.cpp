@@ -8,6 +8,21 @@
 
 namespace calligraphy::batch {
 
+namespace {
+
+// Whether an option's value names a file or folder ("FILE", "DIR", "RUN", "BRUSH.json", …): an
+// empty one names nothing, and would only fail later with a message that names nothing.
+bool namesAPath(const std::string& valueName) {
+    for (const char* word : {"FILE", "DIR", "RUN", "MODELS", "OUT", "PHOTO", ".json", ".png"}) {
+        if (valueName.find(word) != std::string::npos) {
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
 ParsedOptions::ParsedOptions(const std::vector<std::string>& arguments,
                              const std::vector<OptionSpec>& specs, const std::string& command,
                              Positional positional)
@@ -49,6 +64,11 @@ ParsedOptions::ParsedOptions(const std::vector<std::string>& arguments,
             values_[name].push_back(arguments[++i]);
         } else {
             throw InputError(command_ + ": option " + name + " needs a value " + spec->valueName);
+        }
+        if (!spec->valueName.empty() && values_[name].back().empty() &&
+            namesAPath(spec->valueName)) {
+            throw InputError(command_ + ": option " + name + " needs a value " + spec->valueName +
+                             ", not an empty one");
         }
     }
 }

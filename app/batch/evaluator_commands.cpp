@@ -63,6 +63,7 @@ int trainEvaluators(const std::vector<std::string>& arguments) {
     }
     const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
+    checkWritableFolder(out, "train-evaluator --out");
     TrainingOptions training;
     training.maxEpochs = static_cast<int>(options.integer(settings::kEvaluatorEpochs));
     training.batchSize = static_cast<int>(options.integer(settings::kEvaluatorBatch));
@@ -115,10 +116,22 @@ std::vector<fs::path> collectImages(const std::vector<std::string>& inputs) {
         std::error_code error;
         if (fs::is_directory(input, error)) {
             std::vector<fs::path> found;
-            for (const auto& entry : fs::recursive_directory_iterator(input, error)) {
-                if (entry.is_regular_file() && isImageFile(entry.path())) {
-                    found.push_back(entry.path());
+            for (auto it = fs::recursive_directory_iterator(input, error);
+                 !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+                std::error_code entryError;
+                if (it->is_regular_file(entryError) && isImageFile(it->path())) {
+                    found.push_back(it->path());
                 }
+            }
+            if (error) {
+                throw InputError("score: " + input +
+                                 ": cannot search the folder: " + error.message());
+            }
+            // A folder with nothing to score is a mistake, not an empty result.
+            if (found.empty()) {
+                throw InputError("score: " + input +
+                                 ": holds no PNG or JPEG image (.png, .jpg, .jpeg; searched "
+                                 "with its subfolders, links to folders not followed)");
             }
             std::sort(found.begin(), found.end());
             files.insert(files.end(), found.begin(), found.end());
@@ -166,12 +179,13 @@ int scoreImages(const std::vector<std::string>& arguments) {
     if (options.positional().empty()) {
         throw InputError("score: no images given (FILE_OR_DIR…)");
     }
+    const std::vector<fs::path> files = collectImages(options.positional());
+    checkWritableFile(csvPath, "score --csv");
     std::vector<StrokeEvaluator> evaluators;
     for (const StrokeClass stroke : classes) {
         evaluators.push_back(loadEvaluatorFor(evaluatorPath(models, stroke), stroke));
     }
 
-    std::vector<fs::path> files = collectImages(options.positional());
     std::vector<fs::path> scoredFiles;
     std::vector<GrayImage> images;
     std::vector<std::string> failures;
@@ -260,6 +274,7 @@ int evaluateEvaluators(const std::vector<std::string>& arguments) {
     const ParsedOptions& options = *parsed;
     const fs::path models = options.required("--models");
     const fs::path out = options.required("--out");
+    checkWritableFolder(out, "evaluate --out");
     const auto seed = static_cast<std::uint64_t>(options.integer("--seed", 20190610, 0, 1L << 62));
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;

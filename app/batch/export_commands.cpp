@@ -69,6 +69,7 @@ int exportGallery(const std::vector<std::string>& arguments) {
     const ParsedOptions& options = *parsed;
     const fs::path run = options.required("--run");
     const fs::path out = options.required("--out");
+    checkWritableFile(out, "export gallery --out");
     std::vector<StrokeClass> classes;
     if (options.has("--class")) {
         classes = chooseClasses(options);
@@ -135,6 +136,7 @@ int exportTrajectory(const std::vector<std::string>& arguments) {
     if (ext != ".csv" && ext != ".json") {
         throw InputError("--out " + out.string() + ": the file name must end in .csv or .json");
     }
+    checkWritableFile(out, "export trajectory --out");
     const TrajectoryExport exported = buildExport(options);
     writeFileAtomically(
         out, ext == ".csv" ? trajectoryExportCsv(exported) : trajectoryExportJson(exported));
@@ -156,6 +158,7 @@ int exportJoints(const std::vector<std::string>& arguments) {
     }
     const ParsedOptions& options = *parsed;
     const fs::path out = options.required("--out");
+    checkWritableFile(out, "export joints --out");
     const TrajectoryExport exported = buildExport(options);
     writeFileAtomically(out, jointAnglesCsv(exported));
     std::cout << "wrote " << out.string() << " (" << exported.steps.size() << " time steps)\n";
@@ -193,11 +196,13 @@ int exportProgram(const std::vector<std::string>& arguments) {
     if (!options.has("--class")) {
         throw InputError("export program: give at least one --class");
     }
+    checkWritableFile(out, "export program --out");
     const std::vector<StrokeClass> classes = chooseClasses(options);
     if (options.has("--gap")) {
         program.gapMm = parseNumberList(options.required("--gap"), "--gap", 1)[0];
-        if (program.gapMm < 0) {
-            throw InputError("--gap must not be negative");
+        if (!(program.gapMm >= 0 && program.gapMm <= kMaxProgramCoordinateMm)) {
+            throw InputError("--gap " + options.required("--gap") + ": the gap must be 0…" +
+                             formatFixed(kMaxProgramCoordinateMm, 0) + " mm");
         }
     }
     const ProgramChoices choices = programChoices(options);

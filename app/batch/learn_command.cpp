@@ -27,6 +27,7 @@
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
 #include "learning/stroke_type_check.h"
+#include "pipeline/run_folder_guard.h"
 #include "strokes/dataset_file.h"
 
 namespace calligraphy::batch {
@@ -129,11 +130,15 @@ int learn(const std::vector<std::string>& arguments) {
         static_cast<int>(options.integer("--stop-after", base.generations, 1, base.generations));
     checkLearnSettings(base);
     checkLearnMemory(base);
-    // One writer per run folder; what killed runs left half-written goes.
+    // Before anything is written: a file or a folder of the user's is refused (a folder is a
+    // run folder only by the mark this program writes); then one writer per run folder, and
+    // what killed runs left half-written goes.
+    const std::vector<StrokeClass> classes = chooseClasses(options);
+    checkLearnFolder(run);
     const FolderLock lock(run, "run folder");
+    markRunFolder(run, kLearnFolderKind);
     removeStaleTemporaries(run);
 
-    const std::vector<StrokeClass> classes = chooseClasses(options);
     const auto writer = makeStrokeWriter(base.writer);
     // Both fitnesses need the classifier: the class fitness learns with it, and every gallery is
     // judged by it.

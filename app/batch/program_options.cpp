@@ -8,7 +8,14 @@ namespace calligraphy::batch {
 
 Eigen::Vector3d triple(const ParsedOptions& options, const std::string& name) {
     const std::vector<double> v = parseNumberList(options.required(name), name, 3);
-    return {v[0], v[1], v[2]};
+    const Eigen::Vector3d p(v[0], v[1], v[2]);
+    // A position sent to a machine: finite, and within the size of any machine this writes for.
+    if (!p.allFinite() || !(p.array().abs() <= kMaxProgramCoordinateMm).all()) {
+        throw InputError(name + " " + options.required(name) +
+                         ": each coordinate must be a finite number of mm within ±" +
+                         formatFixed(kMaxProgramCoordinateMm, 0));
+    }
+    return p;
 }
 
 std::vector<OptionSpec> programChoiceSpecs() {
@@ -43,15 +50,24 @@ ProgramChoices programChoices(const ParsedOptions& options) {
         if (options.has("--dip-wait")) {
             choices.dip.dwellSeconds =
                 parseNumberList(options.required("--dip-wait"), "--dip-wait", 1)[0];
-            if (!(choices.dip.dwellSeconds >= 0)) {
-                throw InputError("--dip-wait must not be negative");
+            if (!(choices.dip.dwellSeconds >= 0 &&
+                  choices.dip.dwellSeconds <= kMaxProgramDwellSeconds)) {
+                throw InputError("--dip-wait " + options.required("--dip-wait") +
+                                 ": the wait in the ink must be 0…" +
+                                 formatFixed(kMaxProgramDwellSeconds, 0) + " s");
             }
         }
+    } else if (options.has("--dip-wait")) {
+        throw InputError(
+            "--dip-wait S is the wait of the ink dip: give --dip-every N and "
+            "--dip-at X,Y,Z too");
     }
     if (options.has("--feed")) {
         choices.travelFeed = parseNumberList(options.required("--feed"), "--feed", 1)[0];
-        if (!(choices.travelFeed > 0)) {
-            throw InputError("--feed must be a positive number of mm/min");
+        if (!(choices.travelFeed > 0 && choices.travelFeed <= kMaxProgramFeedMmPerMin)) {
+            throw InputError("--feed " + options.required("--feed") +
+                             ": the travel feed must be a positive number of mm/min up to " +
+                             formatFixed(kMaxProgramFeedMmPerMin, 0) + " (1 m/s)");
         }
     }
     return choices;

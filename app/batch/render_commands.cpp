@@ -12,6 +12,8 @@
 #include "batch/batch_main.h"
 #include "batch/command_line.h"
 #include "batch/common_options.h"
+#include "batch/stop_on_signals.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "io/color_image_file.h"
 #include "learning/learned_model.h"
@@ -90,6 +92,7 @@ int renderStroke(const std::vector<std::string>& arguments) {
     const std::filesystem::path run = options.required("--run");
     const StrokeClass stroke = parseStrokeClass(options.required("--class"));
     const std::string out = options.required("--out");
+    checkWritableFile(out, "render --out");
     if (options.has("--frame") && options.has("--t")) {
         throw InputError("render: give --frame or --t, not both");
     }
@@ -172,8 +175,11 @@ int exportVideo(const std::vector<std::string>& arguments) {
 
     const LearnedModel learned = readLearnedModel(run, stroke);
     int lastDecile = -1;
+    // Ctrl-C or SIGTERM stops between two frames, and the half-written video goes.
+    const StopOnSignals handlers;
     const render::VideoResult result = render::writeWritingVideo(
         defaultWritingSetup(), meanTrajectory(learned), out, video, [&](int done, int total) {
+            throwIfStopRequested();
             const int decile = 10 * done / total;
             if (decile != lastDecile) {
                 std::cerr << "export video: frame " << done << "/" << total << "\n";
@@ -185,7 +191,9 @@ int exportVideo(const std::vector<std::string>& arguments) {
            << ", " << result.frames << " frames, " << result.width << "×" << result.height << " at "
            << result.fps << " fps, " << strokeClassInfo(stroke).id << ")";
     if (result.file != out) {
-        report << "; this OpenCV has no MP4 encoder, so AVI/MJPG instead of " << out.string();
+        report << "; no MP4 encoder of this OpenCV opened (the folder takes files), so AVI/MJPG "
+                  "instead of "
+               << out.string();
     }
     std::cout << report.str() << "\n";
     return kExitSuccess;

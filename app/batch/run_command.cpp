@@ -19,6 +19,7 @@
 #include "batch/common_options.h"
 #include "batch/run_command.h"
 #include "batch/stop_on_signals.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/folder_lock.h"
 #include "learning/learn_memory.h"
@@ -84,13 +85,19 @@ int runMainJobCommand(const std::vector<std::string>& arguments, const MainJobRu
     job.resume = options.has("--resume");
     // Every class learns with the same population, samples and points: one check covers all.
     checkLearnMemory(learnSettingsFor(config, StrokeClass::Heng));
-    // Before anything is deleted: a file or a folder of the user's is refused, a second run
-    // into the same folder is refused while the first holds it, and what killed runs left
-    // half-written goes.
+    // Before anything is deleted: a file or a folder of the user's is refused (a folder is a run
+    // folder only by the mark runs write), an evaluator cache where nothing can be written is
+    // refused now, not after the first evaluator has trained, a second run into the same
+    // folder is refused while the first holds it, and what killed runs left half-written goes.
     checkMainJobFolder(job.out);
-    const FolderLock lock(job.out, "run folder");
-    removeStaleTemporaries(job.out);
     job.cache = options.value("--cache", "");
+    const fs::path cache = !job.cache.empty()                ? job.cache
+                           : !config.evaluator.cache.empty() ? fs::path(config.evaluator.cache)
+                                                             : job.out / "evaluators";
+    checkWritableFolder(cache, "run: the evaluator cache");
+    const FolderLock lock(job.out, "run folder");
+    markRunFolder(job.out, kMainJobFolderKind);
+    removeStaleTemporaries(job.out);
     job.progress = &std::cerr;
     job.stop = &stopRequestedBySignal();
     const long interruptAfter = options.integer("--interrupt-after-generations", 0, 1, 1000000000);

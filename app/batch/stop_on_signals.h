@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <stdexcept>
 
 namespace calligraphy::batch {
 
@@ -23,5 +24,22 @@ class StopOnSignals {
     void (*previousInt_)(int);
     void (*previousTerm_)(int);
 };
+
+/// Thrown from a writer's progress callback when SIGINT or SIGTERM asked to stop (a video
+/// between two frames): the writer removes what it half-wrote on the way out, and the batch
+/// command line exits with status 130 (128 + SIGINT, as shells report Ctrl-C).
+class StoppedBySignal : public std::runtime_error {
+  public:
+    StoppedBySignal() : std::runtime_error("stopped by SIGINT or SIGTERM; nothing was written") {}
+};
+
+inline constexpr int kExitStoppedBySignal = 130;
+
+/// Throws StoppedBySignal when a signal asked to stop.
+inline void throwIfStopRequested() {
+    if (stopRequestedBySignal().load()) {
+        throw StoppedBySignal();
+    }
+}
 
 }  // namespace calligraphy::batch

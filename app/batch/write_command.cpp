@@ -11,6 +11,7 @@
 #include "batch/command_line.h"
 #include "batch/common_options.h"
 #include "calibration/brush_profile_file.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "io/image_file.h"
 #include "robot/stroke_writer.h"
@@ -56,6 +57,7 @@ int writeStroke(const std::vector<std::string>& arguments) {
     const WriterKind kind = writerKindFromName(options.value("--writer", "kinematic"));
     const auto seed = static_cast<std::uint64_t>(options.integer("--seed", 1, 0, 1L << 62));
     const std::string out = options.required("--out");
+    checkWritableFile(out, "write --out");
     WritingSetup setup = defaultWritingSetup();
     if (options.has("--brush")) {
         setup.brush = readBrushProfileFile(options.required("--brush"));

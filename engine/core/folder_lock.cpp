@@ -13,6 +13,7 @@
 #include <fstream>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/process_identity.h"
 
@@ -30,12 +31,17 @@ bool tryCreate(const fs::path& file, const std::string& content) {
         }
         throw InputError(file.string() + ": cannot create the lock file: " + std::strerror(errno));
     }
-    const bool written =
-        ::write(fd, content.data(), content.size()) == static_cast<ssize_t>(content.size());
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    // A short write is what a disk with no room left gives.
+    const int why = n < 0 ? errno : ENOSPC;
+    const bool written = n == static_cast<ssize_t>(content.size()) && ::fsync(fd) == 0;
+    const int syncWhy = errno;
     ::close(fd);
     if (!written) {
         ::unlink(file.c_str());
-        throw InputError(file.string() + ": cannot write the lock file");
+        throw InputError(
+            file.string() + ": cannot write the lock file: " +
+            writeErrorReason(n == static_cast<ssize_t>(content.size()) ? syncWhy : why));
     }
     return true;
 }
@@ -56,6 +62,17 @@ FolderLock::FolderLock(const fs::path& folder, const std::string& what) {
         throw InputError(what + " " + folder.string() + ": cannot create it: " + error.message());
     }
     file_ = folder / kFolderLockName;
+    // Only a regular file can be a lock of ours: a link (dangling or not) or a folder of that
+    // name would read as "being claimed" for ever.
+    const fs::file_status existing = fs::symlink_status(file_, error);
+    if (fs::exists(existing) && !fs::is_regular_file(existing)) {
+        throw InputError(what + " " + folder.string() + ": " + file_.string() + " is " +
+                         (fs::is_symlink(existing)     ? "a symbolic link"
+                          : fs::is_directory(existing) ? "a folder"
+                                                       : "not a regular file") +
+                         ", not a lock file this program wrote; remove it if no run is using " +
+                         "the folder");
+    }
     const std::string host = lockHostName();
     const std::string mine = std::to_string(::getpid()) + " " + host + "\n";
     // Twice at most: the second try follows the removal of a stale lock.
@@ -135,6 +152,48 @@ long temporaryOwner(const std::string& name) {
 }
 
 }  // namespace
+
+bool isWriterTemporaryName(const std::string& name) {
+    return temporaryOwner(name) >= 0;
+}
+
+std::optional<std::string> readRunFolderMark(const fs::path& folder) {
+    const fs::path file = folder / kRunFolderMarkName;
+    std::error_code error;
+    const fs::file_status status = fs::symlink_status(file, error);
+    if (!fs::exists(status)) {
+        return std::nullopt;
+    }
+    if (!fs::is_regular_file(status)) {
+        throw InputError(file.string() + ": is not a regular file, so not the run-folder mark " +
+                         "this program writes");
+    }
+    std::ifstream stream(file);
+    std::string first, second;
+    std::getline(stream, first);
+    std::getline(stream, second);
+    const std::string head = "calligraphy-studio run folder ";
+    if (first.rfind(head, 0) != 0 || !allOf(first, head.size(), first.size(), isdigit) ||
+        first.size() - head.size() > 6 || second.rfind("kind ", 0) != 0 || second.size() < 6 ||
+        second.size() > 40) {
+        throw InputError(file.string() + ": is not a run-folder mark of this program (it must " +
+                         "read \"" + head + std::to_string(kRunFolderMarkVersion) +
+                         "\" and \"kind run|learn\")");
+    }
+    const int version = std::stoi(first.substr(head.size()));
+    if (version > kRunFolderMarkVersion) {
+        throw InputError(file.string() + ": a run folder of a newer version (" +
+                         std::to_string(version) + "; this program writes " +
+                         std::to_string(kRunFolderMarkVersion) + "); use that version");
+    }
+    return second.substr(5);
+}
+
+void writeRunFolderMark(const fs::path& folder, const std::string& kind) {
+    writeFileAtomically(folder / kRunFolderMarkName, "calligraphy-studio run folder " +
+                                                         std::to_string(kRunFolderMarkVersion) +
+                                                         "\nkind " + kind + "\n");
+}
 
 int removeStaleTemporaries(const fs::path& folder) {
     std::error_code error;

@@ -212,19 +212,56 @@ WorkArea parseWorkArea(const std::string& text) {
     WorkArea area;
     area.min = {values[0], values[1], values[2]};
     area.max = {values[3], values[4], values[5]};
-    if (!(area.min.array() < area.max.array()).all()) {
-        throw InputError("--work-area '" + text + "': each minimum must be below its maximum");
-    }
+    checkWorkArea(area, "--work-area '" + text + "'");
     return area;
+}
+
+void checkWorkArea(const WorkArea& area, const std::string& what) {
+    const bool bounded = area.min.allFinite() && area.max.allFinite() &&
+                         (area.min.array().abs() <= kMaxProgramCoordinateMm).all() &&
+                         (area.max.array().abs() <= kMaxProgramCoordinateMm).all();
+    if (!bounded) {
+        throw InputError(what + ": every bound must be a finite number within ±" +
+                         formatFixed(kMaxProgramCoordinateMm, 0) +
+                         " mm (no machine this writes for is larger)");
+    }
+    if (!(area.min.array() < area.max.array()).all()) {
+        throw InputError(what + ": each minimum must be below its maximum");
+    }
 }
 
 std::vector<ProgramMove> programMoves(const std::vector<ToolPath>& paths,
                                       const ProgramOptions& options) {
-    if (!(options.chordMm > 0) || !(options.travelFeed > 0)) {
-        throw InputError("machine program: the chord and the travel feed must be positive");
+    if (!(options.chordMm > 0) || !(options.chordMm <= 100) || !(options.travelFeed > 0)) {
+        throw InputError(
+            "machine program: the chord (0…100 mm) and the travel feed must be "
+            "positive");
+    }
+    if (!(options.travelFeed <= kMaxProgramFeedMmPerMin)) {
+        throw InputError("machine program: the travel feed " + formatFixed(options.travelFeed, 0) +
+                         " mm/min is above " + formatFixed(kMaxProgramFeedMmPerMin, 0) +
+                         " mm/min (1 m/s)");
+    }
+    checkWorkArea(options.workArea, "machine program: the work area");
+    const Eigen::Isometry3d& frame = options.programFromBoard;
+    if (!frame.matrix().allFinite() ||
+        !(frame.translation().array().abs() <= kMaxProgramCoordinateMm).all()) {
+        throw InputError("machine program: the frame's offset must be finite and within ±" +
+                         formatFixed(kMaxProgramCoordinateMm, 0) + " mm");
+    }
+    if (options.dip.everyStrokes > 0) {
+        if (!options.dip.at.allFinite() ||
+            !(options.dip.at.array().abs() <= kMaxProgramCoordinateMm).all()) {
+            throw InputError("machine program: the ink well must be finite and within ±" +
+                             formatFixed(kMaxProgramCoordinateMm, 0) + " mm");
+        }
+        if (!(options.dip.dwellSeconds >= 0 &&
+              options.dip.dwellSeconds <= kMaxProgramDwellSeconds)) {
+            throw InputError("machine program: the dip's wait must be 0…" +
+                             formatFixed(kMaxProgramDwellSeconds, 0) + " s");
+        }
     }
     std::vector<ProgramMove> moves;
-    const Eigen::Isometry3d& frame = options.programFromBoard;
     for (std::size_t k = 0; k < paths.size(); ++k) {
         const ToolPath& path = paths[k];
         if (path.board.size() < 2 || !(path.timeStep > 0)) {
@@ -262,6 +299,19 @@ std::vector<ProgramMove> programMoves(const std::vector<ToolPath>& paths,
         }
     }
     for (const ProgramMove& move : moves) {
+        // Nothing that is not a finite number reaches a machine (a path of NaNs would pass
+        // the area's comparisons as "outside", but never silently).
+        if (!move.at.allFinite() || !std::isfinite(move.feed) || !std::isfinite(move.dwell) ||
+            move.feed > kMaxProgramFeedMmPerMin) {
+            const std::string where =
+                move.stroke >= 0 ? "stroke " + std::to_string(move.stroke + 1) + " '" +
+                                       paths[static_cast<std::size_t>(move.stroke)].label + "'"
+                                 : std::string("the ink dip");
+            throw InputError("machine program: a " + std::string(kindName(move.kind)) +
+                             " move of " + where + " is not a finite position and feed within " +
+                             formatFixed(kMaxProgramFeedMmPerMin, 0) +
+                             " mm/min; nothing was written");
+        }
         if (!options.workArea.contains(move.at)) {
             const std::string where =
                 move.stroke >= 0 ? "stroke " + std::to_string(move.stroke + 1) + " '" +

@@ -29,7 +29,20 @@ struct WorkArea {
     std::string describe() const;  ///< "x 0..120, y 0..120, z -6..18 mm"
 };
 
-/// "X0,Y0,Z0,X1,Y1,Z1" in mm (min corner, then max corner); InputError otherwise.
+/// The limits every number of every program is held to, whatever the dialect, besides the work
+/// area: no desktop arm or plotter this writes for spans more than 10 m, moves faster than
+/// 1 m/s, or should be told to wait longer than 10 minutes. A program never holds a number that
+/// is not finite (README.md, "Reliability").
+inline constexpr double kMaxProgramCoordinateMm = 10000;
+inline constexpr double kMaxProgramFeedMmPerMin = 60000;
+inline constexpr double kMaxProgramDwellSeconds = 600;
+
+/// InputError "<what> …" unless every bound is finite, within ±kMaxProgramCoordinateMm, and
+/// each minimum below its maximum.
+void checkWorkArea(const WorkArea& area, const std::string& what);
+
+/// "X0,Y0,Z0,X1,Y1,Z1" in mm (min corner, then max corner); InputError otherwise (as
+/// checkWorkArea).
 WorkArea parseWorkArea(const std::string& text);
 
 /// One stroke as the machine follows it: the brush tip's commanded positions at a fixed time
@@ -71,8 +84,10 @@ struct ProgramMove {
 
 /// The program's moves: for each path, the dip macro when due, a travel move above its first
 /// point, then its points every chordMm with feeds = distance / time of the timing. Throws
-/// InputError naming the first move outside the work area (its coordinates, its stroke, and
-/// the area).
+/// InputError for options out of their limits (the work area, the feed up to
+/// kMaxProgramFeedMmPerMin, the dip's well and its wait up to kMaxProgramDwellSeconds, a frame
+/// that is not finite), and naming the first move outside the work area (its coordinates, its
+/// stroke, and the area) or holding a number that is not finite.
 std::vector<ProgramMove> programMoves(const std::vector<ToolPath>& paths,
                                       const ProgramOptions& options);
 

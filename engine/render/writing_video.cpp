@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "render/writing_video.h"
 
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "render/offscreen_renderer.h"
 
@@ -57,6 +59,69 @@ fs::path temporaryBeside(const fs::path& target) {
     return temporary;
 }
 
+// What the disk must take before a writer is opened: a probe of this size is written and
+// flushed beside the video (core/atomic_file.h checkWritableFolder). A place that cannot take
+// it is refused before any frame is rendered, and before OpenCV's VideoWriter is asked to open
+// there: its GStreamer backend, tried when FFmpeg's open fails, leaks under the sanitizers.
+constexpr std::size_t kProbeBytes = 256 * 1024;
+
+// The folder the video goes into ("." for a bare name).
+fs::path folderOf(const fs::path& file) {
+    return file.has_parent_path() ? file.parent_path() : fs::path(".");
+}
+
+// True when the file system holding `file` has no block left at all (statvfs), which is how
+// a full disk shows while OpenCV's writer swallows the failed writes.
+bool diskFull(const fs::path& file) {
+    struct statvfs info {};
+    return ::statvfs(folderOf(file).c_str(), &info) == 0 && info.f_bfree == 0;
+}
+
+std::string freeSpace(const fs::path& file) {
+    struct statvfs info {};
+    if (::statvfs(folderOf(file).c_str(), &info) != 0) {
+        return "";
+    }
+    const double bytes = static_cast<double>(info.f_bavail) * static_cast<double>(info.f_frsize);
+    std::ostringstream text;
+    text.precision(3);
+    text << "; " << bytes / (1024.0 * 1024.0) << " MiB free there";
+    return text.str();
+}
+
+// The capture backend that reads what the writer's backend wrote: the same library, so that a
+// damaged file is not handed on to another backend (GStreamer's leaks under the sanitizers).
+int readerFor(const std::string& writerBackend) {
+    if (writerBackend == "FFMPEG") {
+        return cv::CAP_FFMPEG;
+    }
+    if (writerBackend == "GSTREAMER") {
+        return cv::CAP_GSTREAMER;
+    }
+    if (writerBackend == "CV_MJPEG" || writerBackend == "OPENCV_MJPEG") {
+        return cv::CAP_OPENCV_MJPEG;
+    }
+    return cv::CAP_ANY;
+}
+
+// How many frames the finished file holds, read back as a player would (0 when it does not
+// open: a container cut short before its header or index).
+int framesReadBack(const fs::path& file, int backend) {
+    cv::VideoCapture capture;
+    try {
+        if (!capture.open(file.string(), backend)) {
+            return 0;
+        }
+        int frames = 0;
+        while (capture.grab()) {
+            ++frames;
+        }
+        return frames;
+    } catch (const cv::Exception&) {
+        return 0;
+    }
+}
+
 struct OpenedWriter {
     cv::VideoWriter writer;
     fs::path temporary;
@@ -81,6 +146,14 @@ bool tryOpen(OpenedWriter& opened, const fs::path& target, const char* fourcc, d
 }
 
 }  // namespace
+
+void checkVideoOutput(const fs::path& out, const std::string& what) {
+    const std::string extension = lowerExtension(out);
+    if (extension != ".mp4" && extension != ".avi") {
+        throw InputError(what + " " + out.string() + ": must end in .mp4 (MP4) or .avi (AVI/MJPG)");
+    }
+    checkWritableFile(out, what, kProbeBytes);
+}
 
 int videoFrameCount(const WritingMotion& motion, const VideoOptions& options) {
     const int writing =
@@ -120,6 +193,8 @@ VideoResult writeWritingVideo(const WritingSetup& setup, const WritingMotion& mo
     if (extension != ".mp4" && extension != ".avi") {
         throw InputError("video: " + out.string() + " must end in .mp4 (MP4) or .avi (AVI/MJPG)");
     }
+    // Before any frame: the place must take files (a read-only place, a full disk: exit 2).
+    checkWritableFile(out, "video", kProbeBytes);
     if (!out.parent_path().empty()) {
         std::error_code error;
         fs::create_directories(out.parent_path(), error);
@@ -144,6 +219,11 @@ VideoResult writeWritingVideo(const WritingSetup& setup, const WritingMotion& mo
                 break;
             }
         }
+    }
+    if (extension == ".mp4" && mp4Codec == nullptr) {
+        // No MP4 writer opened: the place may have filled since the check above (then that is
+        // the reason, not the encoders), else this OpenCV has none.
+        checkWritableFile(out, "video", kProbeBytes);
     }
     if (mp4Codec != nullptr) {
         result.file = out;
@@ -185,12 +265,38 @@ VideoResult writeWritingVideo(const WritingSetup& setup, const WritingMotion& mo
                 cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
             }
             opened.writer.write(bgr);
+            // VideoWriter::write reports nothing: a full disk is seen on the disk itself.
+            if (diskFull(opened.temporary)) {
+                throw InputError("video: " + result.file.string() + ": the disk is full (after " +
+                                 std::to_string(i + 1) + " of " + std::to_string(result.frames) +
+                                 " frames); nothing was replaced");
+            }
             if (progress) {
                 progress(i + 1, result.frames);
             }
         }
+        const std::string backend = opened.writer.getBackendName();
         opened.writer.release();
-        fs::rename(opened.temporary, result.file);
+        // The finished file, read back: every frame must be there before it replaces anything.
+        std::error_code sizeError;
+        const auto bytes = fs::file_size(opened.temporary, sizeError);
+        const int readBack =
+            sizeError || bytes == 0 ? 0 : framesReadBack(opened.temporary, readerFor(backend));
+        if (readBack != result.frames) {
+            throw InputError(
+                "video: " + result.file.string() + ": the written video holds " +
+                std::to_string(readBack) + " of its " + std::to_string(result.frames) +
+                " frames (" +
+                (sizeError ? std::string("no file") : std::to_string(bytes) + " bytes") +
+                (diskFull(opened.temporary) ? "; the disk is full" : "") +
+                freeSpace(opened.temporary) + "); nothing was replaced");
+        }
+        std::error_code renameError;
+        fs::rename(opened.temporary, result.file, renameError);
+        if (renameError) {
+            throw InputError("video: " + result.file.string() +
+                             ": cannot replace it: " + renameError.message());
+        }
     } catch (...) {
         opened.writer.release();
         std::error_code ignored;

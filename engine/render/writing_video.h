@@ -37,12 +37,21 @@ struct VideoResult {
 /// start, the last at its end), then round(hold · fps) of the finished stroke.
 int videoFrameCount(const WritingMotion& motion, const VideoOptions& options);
 
+/// Checks, before any frame is rendered, that `out` can take a video: it ends in .mp4 or .avi,
+/// is not a folder or device, and its folder takes a quarter of a megabyte (written, flushed
+/// and removed: a read-only place and a full disk are refused here). InputError "<what> OUT: …".
+void checkVideoOutput(const std::filesystem::path& out, const std::string& what);
+
 /// Renders the arm writing `trajectory` (the ink appears as it writes) through OSMesa and
 /// encodes it with OpenCV's VideoWriter: `out` ending in .mp4 → MP4 (H.264, FourCC avc1; else
 /// MPEG-4 Part 2, mp4v), falling back to AVI/MJPG next to it (same name, .avi) when no MP4
 /// encoder opens; .avi → AVI/MJPG.
-/// Written to a temporary file and renamed, so a failed run leaves no half video.
-/// InputError for another extension, bad options (named), or an unwritable folder.
+/// Written to a temporary file beside `out`, read back (every frame must be there) and only then
+/// renamed over `out`: a failed run — a full disk, a write that failed, an exception from
+/// `progress` — leaves no half video and the file that was there unchanged.
+/// InputError for another extension, bad options (named), an unwritable folder or a full disk
+/// (checkVideoOutput, then a check of the disk after every frame), or a video that does not
+/// read back whole.
 /// `progress(done, total)` is called after every frame when given.
 VideoResult writeWritingVideo(const WritingSetup& setup, const StrokeTrajectory& trajectory,
                               const std::filesystem::path& out, const VideoOptions& options = {},

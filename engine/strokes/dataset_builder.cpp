@@ -2,6 +2,7 @@
 #include "strokes/dataset_builder.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -26,12 +27,32 @@ json parseJsonFile(const fs::path& path) {
     return readOutsideJson(path, path.string());
 }
 
+// The dataset file stores coordinates up to this magnitude (dataset_file.cpp); the builder
+// refuses what its own reader would (hanzi-writer-data's lie in 0…1024).
+constexpr double kMaxCoordinate = 1e5;
+
+// "FILE (一, stroke 3)": where a reason points.
+std::string strokeWhere(const fs::path& file, const std::string& character, std::size_t stroke) {
+    return file.string() + " (" + character + ", stroke " + std::to_string(stroke + 1) + ")";
+}
+
+bool coordinateInRange(const json& value) {
+    return value.is_number() && std::abs(value.get<double>()) <= kMaxCoordinate;
+}
+
 Polyline parseMedian(const json& points, const fs::path& file) {
     Polyline median;
+    if (!points.is_array()) {
+        throw InputError(file.string() + ": a median is not a list of [x, y] points");
+    }
     for (const json& point : points) {
         if (!point.is_array() || point.size() != 2 || !point[0].is_number() ||
             !point[1].is_number()) {
             throw InputError(file.string() + ": a median point is not [x, y]");
+        }
+        if (!coordinateInRange(point[0]) || !coordinateInRange(point[1])) {
+            throw InputError(file.string() + ": a median point " + point.dump() +
+                             " is out of range (±1e5 font units)");
         }
         median.push_back({point[0].get<float>(), point[1].get<float>()});
     }
@@ -41,15 +62,71 @@ Polyline parseMedian(const json& points, const fs::path& file) {
     return median;
 }
 
+// cnchar's names of one character: a list of strings (names are looked up as text).
+std::vector<std::string> strokeNames(const json& names, const fs::path& file,
+                                     const std::string& character) {
+    std::vector<std::string> result;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (!names[i].is_string()) {
+            std::string value = names[i].dump();
+            if (value.size() > 40) {
+                value = value.substr(0, 37) + "...";
+            }
+            throw InputError(file.string() + ": \"names\" of \"" + character + "\": stroke name " +
+                             std::to_string(i + 1) + " is " + value + ", not a string");
+        }
+        result.push_back(names[i].get<std::string>());
+    }
+    return result;
+}
+
+// An outline's SVG path: a string, each of its points within the stored range.
+OutlinePath strokeOutline(const json& path, const fs::path& file, const std::string& character,
+                          std::size_t stroke) {
+    if (!path.is_string()) {
+        throw InputError(strokeWhere(file, character, stroke) +
+                         ": \"strokes\" entry is not a string (an SVG path)");
+    }
+    OutlinePath outline;
+    try {
+        outline = parseSvgPath(path.get<std::string>());
+    } catch (const InputError& problem) {
+        throw InputError(strokeWhere(file, character, stroke) + ": " + problem.what());
+    }
+    for (const Point2& point : outline.points) {
+        if (!std::isfinite(point.x) || !std::isfinite(point.y) ||
+            std::abs(point.x) > kMaxCoordinate || std::abs(point.y) > kMaxCoordinate) {
+            throw InputError(strokeWhere(file, character, stroke) +
+                             ": an outline point is out of range (±1e5 font units)");
+        }
+    }
+    return outline;
+}
+
 struct CharacterNames {
     char32_t codepoint;
     std::string utf8;
     std::vector<std::string> names;
 };
 
+StrokeDataset buildDatasetFrom(const fs::path& hanziWriterDataDir, const fs::path& strokeNamesJson);
+
 }  // namespace
 
 StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& strokeNamesJson) {
+    try {
+        return buildDatasetFrom(hanziWriterDataDir, strokeNamesJson);
+    } catch (const nlohmann::json::exception& error) {
+        // A shape of the npm data the checks above do not name: still bad input, not a fault.
+        throw InputError(hanziWriterDataDir.string() + " or " + strokeNamesJson.string() +
+                         ": unexpected JSON (" + error.what() + ")");
+    }
+}
+
+namespace {
+
+StrokeDataset buildDatasetFrom(const fs::path& hanziWriterDataDir,
+                               const fs::path& strokeNamesJson) {
     const json namesFile = parseJsonFile(strokeNamesJson);
     if (!namesFile.contains("names") || !namesFile["names"].is_object()) {
         throw InputError(strokeNamesJson.string() +
@@ -62,7 +139,7 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
         if (!codepoint || !names.is_array()) {
             throw InputError(strokeNamesJson.string() + ": bad entry for \"" + utf8 + "\"");
         }
-        CharacterNames entry{*codepoint, utf8, names.get<std::vector<std::string>>()};
+        CharacterNames entry{*codepoint, utf8, strokeNames(names, strokeNamesJson, utf8)};
         entries.push_back(std::move(entry));
     }
     std::sort(entries.begin(), entries.end(), [](const CharacterNames& a, const CharacterNames& b) {
@@ -93,13 +170,8 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
         // to the nine classes' pools, so their sets stay as they were.
         for (std::size_t s = 0; s < entry.names.size(); ++s) {
             StrokeRecord stroke;
-            try {
-                stroke.outline = parseSvgPath(data["strokes"][s].get<std::string>());
-            } catch (const InputError& problem) {
-                throw InputError(file.string() + ": stroke " + std::to_string(s) + ": " +
-                                 problem.what());
-            }
-            stroke.median = parseMedian(data["medians"][s], file);
+            stroke.outline = strokeOutline(data["strokes"][s], file, entry.utf8, s);
+            stroke.median = parseMedian(data["medians"][s], strokeWhere(file, entry.utf8, s));
             stroke.stroke = classifyStroke(entry.names[s], stroke.median);
             character.strokes.push_back(std::move(stroke));
         }
@@ -139,5 +211,7 @@ StrokeDataset buildDataset(const fs::path& hanziWriterDataDir, const fs::path& s
         "stroke names: MIT (cnchar)";
     return StrokeDataset(std::move(provenance), std::move(nameTable), std::move(characters));
 }
+
+}  // namespace
 
 }  // namespace calligraphy

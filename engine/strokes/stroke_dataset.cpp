@@ -115,6 +115,12 @@ std::optional<char32_t> decodeSingleUtf8(std::string_view text) {
         }
         value = (value << 6) | (byte & 0x3F);
     }
+    // Valid UTF-8 only (RFC 3629): the shortest form (an overlong C0 80 is not a NUL), no
+    // UTF-16 surrogate, nothing above U+10FFFF.
+    static constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (value < kSmallest[length] || (value >= 0xD800 && value <= 0xDFFF) || value > 0x10FFFF) {
+        return std::nullopt;
+    }
     return value;
 }
 

@@ -92,7 +92,8 @@ class StrokeDataset {
 
 /// UTF-8 encoding of one code point.
 std::string encodeUtf8(char32_t codepoint);
-/// Decodes a string holding exactly one UTF-8 character; nullopt otherwise.
+/// Decodes a string holding exactly one UTF-8 character; nullopt otherwise, and for what is not
+/// valid UTF-8: an overlong form, a surrogate (U+D800…U+DFFF), a code point above U+10FFFF.
 std::optional<char32_t> decodeSingleUtf8(std::string_view text);
 
 }  // namespace calligraphy

@@ -92,3 +92,59 @@ TEST(AtomicFile, NeverReplacesALinkOrADevice) {
         errorMessage<InputError>([&] { writeFileAtomically(folder, std::string_view("x")); }),
         "is a folder"));
 }
+
+// Issue 35: only a regular file is a lock; a link or a folder of that name is named, not taken
+// for a writer that is "claiming" the folder for ever.
+TEST(FolderLock, ALinkOrAFolderInTheLocksPlaceIsNamed) {
+    const fs::path folder = calligraphy::testing::freshFolder("folder-lock-odd");
+    fs::create_directories(folder / "linked");
+    fs::create_symlink(folder / "nowhere", folder / "linked" / kFolderLockName);
+    EXPECT_TRUE(contains(
+        errorMessage<InputError>([&] { FolderLock lock(folder / "linked", "run folder"); }),
+        "is a symbolic link, not a lock file"));
+    fs::create_directories(folder / "held" / kFolderLockName);
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([&] { FolderLock lock(folder / "held", "run folder"); }),
+                 "is a folder, not a lock file"));
+}
+
+TEST(RunFolderMark, IsWrittenAndReadBackAndAnythingElseIsRefused) {
+    const fs::path folder = calligraphy::testing::freshFolder("run-folder-mark");
+    EXPECT_FALSE(readRunFolderMark(folder));
+    writeRunFolderMark(folder, "learn");
+    EXPECT_EQ(readRunFolderMark(folder).value_or(""), "learn");
+    std::ofstream(folder / kRunFolderMarkName) << "something of the user's\n";
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { readRunFolderMark(folder); }),
+                         "is not a run-folder mark"));
+    std::ofstream(folder / kRunFolderMarkName) << "calligraphy-studio run folder 7\nkind run\n";
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([&] { readRunFolderMark(folder); }), "newer version"));
+    EXPECT_TRUE(isWriterTemporaryName("history.csv.tmp-12-34"));
+    EXPECT_TRUE(isWriterTemporaryName(".writing.partial-12.mp4"));
+    EXPECT_FALSE(isWriterTemporaryName("mine.txt"));
+}
+
+TEST(AtomicFile, APlaceThatTakesNoFileIsRefusedBeforeAnyWork) {
+    const fs::path folder = calligraphy::testing::freshFolder("atomic-file-places");
+    checkWritableFolder(folder / "new" / "deeper", "out");
+    EXPECT_FALSE(fs::exists(folder / "new")) << "the check creates nothing";
+    checkWritableFile(folder / "a.txt", "out");
+    EXPECT_TRUE(fs::is_empty(folder)) << "the probe is removed";
+    std::ofstream(folder / "a-file") << "x";
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([&] { checkWritableFolder(folder / "a-file", "out"); }),
+                 "exists and is not a folder"));
+    EXPECT_TRUE(contains(
+        errorMessage<InputError>([&] { checkWritableFile(folder / "a-file" / "b.txt", "out"); }),
+        "a-file is not a folder"));
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { checkWritableFile(folder, "out"); }),
+                         "is a folder"));
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([] { checkWritableFolder("/proc/x/y", "--cache"); }),
+                 "--cache /proc/x/y: cannot write in /proc"));
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([] { writeFileAtomically("", std::string_view("x")); }),
+                 "empty file name"));
+    checkWritableFile("/dev/null", "out");  // written straight through
+    EXPECT_EQ(writeErrorReason(ENOSPC), "the disk is full (No space left on device)");
+}

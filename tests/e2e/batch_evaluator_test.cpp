@@ -80,9 +80,10 @@ TEST(BatchEvaluator, BadModelsAndBlankImagesAreClearErrors) {
     const fs::path bad = workFolder() / "bad-models";
     fs::create_directories(bad);
     std::ofstream(bad / "heng.cae") << "CSCAE\r\n\x1a truncated";
+    // (An image named directly: a folder with no image in it is refused before the models load.)
     const auto corrupt =
         runStudio("--batch score --models " + quoted(bad) + " --class heng --csv " +
-                  quoted(workFolder() / "x.csv") + " " + quoted(models()));
+                  quoted(workFolder() / "x.csv") + " " + quoted(workFolder() / "x.png"));
     EXPECT_EQ(corrupt.status, 2);
     EXPECT_NE(corrupt.err.find("heng.cae"), std::string::npos) << corrupt.err;
     const auto missing =

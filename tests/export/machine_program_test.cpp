@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/errors.h"
@@ -213,4 +215,47 @@ TEST(MachineProgram, TooSmallAWorkAreaIsRefusedNamingThePoint) {
                          "'x' is not a number"));
     EXPECT_TRUE(contains(errorMessage<InputError>([] { parseWorkArea("0,0,0,1,-1,1"); }),
                          "below its maximum"));
+}
+
+// Issue 35: a program sent to a real arm never holds a number that is not finite or beyond any
+// machine's size, whatever the options say.
+TEST(MachineProgram, NumbersBeyondTheMachinesLimitsAreRefused) {
+    const Fixture& f = fixture();
+    const std::vector<ToolPath> paths = sideBySideToolPaths(f.setup, f.trajectories, f.labels, 10);
+    const auto refused = [&](const ProgramOptions& options) {
+        return errorMessage<InputError>([&] { machineProgram(paths, options); });
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    ProgramOptions options = optionsFor(ProgramDialect::UArm, f.setup);
+    options.programFromBoard =
+        programFrame(ProgramDialect::UArm, f.setup, Eigen::Vector3d(1e308, 1e308, 1e308));
+    EXPECT_TRUE(contains(refused(options), "offset must be finite")) << refused(options);
+
+    options = optionsFor(ProgramDialect::Grbl, f.setup);
+    options.workArea.max.x() = inf;
+    EXPECT_TRUE(contains(refused(options), "finite number within")) << refused(options);
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([] { parseWorkArea("0,0,0,inf,1,1"); }), "finite"));
+    EXPECT_TRUE(
+        contains(errorMessage<InputError>([] { parseWorkArea("0,0,0,1e6,1,1"); }), "10000 mm"));
+
+    options = optionsFor(ProgramDialect::Grbl, f.setup);
+    options.dip.everyStrokes = 1;
+    options.dip.at = Eigen::Vector3d(10, 10, 0);
+    options.dip.dwellSeconds = 1e308;
+    EXPECT_TRUE(contains(refused(options), "dip's wait")) << refused(options);
+    options.dip.dwellSeconds = 0.5;
+    options.dip.at.z() = std::nan("");
+    EXPECT_TRUE(contains(refused(options), "ink well")) << refused(options);
+
+    options = optionsFor(ProgramDialect::Grbl, f.setup);
+    options.travelFeed = 1e300;
+    EXPECT_TRUE(contains(refused(options), "travel feed")) << refused(options);
+
+    // A path of NaNs (nothing the studio writes): refused, never written as "nan".
+    std::vector<ToolPath> broken = paths;
+    broken[0].board[3] = Eigen::Vector3d::Constant(std::nan(""));
+    options = optionsFor(ProgramDialect::Grbl, f.setup);
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { machineProgram(broken, options); }),
+                         "not a finite position"));
 }

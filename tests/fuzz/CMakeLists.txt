@@ -5,13 +5,14 @@
 # tools/fuzz.sh builds them, makes the seed corpora and runs each for a fixed time.
 
 # Each harness links the engine modules its reader lives in (and what they use), not the whole
-# engine: the fuzz build then compiles only what some harness runs (export/, the gallery and
-# machine-program writers, reads nothing from outside and is left out).
+# engine: the fuzz build then compiles only what some harness runs (export/, the gallery writer,
+# reads nothing from outside and is left out; the machine-program writer is fuzzed for the
+# numbers it is given, machine_program).
 set(_harness_modules
   "dataset_file=strokes" "model_file=evaluation" "checkpoint=learning" "run_config=pipeline"
   "trajectory_json=trajectory" "learned_model=learning" "brush_profile=calibration"
   "project_file=learning" "image_import=strokes" "calibration_photo=calibration,io,robot"
-  "file_bundle=core")
+  "file_bundle=core" "machine_program=machine" "dataset_build=strokes")
 set(_harnesses)
 foreach(entry IN LISTS _harness_modules)
   string(REGEX REPLACE "[=,]" ";" entry "${entry}")

@@ -36,6 +36,33 @@ int main(int argc, char** argv) {
     }
     const fs::path out = argv[1];
 
+    // Machine programs (fuzz_machine_program.cpp's lines): a GRBL stroke, a uArm one with an ink
+    // dip and an offset, a Dobot one with two strokes.
+    writeFileAtomically(out / "machine_program" / "grbl.txt",
+                        std::string("0,0,0.5,3000,0.25,0.001\n0,0,-10,120,120,30\n0,0,0\n"
+                                    "10,10,0\n10,60,5\n10,60,-1\n40,61,-2\n80,62,-1.5\n"
+                                    "100,60,-0.5\n100,60,5\n"));
+    writeFileAtomically(out / "machine_program" / "uarm.txt",
+                        std::string("1,1,0.5,3000,0.25,0.01\n100,-200,-20,400,200,80\n"
+                                    "150,-60,0\n20,30,0\n10,60,5\n10,60,-1\n60,61,-2\n"
+                                    "100,60,5\n"));
+    writeFileAtomically(out / "machine_program" / "dobot.txt",
+                        std::string("2,0,0,2000,0.5,0.002\n-300,-300,-10,300,300,60\n0,0,0\n"
+                                    "0,0,0\n10,10,5\n10,10,-1\n50,50,-1\n50,50,5\n0\n"
+                                    "60,10,5\n60,10,-2\n60,50,5\n"));
+    // `dataset build`'s inputs (fuzz_dataset_build.cpp): the names file, NUL, 一.json.
+    writeFileAtomically(
+        out / "dataset_build" / "one-stroke.txt",
+        std::string(R"({"names": {"一": ["横"]}, "sources": {"cnchar-order": "1"}})") +
+            std::string(1, '\0') +
+            R"({"strokes": ["M 100 480 Q 500 470 900 480 L 900 520 C 600 530 400 530 100 520 Z"],)"
+            R"( "medians": [[[100, 500], [500, 498], [900, 500]]]})");
+    writeFileAtomically(out / "dataset_build" / "two-names.txt",
+                        std::string(R"({"names": {"一": ["横", "竖"], "二": ["横", "横"]}})") +
+                            std::string(1, '\0') +
+                            R"({"strokes": ["M 1 1 L 2 2 Z", "M 3 3 L 4 4 Z"],)"
+                            R"( "medians": [[[1, 1], [2, 2]], [[3, 3], [4, 4]]]})");
+
     const StrokeDataset& full = defaultDataset();
     std::vector<CharacterRecord> some(full.characters().begin(), full.characters().begin() + 12);
     const StrokeDataset small(full.provenance(), full.strokeNames(), some);

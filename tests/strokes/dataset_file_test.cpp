@@ -186,3 +186,22 @@ TEST(DatasetFile, ImpossibleContentBehindAValidChecksumIsRejected) {
     }
     EXPECT_TRUE(sawValidationError);
 }
+
+// Issue 35: only valid UTF-8 decodes (RFC 3629); an overlong form, a surrogate or a code point
+// beyond U+10FFFF is invalid, not a character "not in the dataset".
+TEST(Utf8, OnlyValidSequencesDecode) {
+    EXPECT_EQ(decodeSingleUtf8("a").value_or(0), U'a');
+    EXPECT_EQ(decodeSingleUtf8("\xC2\x80").value_or(0), 0x80u);
+    EXPECT_EQ(decodeSingleUtf8("一").value_or(0), U'一');
+    EXPECT_EQ(decodeSingleUtf8("\xEF\xBF\xBF").value_or(0), 0xFFFFu);
+    EXPECT_EQ(decodeSingleUtf8("\xF4\x8F\xBF\xBF").value_or(0), 0x10FFFFu);
+    for (const char* bad : {"\xC0\x80", "\xC1\xBF", "\xE0\x80\xAF", "\xE0\x9F\xBF",
+                            "\xF0\x8F\xBF\xBF", "\xED\xA0\x80", "\xED\xBF\xBF", "\xF4\x90\x80\x80",
+                            "\xF7\xBF\xBF\xBF", "\x80", "\xE4\xB8"}) {
+        EXPECT_FALSE(decodeSingleUtf8(bad)) << ::testing::PrintToString(std::string(bad));
+    }
+    for (char32_t c : {U'a', char32_t{0x7FF}, char32_t{0xD7FF}, char32_t{0xE000}, U'永',
+                       char32_t{0x10000}, char32_t{0x10FFFF}}) {
+        EXPECT_EQ(decodeSingleUtf8(encodeUtf8(c)).value_or(0), c);
+    }
+}
