@@ -93,7 +93,7 @@ TEST(AtomicFile, NeverReplacesALinkOrADevice) {
         "is a folder"));
 }
 
-// Issue 35: only a regular file is a lock; a link or a folder of that name is named, not taken
+// Only a regular file is a lock; a link or a folder of that name is named, not taken
 // for a writer that is "claiming" the folder for ever.
 TEST(FolderLock, ALinkOrAFolderInTheLocksPlaceIsNamed) {
     const fs::path folder = calligraphy::testing::freshFolder("folder-lock-odd");

@@ -57,7 +57,7 @@ calligraphy_add_test(NAME batch_grade_test LABELS e2e SOURCES batch_grade_test.c
   LIBS nlohmann_json::nlohmann_json)
 target_include_directories(batch_grade_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# Issue 35's probe: full disks (small tmpfs mounts, skipped where mounting is not allowed), the
+# A hostile probe's cases: full disks (small tmpfs mounts, skipped where mounting is not allowed), the
 # user's folders, output places, machine-program numbers and the weak spots, all refused before
 # any work (no training, no learning).
 calligraphy_add_test(NAME batch_reliability_test LABELS e2e SOURCES batch_reliability_test.cpp

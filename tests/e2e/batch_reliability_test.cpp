@@ -1,4 +1,4 @@
-// What a hostile probe broke (issue 35), through the real binary: nothing lost on a full disk
+// What a hostile probe broke, through the real binary: nothing lost on a full disk
 // (a small tmpfs filled to the last block), nobody's folder overwritten (a folder is a run
 // folder only by the mark the project writes), every output place checked before any work,
 // `dataset build`'s type errors named, no non-finite or absurd number in a machine program, and

@@ -217,7 +217,7 @@ TEST(MachineProgram, TooSmallAWorkAreaIsRefusedNamingThePoint) {
                          "below its maximum"));
 }
 
-// Issue 35: a program sent to a real arm never holds a number that is not finite or beyond any
+// A program sent to a real arm never holds a number that is not finite or beyond any
 // machine's size, whatever the options say.
 TEST(MachineProgram, NumbersBeyondTheMachinesLimitsAreRefused) {
     const Fixture& f = fixture();

@@ -187,7 +187,7 @@ TEST(DatasetFile, ImpossibleContentBehindAValidChecksumIsRejected) {
     EXPECT_TRUE(sawValidationError);
 }
 
-// Issue 35: only valid UTF-8 decodes (RFC 3629); an overlong form, a surrogate or a code point
+// Only valid UTF-8 decodes (RFC 3629); an overlong form, a surrogate or a code point
 // beyond U+10FFFF is invalid, not a character "not in the dataset".
 TEST(Utf8, OnlyValidSequencesDecode) {
     EXPECT_EQ(decodeSingleUtf8("a").value_or(0), U'a');
