@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a hostile probe broke, through the real binary: nothing lost on a full disk
 // (a small tmpfs filled to the last block), nobody's folder overwritten (a folder is a run
 // folder only by the mark the project writes), every output place checked before any work,

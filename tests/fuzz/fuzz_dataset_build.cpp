@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: `dataset build`'s inputs (strokes/dataset_builder.h) — cnchar's stroke
 // names (tools/stroke-names.js's JSON) and a hanzi-writer-data character file (一.json), given as
 // the names file's text, a NUL byte, then the character file's text. The builder may refuse

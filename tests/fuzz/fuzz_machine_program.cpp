@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer harness: the machine-program writer's numbers (machine/machine_program.h) — the
 // options a user's flags make (--work-area, --offset, --dip-at, --dip-wait, --feed) and the tool
 // path a learned model makes — as text, one line of comma-separated numbers each:
