@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The studio's project folder (learning/studio_project.h): project.json's parser and printer,
 // the folder written and read back with its evaluator and runs, and every refusal naming the
 // key and the reason.
