@@ -87,7 +87,8 @@ BrushworkGrade gradeBrushwork(const PenStroke& written, const StrokeRecord& targ
                               GradingModels* models, const WritingSetup& setup,
                               const GradeRules& rules = {});
 /// The same for an image already normalised (a scan or a robot's written stroke) of `type`.
-BrushworkGrade gradeBrushworkImage(const GrayImage& image, StrokeClass type, GradingModels* models);
+BrushworkGrade gradeBrushworkImage(const GrayImage& image, StrokeClass type, GradingModels* models,
+                                   const GradeRules& rules = {});
 
 /// The whole grade: the quiz check (with the character's later strokes) and the brushwork.
 /// `models` may be null: the quiz check alone decides. InputError as checkPathAgainstMedian
