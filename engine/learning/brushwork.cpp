@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/brushwork.h"
 
 #include <algorithm>
@@ -159,6 +160,20 @@ double widthAgreement(const WidthProfileMm& profile, const WidthBand& band) {
         inside += profile[k] >= band.low[k] && profile[k] <= band.high[k] ? 1 : 0;
     }
     return static_cast<double>(inside) / kWidthStations;
+}
+
+double widthProfileExcess(const WidthProfileMm& profile, const WidthBand& band) {
+    if (!band.measured) {
+        return 0.0;
+    }
+    double sum = 0;
+    for (std::size_t k = 0; k < kWidthStations; ++k) {
+        const double w = std::max(profile[k], kWidthFloorMm);
+        const double low = std::max(band.low[k], kWidthFloorMm);
+        const double high = std::max(band.high[k], low);
+        sum += std::max({0.0, std::log(low / w), std::log(w / high)});
+    }
+    return sum / kWidthStations;
 }
 
 bool isInkBlob(double peakWidthMm, double centreLineMm, const BlobLimits& limits) {

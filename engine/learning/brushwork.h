@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <array>
@@ -42,6 +43,12 @@ WidthBand widthBandOf(const std::vector<WidthProfileMm>& profiles);
 
 /// The fraction of stations at which `profile` lies inside the band (1 when it is not measured).
 double widthAgreement(const WidthProfileMm& profile, const WidthBand& band);
+
+/// How far outside the band a profile lies: the mean over stations of the log of the factor by
+/// which its width misses the band (0 inside; widths below kWidthFloorMm count as that floor, so
+/// a lifted brush is far from, not infinitely far from, a real stroke). 0 when not measured.
+inline constexpr double kWidthFloorMm = 0.1;
+double widthProfileExcess(const WidthProfileMm& profile, const WidthBand& band);
 
 /// When a stroke's ink is a blob rather than a stroke: its widest place (the largest circle
 /// inside the ink: the brush's widest belly) beyond the class's real 95 % widest place by more

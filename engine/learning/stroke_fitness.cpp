@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/stroke_fitness.h"
 
 #include <algorithm>
@@ -89,7 +90,9 @@ double classSampleQuality(const SampleMeasure& sample, const StrokePriors& prior
                                         priors, 0.08)) *
            std::exp(-6.0 * peakWidthExcess(sample.peakWidthMm, priors, 0.08)) *
            std::exp(-3.0 * turningExcess(sample.turning, priors)) *
-           std::exp(-3.0 * std::max(0.0, sample.retrace - 1.1)) * (0.2 + 0.8 * sample.direction);
+           std::exp(-3.0 * std::max(0.0, sample.retrace - 1.1)) * (0.2 + 0.8 * sample.direction) *
+           std::exp(-kWidthProfileWeight *
+                    widthProfileExcess(sample.widthProfileMm, priors.brushwork.widthBand));
 }
 
 double classModelFitness(const std::vector<double>& qualities, double diversity,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <atomic>
@@ -30,7 +31,7 @@ enum class FitnessKind {
     /// normalised ink, so it pays for loops that reconstruct well, for any size and for any
     /// pen path, scrubbing back and forth included.
     Paper,
-    /// The default (issue 13): each sample's Eq. 10 score times what the auto-encoder cannot see
+    /// The default: each sample's Eq. 10 score times what the auto-encoder cannot see
     /// — the stroke-type classifier's probability that it is this class (not another type, not a
     /// loop or two strokes), its true-scale size against the class's real strokes, a pen path
     /// that lays its ink once, written in the class's direction — and the model's samples
@@ -87,8 +88,12 @@ double meanShapeFidelity(const std::vector<GrayImage>& images, const StrokePrior
 
 /// The class fitness of one sample: score · (0.02 + 0.98·P(class)) · e^(−6·extent excess, aimed
 /// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside) · e^(−3·turning excess)
-/// · e^(−3·max(0, retrace − 1.1)) · (0.2 + 0.8·direction). Each factor is softened (none reaches
-/// 0 on its own) so that early generations, where most samples are poor, still rank.
+/// · e^(−3·max(0, retrace − 1.1)) · (0.2 + 0.8·direction) · e^(−kWidthProfileWeight·width
+/// profile excess): the last asks for the brushwork of real strokes — the width along the
+/// stroke within the class's real band (the entry press, the body, the ending), which neither
+/// the normalised image nor the mean width sees. Each factor is softened (none reaches 0 on its
+/// own) so that early generations, where most samples are poor, still rank.
+inline constexpr double kWidthProfileWeight = 2.0;
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors);
 /// The model's class fitness from its samples' qualities and their images' diversity D: mean
 /// quality · (0.7 + 0.3·v), v = min(1, D / (0.6·real diversity)), falling as e^(1 − D/(1.5·real))

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "learning/stroke_learner.h"
 
 #include <algorithm>
@@ -178,19 +179,27 @@ void StrokeLearner::selectFinalModel(DeLogLine& line) {
     // everything else, so a model whose strokes are mostly excellent and now and then not the
     // class can outscore one that is always the class. Where no candidate is read as the class
     // in half its samples (a run far from done), the reading says little: the fittest is kept.
+    // A candidate with a blob among its samples comes after every one without (where one is
+    // without): the auto-encoder's normalised image and the classifier forgive a blob a reader
+    // does not.
     const double fittest = *std::max_element(fitness.begin(), fitness.end());
     std::vector<double> share(candidates.size());
+    std::vector<int> blobs(candidates.size(), 0);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-        share[i] = fitness[i] >= kFinalFitnessShare * fittest
-                       ? shareReadAsClass(fitness_.lastMeasuresOf(i))
-                       : -1.0;  // not eligible
+        const std::vector<SampleMeasure> measures = fitness_.lastMeasuresOf(i);
+        share[i] = fitness[i] >= kFinalFitnessShare * fittest ? shareReadAsClass(measures)
+                                                              : -1.0;  // not eligible
+        blobs[i] = priors_ != nullptr && share[i] >= 0 ? countInkBlobs(measures, *priors_) : 0;
     }
     const bool byReading = *std::max_element(share.begin(), share.end()) >= 0.5;
     std::size_t best = 0;
     for (std::size_t i = 1; i < candidates.size(); ++i) {
-        const bool better = byReading ? share[i] > share[best] ||
-                                            (share[i] == share[best] && fitness[i] > fitness[best])
-                                      : fitness[i] > fitness[best];
+        const bool cleaner =
+            byReading && share[i] >= 0 && share[best] >= 0 && (blobs[i] == 0) != (blobs[best] == 0);
+        const bool better = cleaner     ? blobs[i] == 0
+                            : byReading ? share[i] > share[best] || (share[i] == share[best] &&
+                                                                     fitness[i] > fitness[best])
+                                        : fitness[i] > fitness[best];
         if (better) {
             best = i;
         }
@@ -205,13 +214,15 @@ void StrokeLearner::selectFinalModel(DeLogLine& line) {
     line.evaluations = p.evaluations;
     const std::vector<GrayImage> samples = fitness_.lastSamplesOf(best);
     fitness_.setBestSamples({samples.begin(), samples.begin() + state_.settings.samples});
-    selectStyleVariants(styleOfSamples(fitness_.lastMeasuresOf(best)), fitness[best]);
+    selectStyleVariants(styleOfSamples(fitness_.lastMeasuresOf(best)), fitness[best],
+                        priors_ != nullptr ? meanShapeFidelity(samples, *priors_) : 0.0);
 }
 
 // The archive's elites are scored from l noisy samples at whatever generation met them, the
 // model from 25: the candidates (other styles, their recorded fitness within reach of the
 // model's) are re-scored from 25 fresh samples before any is chosen.
-void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness) {
+void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness,
+                                        double modelFidelity) {
     constexpr std::size_t kCandidates = 16;
     constexpr double kRecordedShare = 0.7;
     if (priors_ == nullptr) {
@@ -240,12 +251,17 @@ void StrokeLearner::selectStyleVariants(const StrokeStyle& modelStyle, double mo
         // A variant must still be the class sample by sample, not only on average: at least
         // kStyleVariantRecognised of its samples read as the class by the classifier and as
         // many inside the real strokes' true-scale size (a short stroke pressed into a blob is
-        // read as 短撇 more often than a reader would).
+        // read as 短撇 more often than a reader would), no blob among them, and its shapes as
+        // close to real strokes' as the model's or the round pen's, whichever is lower: every
+        // gate the model passes. Fewer variants rather than a bad one.
+        const double fidelityGate = std::min(modelFidelity, priors_->brushwork.roundPenFidelity);
         std::vector<StyleElite> recognised;
         for (std::size_t i = 0; i < pool.size(); ++i) {
             const std::vector<SampleMeasure> measures = fitness_.lastMeasuresOf(i);
             if (shareReadAsClass(measures) >= kStyleVariantRecognised &&
-                shareInTrueSize(measures, *priors_) >= kStyleVariantRecognised) {
+                shareInTrueSize(measures, *priors_) >= kStyleVariantRecognised &&
+                countInkBlobs(measures, *priors_) == 0 &&
+                meanShapeFidelity(fitness_.lastSamplesOf(i), *priors_) >= fidelityGate) {
                 recognised.push_back(
                     {pool[i].cell, fitness[i], styleOfSamples(measures), pool[i].model});
             }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 #include <atomic>
@@ -138,7 +139,8 @@ class StrokeLearner {
   private:
     void recordStages();
     void selectFinalModel(DeLogLine& line);
-    void selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness);
+    void selectStyleVariants(const StrokeStyle& modelStyle, double modelFitness,
+                             double modelFidelity);
 
     LearnState state_;
     StrokeFitness fitness_;

@@ -196,12 +196,13 @@ TEST(ClassFitness, EachIngredientLowersAPoorSample) {
                        (0.5 * (priors.aspectLow + priors.aspectHigh));
     good.inkWidthMm = 0.5 * (priors.lengthLowMm + priors.lengthHighMm);
     good.strokeWidthMm = 0.5 * (priors.widthLowMm + priors.widthHighMm);
+    good.widthProfileMm = priors.brushwork.widthBand.median;  // the real strokes' brushwork
     const double best = classSampleQuality(good, priors);
     EXPECT_NEAR(best, 0.9, 1e-9);
     good.peakWidthMm = 0.8 * priors.peakWidthHighMm;
     good.turning = 0.1;
     SampleMeasure rejected = good, scrubbed = good, backwards = good, huge = good, blob = good,
-                  curled = good;
+                  curled = good, lifted = good;
     blob.peakWidthMm = 2.5 * priors.peakWidthHighMm;         // a stroke ending in a blot
     curled.turning = 3 * std::max(priors.turningHigh, 1.6);  // a wavy bar, a curled end
     rejected.classProbability = 0;
@@ -209,7 +210,10 @@ TEST(ClassFitness, EachIngredientLowersAPoorSample) {
     backwards.direction = 0;
     huge.inkWidthMm *= 4;
     huge.inkHeightMm *= 4;
-    for (const SampleMeasure& poor : {rejected, scrubbed, backwards, huge, blob, curled}) {
+    for (double& w : lifted.widthProfileMm) {  // a hairline: the brush barely on the paper
+        w *= 0.2;
+    }
+    for (const SampleMeasure& poor : {rejected, scrubbed, backwards, huge, blob, curled, lifted}) {
         EXPECT_LT(classSampleQuality(poor, priors), 0.5 * best);
     }
     // Variety: samples that all look alike lose part of their fitness.
