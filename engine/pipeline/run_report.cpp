@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "pipeline/run_report.h"
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "plot/box_plot.h"
 #include "plot/fitness_plot.h"
 #include "plot/mean_path_plot.h"
+#include "plot/width_profile_plot.h"
 
 namespace calligraphy {
 
@@ -122,6 +124,21 @@ GrayImage learnedStyleSheet(const ClassRunResult& result, std::size_t shown, boo
                       inkOnPaper);
 }
 
+WidthProfilePanel widthPanel(const ClassRunResult& result) {
+    const LearningQuality& q = result.quality;
+    WidthProfilePanel panel;
+    panel.title = id(result) + ": width along the stroke";
+    for (int k = 0; k < kWidthStations; ++k) {
+        const auto s = static_cast<std::size_t>(k);
+        panel.fractions.push_back(widthStationFraction(k));
+        panel.realLow.push_back(q.realWidthBand.low[s]);
+        panel.realMedian.push_back(q.realWidthBand.median[s]);
+        panel.realHigh.push_back(q.realWidthBand.high[s]);
+        panel.learnt.push_back(q.galleryWidthMm[s]);
+    }
+    return panel;
+}
+
 void makeFigures(const RunResults& results, Figures& figures) {
     const bool ink = results.config.report.inkOnPaper;
     std::vector<BoxPlotPanel> boxes;
@@ -157,6 +174,9 @@ void makeFigures(const RunResults& results, Figures& figures) {
             figures.add("fig11_" + id(result) + ".png", learnedStyleSheet(result, shown, ink));
         } else if (!result.styles.empty()) {
             figures.add("fig11_" + id(result) + ".png", styleSheet(result, ink));
+        }
+        if (result.quality.realWidthBand.measured && result.quality.widthAgreement >= 0) {
+            figures.add("width_" + id(result) + ".png", renderWidthProfilePlot(widthPanel(result)));
         }
         if (result.meanPath.points.size() >= 2) {
             figures.add("path_" + id(result) + ".png",
@@ -367,6 +387,19 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         }
     }
     html << "</div>\n<div class=\"row\">";
+    if (figures.has("width_" + name + ".png")) {
+        html << "<figure>" << figures.img("width_" + name + ".png", name + " width profile")
+             << "<figcaption><b>Brushwork: the width along the stroke.</b> The brush's width "
+                "at sixteen places from the stroke's start to its end, the gallery's median "
+                "(vermilion), against the class's real strokes at true scale: their 10–90 % band "
+                "and median. The entry press, the body and the ending are where real strokes "
+                "have them at "
+             << fixed(r.quality.widthAgreement * 100, 0)
+             << " % of the places (a real stroke: " << fixed(r.quality.realWidthAgreement * 100, 0)
+             << " %). Shape fidelity " << fixed(r.quality.shapeFidelity, 2)
+             << " against the round pen's " << fixed(r.quality.roundPenFidelity, 2) << "; "
+             << r.quality.blobSamples << " blob(s) in the gallery.</figcaption></figure>";
+    }
     if (figures.has("fig8_" + name + ".png")) {
         html << "<figure>" << figures.img("fig8_" + name + ".png", name + " fitness")
              << "<figcaption><b>Fitness per generation (cf. Fig. 8).</b> How well the "
@@ -611,7 +644,7 @@ std::string runSummaryJson(const RunResults& results) {
     if (!results.characters.note.empty()) {
         summary["characters_note"] = results.characters.note;
     }
-    if (!failures.empty()) {  // absent when every class finished, as before issue 14
+    if (!failures.empty()) {  // absent when every class finished, as in earlier reports
         summary["failures"] = failures;
     }
     return summary.dump(2) + "\n";
