@@ -121,13 +121,14 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
         embedded += html.compare(at + 5, 22, "data:image/png;base64,") == 0 ? 1 : 0;
     }
     EXPECT_EQ(sources, embedded);
-    // Fig. 6, 7, 8 overviews + seven figures per class (Fig. 6, 7, 8, 10, 11, the mean path,
-    // the render) + the three sheets of whole characters.
-    EXPECT_EQ(embedded, 3 + 7 * 9 + 3);
+    // Fig. 6, 7, 8 overviews + eight figures per class (Fig. 6, 7, 8, 10, 11, the width along
+    // the stroke, the mean path, the render) + the three sheets of whole characters.
+    EXPECT_EQ(embedded, 3 + 8 * 9 + 3);
     EXPECT_TRUE(contains(html, "横折钩"));
     EXPECT_TRUE(contains(html, "horizontal, fold and hook"));
 
-    for (const char* name : {"fig6_verification.png", "fig7_stages.png", "fig8_fitness.png"}) {
+    for (const char* name :
+         {"fig6_verification.png", "fig7_stages.png", "fig8_fitness.png", "width_heng.png"}) {
         EXPECT_GT(fs::file_size(out / "figures" / name), 1000u) << name;
     }
     const nlohmann::json json = summary(out);
@@ -158,6 +159,15 @@ TEST(BatchRun, WritesTheReportEveryFigureAndASaneSummary) {
         const double recognised = c["gallery"]["recognised_as_class"];
         EXPECT_GE(recognised, 0.0);
         EXPECT_LE(recognised, 1.0);
+        // The brushwork beside the round pen's: fractions, a count of the 25 samples.
+        for (const char* fraction :
+             {"shape_fidelity", "width_profile_agreement", "real_width_profile_agreement"}) {
+            EXPECT_GE(c["gallery"][fraction].get<double>(), 0.0) << id << " " << fraction;
+            EXPECT_LE(c["gallery"][fraction].get<double>(), 1.0) << id << " " << fraction;
+        }
+        EXPECT_GT(c["gallery"]["round_pen_fidelity"].get<double>(), 0.3) << id;
+        EXPECT_GE(c["gallery"]["blob_samples"].get<int>(), 0) << id;
+        EXPECT_LE(c["gallery"]["blob_samples"].get<int>(), 25) << id;
         EXPECT_EQ(
             c["gallery"]["style_sizes"][0].get<int>() + c["gallery"]["style_sizes"][1].get<int>(),
             25);
