@@ -5,29 +5,8 @@
 
 #include "characters/em_square.h"
 #include "characters/round_pen.h"
-#include "grading/quiz_check.h"
-#include "trajectory/smooth_path.h"
 
 namespace calligraphy {
-
-namespace {
-
-// The quiz check of a placed stroke: its path as the writer draws it (the spline through its
-// points, in font units) against the stroke's median, later strokes included.
-grading::QuizCheck quizCheckOf(const StrokeTrajectory& placed, const CharacterRecord& record,
-                               std::size_t stroke) {
-    const SmoothPath path(orderedPoints(placed));
-    constexpr int kPathSamples = 64;
-    grading::Path written;
-    for (int i = 0; i < kPathSamples; ++i) {
-        const TrajectoryPoint p = path.at(path.length() * i / (kPathSamples - 1));
-        const PlanePoint font = fontUnitsOf({p.x, p.y});
-        written.push_back({font.x, font.y});
-    }
-    return grading::checkPathAgainstMedian(written, record, static_cast<int>(stroke));
-}
-
-}  // namespace
 
 bool CharacterMeasure::quizAccepted() const {
     return std::all_of(strokes.begin(), strokes.end(),
@@ -62,14 +41,8 @@ EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t
         stroke.fitResidual = composed.placed.fitResidual;
         stroke.ink =
             compareInk(result.written.strokeInk[s], strokeOutlineImage(record.strokes[s], pixels));
-        if (record.strokes[s].median.size() >= 2) {
-            const grading::QuizCheck quiz = quizCheckOf(composed.placed.trajectory, record, s);
-            stroke.quizAccepted = quiz.accepted;
-            stroke.quizProblem = std::string(grading::quizProblemId(quiz.problem));
-        } else {
-            stroke.quizAccepted = true;  // a dot without a median: nothing to check against
-            stroke.quizProblem = "none";
-        }
+        stroke.quizProblem = placedQuizProblem(composed.placed.trajectory, record, s);
+        stroke.quizAccepted = stroke.quizProblem == "none";
         measure.strokes.push_back(stroke);
     }
     return result;

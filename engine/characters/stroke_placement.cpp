@@ -7,10 +7,29 @@
 #include <stdexcept>
 
 #include "characters/em_square.h"
+#include "grading/quiz_check.h"
 #include "robot/brush.h"
 #include "trajectory/smooth_path.h"
 
 namespace calligraphy {
+
+std::string placedQuizProblem(const StrokeTrajectory& placed, const CharacterRecord& character,
+                              std::size_t stroke) {
+    if (character.strokes.at(stroke).median.size() < 2) {
+        return "none";  // a dot without a median: nothing to check against
+    }
+    constexpr int kPathSamples = 64;
+    const SmoothPath path(orderedPoints(placed));
+    grading::Path written;
+    for (int i = 0; i < kPathSamples; ++i) {
+        const TrajectoryPoint p = path.at(path.length() * i / (kPathSamples - 1));
+        const PlanePoint font = fontUnitsOf({p.x, p.y});
+        written.push_back({font.x, font.y});
+    }
+    const grading::QuizCheck check =
+        grading::checkPathAgainstMedian(written, character, static_cast<int>(stroke));
+    return std::string(grading::quizProblemId(check.problem));
+}
 
 double pressureForHalfWidth(double halfWidthUnits, const WritingSetup& setup) {
     const double radiusMm = halfWidthUnits * setup.mapping.gamma / kEmUnits;

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "characters/outline_width.h"
 #include "characters/procrustes.h"
 #include "robot/writing_setup.h"
+#include "strokes/stroke_dataset.h"
 #include "trajectory/stroke_trajectory.h"
 
 namespace calligraphy {
@@ -63,6 +65,13 @@ struct PlacedTrajectory {
 /// std::invalid_argument for a model of fewer than 2 points or an empty profile.
 PlacedTrajectory placeStroke(const std::vector<TrajectoryPoint>& model, const WidthProfile& profile,
                              const WritingSetup& setup, const PlacementSettings& settings = {});
+
+/// The stroke-order quiz check (grading/quiz_check.h) of a placed stroke — its path as the
+/// writer draws it, the spline through its points, in font units — against stroke `stroke` of
+/// `character` and its later strokes: the id of the first rule it fails, "none" when it is
+/// still written as that stroke (a stroke without a median counts as accepted).
+std::string placedQuizProblem(const StrokeTrajectory& placed, const CharacterRecord& character,
+                              std::size_t stroke);
 
 /// The pressure at which the set-up's brush lays a belly `halfWidthUnits` font units wide in its
 /// character box (γ mm for the em box's 1024 units), clamped to [0, 5].

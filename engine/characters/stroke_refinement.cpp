@@ -199,8 +199,18 @@ std::vector<StrokeRefinement> refineCharacter(const CharacterRecord& record,
         const GrayImage outline = strokeOutlineImage(record.strokes.at(s), settings.pixels);
         const std::uint64_t strokeSeed =
             mix64((static_cast<std::uint64_t>(record.codepoint) << 16) | s);
-        results.push_back(
-            refinePlacedStroke(composed.strokes[s].placed, outline, setup, settings, strokeSeed));
+        // The image loss alone bends a stroke into whatever fills the outline (a zigzag, a
+        // scribble, two strokes in one): a refinement is kept only while the stroke is still
+        // written as its stroke, by the same quiz check a student's stroke is held to.
+        PlacedTrajectory& placed = composed.strokes[s].placed;
+        const PlacedTrajectory before = placed;
+        StrokeRefinement result = refinePlacedStroke(placed, outline, setup, settings, strokeSeed);
+        if (placedQuizProblem(placed.trajectory, record, s) != "none" &&
+            placedQuizProblem(before.trajectory, record, s) == "none") {
+            placed = before;
+            result.iouAfter = result.iouBefore;
+        }
+        results.push_back(result);
     }
     return results;
 }

@@ -72,6 +72,17 @@ TEST(StrokeRefinement, EveryStrokeOfACharacterIsAtLeastAsGoodAndTheCharacterBett
     const std::vector<StrokeRefinement> results =
         refineCharacter(*yong.record, yong.character, setup, settings);
     ASSERT_EQ(results.size(), yong.record->strokes.size());
+    // Every stroke the placement wrote as its stroke is still written as it, refined.
+    const Composed placed = composedYong(setup);
+    for (std::size_t s = 0; s < results.size(); ++s) {
+        if (placedQuizProblem(placed.character.strokes[s].placed.trajectory, *yong.record, s) ==
+            "none") {
+            EXPECT_EQ(
+                placedQuizProblem(yong.character.strokes[s].placed.trajectory, *yong.record, s),
+                "none")
+                << s;
+        }
+    }
     double before = 0, after = 0;
     for (const StrokeRefinement& r : results) {
         EXPECT_GE(r.iouAfter, r.iouBefore);
@@ -104,7 +115,9 @@ TEST(StrokeRefinement, TheSameSeedRefinesTheSameWay) {
     for (std::size_t s = 0; s < first.character.strokes.size(); ++s) {
         const auto& a = first.character.strokes[s].placed.trajectory.points;
         const auto& b = second.character.strokes[s].placed.trajectory.points;
-        ASSERT_EQ(a.size(), 9u);
+        // Refined (resampled to 9 points), or the placement kept where the refinement stopped
+        // being the stroke.
+        ASSERT_TRUE(a.size() == 9u || a.size() == 6u) << a.size();
         ASSERT_EQ(a.size(), b.size());
         for (std::size_t t = 0; t < a.size(); ++t) {
             EXPECT_EQ(a[t].x, b[t].x);
