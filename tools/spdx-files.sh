@@ -20,10 +20,13 @@ spdx_header() {
   esac
 }
 
+# Without a subshell or a process per file (the check reads some 650 files).
 spdx_has_header() {
-  local header first second
-  header=$(spdx_header "$1")
-  first=$(sed -n 1p "$1")
-  second=$(sed -n 2p "$1")
+  local header first="" second=""
+  case "$1" in
+    *.cpp | *.h | *.js) header="// $SPDX_LICENCE" ;;
+    *) header="# $SPDX_LICENCE" ;;
+  esac
+  { IFS= read -r first || true; IFS= read -r second || true; } <"$1"
   [[ "$first" == "$header" ]] || [[ "$first" == '#!'* && "$second" == "$header" ]]
 }
