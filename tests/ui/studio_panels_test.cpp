@@ -354,12 +354,16 @@ TEST(StudioPanelsTest, CharactersPanelWritesTextBesideTheGlyphAndTheArmWritesIt)
     EXPECT_TRUE(panel.figuresLabel()->text().contains(QStringLiteral("IoU 0.")));
     const double placed = panel.written()->characters[0].measure.written.iou;
 
-    // Refined: every stroke bent towards the glyph, the character closer to it.
+    // Refined: each stroke bent towards the glyph where it stays its stroke (the quiz check),
+    // the character no further from the glyph than placed; every stroke still accepted.
     panel.refineBox()->setChecked(true);
     panel.writeButton()->click();
     ASSERT_TRUE(
         QTest::qWaitFor([&] { return panel.written() && panel.written()->request.refine; }, kWait));
-    EXPECT_GT(panel.written()->characters[0].measure.written.iou, placed);
+    EXPECT_GE(panel.written()->characters[0].measure.written.iou, placed - 1e-9);
+    for (const StrokeMeasure& stroke : panel.written()->characters[0].measure.strokes) {
+        EXPECT_TRUE(stroke.quizAccepted) << stroke.quizProblem;
+    }
 
     // Watch: the 3D arm panel plays the whole character, pen-up travel included.
     panel.characterList()->setCurrentRow(0);
