@@ -9,6 +9,7 @@ calligraphy_engine_module(SOURCES
   folder_lock.cpp
   image_grid.cpp
   json_reading.cpp
+  json_section_reader.cpp
   statistics.cpp
   parallel.cpp
   process_identity.cpp
@@ -16,6 +17,6 @@ calligraphy_engine_module(SOURCES
   sealed_file.cpp
   setting.cpp
   settings_table.cpp
-  PRIVATE_HEADERS json_reading.h opencv_image.h
+  PRIVATE_HEADERS json_reading.h json_section_reader.h opencv_image.h setting_field_json.h
 )
 target_link_libraries(calligraphy_core PUBLIC Threads::Threads PRIVATE ZLIB::ZLIB)

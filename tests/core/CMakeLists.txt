@@ -18,3 +18,4 @@ calligraphy_add_test(NAME folder_lock_test LABELS unit SOURCES folder_lock_test.
 calligraphy_add_test(NAME byte_stream_test LABELS unit SOURCES byte_stream_test.cpp LIBS calligraphy_engine ZLIB::ZLIB)
 calligraphy_add_test(NAME file_bundle_test LABELS unit SOURCES file_bundle_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME process_scratch_test LABELS unit SOURCES process_scratch_test.cpp LIBS calligraphy_engine)
+calligraphy_add_test(NAME json_section_reader_test LABELS unit SOURCES json_section_reader_test.cpp LIBS calligraphy_engine nlohmann_json::nlohmann_json)
