@@ -10,6 +10,7 @@ calligraphy_engine_module(SOURCES
   learning_run_folder.cpp
   median_table.cpp
   model_gallery.cpp
+  model_json_values.cpp
   stroke_fitness.cpp
   stroke_learner.cpp
   stroke_priors.cpp
@@ -22,6 +23,7 @@ calligraphy_engine_module(SOURCES
   test_problems.cpp
   trajectory_model.cpp
   PUBLIC core evaluation robot strokes trajectory PRIVATE io
+  PRIVATE_HEADERS model_json_values.h
 )
 target_link_libraries(calligraphy_learning PRIVATE nlohmann_json::nlohmann_json)
 # The class fitness measures every written sample here (distances between paths): without

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <sstream>
 
 #include "core/byte_stream.h"
 #include "core/errors.h"
 #include "core/sealed_file.h"
 #include "core/settings_table.h"
 #include "evaluation/autoencoder.h"
+#include "learning/stroke_style.h"
 #include "learning/trajectory_model.h"
 
 namespace calligraphy {
@@ -25,6 +27,8 @@ constexpr std::uint32_t kVersionWithoutStyles = 2;
 constexpr std::uint32_t kVersionWithoutIslands = 3;
 // Version 1's bare magic, recognised to say what it is.
 constexpr char kVersion1Magic[8] = {'C', 'S', 'L', 'E', 'A', 'R', 'N', '\n'};
+
+constexpr double kPi = 3.14159265358979323846;
 
 // A generation count or number within one (the population's, a history line's) is bounded
 // by G's range.
@@ -55,6 +59,16 @@ double getFinite(ByteReader& in, const std::string& what) {
     const double value = in.f64();
     if (!std::isfinite(value)) {
         in.fail("has a non-finite " + what);
+    }
+    return value;
+}
+// A value within what it means (learning/stroke_style.h): a style of 1e308 mm is no style.
+double getWithin(ByteReader& in, double low, double high, const std::string& what) {
+    const double value = getFinite(in, what);
+    if (value < low || value > high) {
+        std::ostringstream range;
+        range << "[" << low << ", " << high << "]";
+        in.fail("has a " + what + " of " + std::to_string(value) + ", outside " + range.str());
     }
     return value;
 }
@@ -150,9 +164,9 @@ std::vector<StyleElite> getElites(ByteReader& in, std::size_t limit, const DeBou
                     std::to_string(elite.cell) + ")");
         }
         elite.fitness = getFinite(in, "style fitness");
-        elite.style.lengthMm = getFinite(in, "style length");
-        elite.style.widthMm = getFinite(in, "style width");
-        elite.style.slant = getFinite(in, "style slant");
+        elite.style.lengthMm = getWithin(in, 0, kMaxStyleLengthMm, "style length (mm)");
+        elite.style.widthMm = getWithin(in, 0, kMaxStyleWidthMm, "style width (mm)");
+        elite.style.slant = getWithin(in, -kPi, kPi, "style slant (rad)");
         elite.model = getVector(in, d, "style model");
         checkInBounds(in, elite.model, bounds, std::string(what) + " " + std::to_string(i + 1));
     }

@@ -5,8 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/csv_number.h"
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "core/settings_table.h"
+#include "learning/model_json_values.h"
 #include "learning/path_genome.h"
 #include "learning/stroke_learner.h"
 
@@ -17,38 +20,24 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const json& member(const json& document, const char* key, const std::string& where) {
-    if (!document.contains(key)) {
-        throw InputError(where + ": missing \"" + key + "\"");
-    }
-    return document[key];
-}
+// How far a path model's mean path may leave the stroke box (of its side): a learnt model's
+// mean may stray a little past an edge (its samples are clamped there as they are written);
+// a quarter of the box beyond it is no stroke the learner found.
+constexpr double kMeanPathMargin = 0.25;
 
-template <typename Value>
-Value typed(const json& document, const char* key, const std::string& where, const char* expected) {
-    const json& value = member(document, key, where);
-    const bool ok = std::is_same_v<Value, std::string> ? value.is_string()
-                    : std::is_integral_v<Value>        ? value.is_number_integer()
-                                                       : value.is_number();
-    if (!ok) {
-        throw InputError(where + ": \"" + key + "\" must be " + expected);
-    }
-    return value.get<Value>();
-}
-
-std::vector<TrajectoryPoint> pointList(const json& document, const char* key,
-                                       const std::string& where, int points) {
-    const json& list = member(document, key, where);
-    if (!list.is_array() || static_cast<int>(list.size()) != points) {
-        throw InputError(where + ": \"" + key + "\" must be an array of " + std::to_string(points) +
-                         " [x, y, pressure]");
+std::vector<TrajectoryPoint> pointList(const ModelJsonValues& values, const char* key,
+                                       std::size_t points) {
+    const json& list = values.member(key);
+    if (!list.is_array() || list.size() != points) {
+        throw InputError(values.where() + ": \"" + key + "\" must be an array of " +
+                         std::to_string(points) + " [x, y, pressure]");
     }
     std::vector<TrajectoryPoint> result;
     for (std::size_t i = 0; i < list.size(); ++i) {
         const json& point = list[i];
         if (!point.is_array() || point.size() != 3 || !point[0].is_number() ||
             !point[1].is_number() || !point[2].is_number()) {
-            throw InputError(where + ": \"" + key + "\" entry " + std::to_string(i + 1) +
+            throw InputError(values.where() + ": \"" + key + "\" entry " + std::to_string(i + 1) +
                              " is not [x, y, pressure] of three numbers");
         }
         result.push_back({point[0].get<double>(), point[1].get<double>(), point[2].get<double>()});
@@ -56,10 +45,28 @@ std::vector<TrajectoryPoint> pointList(const json& document, const char* key,
     return result;
 }
 
-// A path model's genome (learning/path_genome.h): 6T finite numbers inside its bounds; the
-// means and spreads shown beside it are derived from it again, so they cannot disagree.
-TrajectoryModel pathModel(const json& document, const std::string& where, int points) {
-    const json& list = member(document, "genome", where);
+// A free-points model's spreads within the trajectory model's bounds (σ of x and y at most
+// kMaxCoordinateSpread, of pressure kMaxPressureSpread): samples are drawn from them.
+void checkSpread(const std::vector<TrajectoryPoint>& spread, const std::string& where) {
+    for (std::size_t t = 0; t < spread.size(); ++t) {
+        const TrajectoryPoint& s = spread[t];
+        if (!(s.x >= 0 && s.x <= kMaxCoordinateSpread && s.y >= 0 && s.y <= kMaxCoordinateSpread &&
+              s.pressure >= 0 && s.pressure <= kMaxPressureSpread)) {
+            throw InputError(where + ": \"spread\" entry " + std::to_string(t + 1) +
+                             " is outside the model's bounds (x and y in [0, " +
+                             std::to_string(kMaxCoordinateSpread).substr(0, 4) +
+                             "], pressure in [0, " +
+                             std::to_string(kMaxPressureSpread).substr(0, 3) + "])");
+        }
+    }
+}
+
+// A path model's genome (learning/path_genome.h): 6T finite numbers inside its bounds, whose
+// mean path stays near the stroke box; the means and spreads shown beside it are derived from
+// it again, so they cannot disagree.
+TrajectoryModel pathModel(const ModelJsonValues& values, int points) {
+    const std::string& where = values.where();
+    const json& list = values.member("genome");
     const DeBounds bounds = pathGenomeBounds(points);
     if (!list.is_array() || list.size() != bounds.lower.size()) {
         throw InputError(where + ": \"genome\" must be an array of " +
@@ -75,15 +82,28 @@ TrajectoryModel pathModel(const json& document, const std::string& where, int po
         }
         genome.push_back(value);
     }
+    // Each step may be a box long, so steps in one direction walk far out of the box, and
+    // decoding would clamp that path onto its edge: a different stroke, silently.
+    const std::vector<TrajectoryPoint> path = pathGenomePoints(genome, 0, points);
+    for (std::size_t t = 0; t < path.size(); ++t) {
+        const double x = path[t].x, y = path[t].y;
+        if (x < -kMeanPathMargin || x > 1 + kMeanPathMargin || y < -kMeanPathMargin ||
+            y > 1 + kMeanPathMargin) {
+            throw InputError(where + ": \"genome\": its mean path's point " +
+                             std::to_string(t + 1) + " (" + formatFixed(x, 2) + ", " +
+                             formatFixed(y, 2) +
+                             ") lies outside the stroke box (x and y within [-0.25, 1.25])");
+        }
+    }
     return decodeTrajectoryModel(genome, TrajectoryEncoding::Path);
 }
 
 template <typename Parse>
-auto named(const std::string& where, const char* key, Parse parse) {
+auto named(const ModelJsonValues& values, const char* key, Parse parse) {
     try {
-        return parse();
+        return parse(values.string(key));
     } catch (const InputError& error) {
-        throw InputError(where + ": \"" + key + "\": " + error.what());
+        throw InputError(values.where() + ": \"" + key + "\": " + error.what());
     }
 }
 
@@ -95,55 +115,48 @@ LearnedModel parseLearnedModelJson(const std::string& text, const std::string& w
         throw InputError(
             where + ": not a learned model (\"format\" must be \"calligraphy-trajectory-model\")");
     }
-    if (typed<int>(document, "version", where, "an integer") != 1) {
+    const ModelJsonValues values(document, where);
+    if (!values.member("version").is_number_integer() ||
+        values.member("version").get<std::int64_t>() != 1) {
         throw InputError(where + ": unsupported model format version (this build reads 1)");
     }
     LearnedModel learned;
-    const std::string id = typed<std::string>(document, "class", where, "a class id");
+    const std::string id = values.string("class");
     const auto stroke = strokeClassFromId(id);
     if (!stroke) {
         throw InputError(where + ": unknown stroke class '" + id + "'");
     }
     learned.stroke = *stroke;
-    learned.order = named(where, "order", [&] {
-        return pointOrderFromName(typed<std::string>(document, "order", where, "a string"));
-    });
-    learned.writer = named(where, "writer", [&] {
-        return writerKindFromName(typed<std::string>(document, "writer", where, "a string"));
-    });
-    const int points = typed<int>(document, "points", where, "an integer");
-    if (points < 2) {
-        throw InputError(where + ": \"points\" must be at least 2");
-    }
-    learned.model.mean = pointList(document, "mean", where, points);
-    learned.model.spread = pointList(document, "spread", where, points);
+    learned.order = named(values, "order", pointOrderFromName);
+    learned.writer = named(values, "writer", writerKindFromName);
+    // Every setting within what `learn` accepts (core/settings_table.h), read as 64 bits first.
+    const auto points = static_cast<int>(values.integer("points", settings::kPoints));
+    learned.model.mean = pointList(values, "mean", static_cast<std::size_t>(points));
+    learned.model.spread = pointList(values, "spread", static_cast<std::size_t>(points));
+    checkSpread(learned.model.spread, where);
     if (document.contains("encoding")) {
-        const TrajectoryEncoding encoding = named(where, "encoding", [&] {
-            return trajectoryEncodingFromName(
-                typed<std::string>(document, "encoding", where, "a string"));
-        });
-        if (encoding == TrajectoryEncoding::Path) {
-            learned.model = pathModel(document, where, points);
+        if (named(values, "encoding", trajectoryEncodingFromName) == TrajectoryEncoding::Path) {
+            learned.model = pathModel(values, points);
         }
     }
-    learned.fitness = typed<double>(document, "fitness", where, "a number");
-    learned.foundAtGeneration = typed<int>(document, "found_at_generation", where, "an integer");
-    learned.generations = typed<int>(document, "generations", where, "an integer");
-    learned.populationSize = typed<int>(document, "population", where, "an integer");
+    learned.fitness = values.finite("fitness");
+    learned.generations =
+        static_cast<int>(values.integer("generations", 0, settings::kGenerations.integerMaximum));
+    learned.foundAtGeneration =
+        static_cast<int>(values.integer("found_at_generation", 0, learned.generations));
+    learned.populationSize = static_cast<int>(values.integer("population", settings::kPopulation));
     if (document.contains("islands")) {
-        learned.islands = typed<int>(document, "islands", where, "an integer");
-        if (learned.islands < 1) {
-            throw InputError(where + ": \"islands\" must be at least 1");
-        }
+        learned.islands = static_cast<int>(values.integer("islands", settings::kIslands));
     }
-    learned.samples = typed<int>(document, "samples", where, "an integer");
-    learned.F = typed<double>(document, "F", where, "a number");
-    learned.Cr = typed<double>(document, "Cr", where, "a number");
-    learned.seed = typed<std::uint64_t>(document, "seed", where, "an integer");
-    named(where, "mean", [&] {
+    learned.samples = static_cast<int>(values.integer("samples", settings::kSamples));
+    learned.F = values.number("F", settings::kF);
+    learned.Cr = values.number("Cr", settings::kCr);
+    learned.seed = static_cast<std::uint64_t>(values.integer("seed", settings::kSeed));
+    try {
         validateTrajectory(meanTrajectory(learned));
-        return 0;
-    });
+    } catch (const InputError& error) {
+        throw InputError(where + ": \"mean\": " + error.what());
+    }
     return learned;
 }
 

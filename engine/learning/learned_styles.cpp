@@ -12,6 +12,7 @@
 #include "core/json_reading.h"
 #include "io/image_file.h"
 #include "learning/learning_run_folder.h"
+#include "learning/model_json_values.h"
 
 namespace calligraphy {
 
@@ -101,33 +102,27 @@ std::vector<LearnedStyle> readLearnedStyles(const fs::path& folder) {
                          "\"calligraphy-styles\")");
     }
     std::vector<LearnedStyle> styles;
-    try {
-        const auto& list = json.at("styles");
-        if (!list.is_array() || list.size() > kMaxStyleVariants + 1) {
-            throw InputError(file.string() + ": \"styles\" must be a list of at most " +
-                             std::to_string(kMaxStyleVariants + 1) + " styles");
+    const auto found = json.find("styles");
+    if (found == json.end() || !found->is_array() || found->size() > kMaxStyleVariants + 1) {
+        throw InputError(file.string() + ": \"styles\" must be a list of at most " +
+                         std::to_string(kMaxStyleVariants + 1) + " styles");
+    }
+    for (std::size_t k = 0; k < found->size(); ++k) {
+        // Each value within what it means (learning/stroke_style.h), or the file is damaged.
+        const ModelJsonValues values((*found)[k],
+                                     file.string() + ": style " + std::to_string(k + 1));
+        LearnedStyle style;
+        style.style.lengthMm = values.number("length_mm", 0, kMaxStyleLengthMm);
+        style.style.widthMm = values.number("width_mm", 0, kMaxStyleWidthMm);
+        style.style.slant = values.number("slant_deg", -180, 180) / kDegrees;
+        style.fitness = values.finite("fitness");
+        style.recognised = values.number("recognised_as_class", 0, 1);
+        const auto count = values.integer("samples", 0, kStyleSamples);
+        for (std::int64_t i = 0; i < count; ++i) {
+            style.samples.push_back(
+                readGrayImageFile(styleFolder(folder, k) / numberedPng(static_cast<int>(i), 2)));
         }
-        for (std::size_t k = 0; k < list.size(); ++k) {
-            LearnedStyle style;
-            style.style.lengthMm = list[k].at("length_mm").get<double>();
-            style.style.widthMm = list[k].at("width_mm").get<double>();
-            style.style.slant = list[k].at("slant_deg").get<double>() / kDegrees;
-            style.fitness = list[k].at("fitness").get<double>();
-            style.recognised = list[k].at("recognised_as_class").get<double>();
-            const auto count = list[k].at("samples").get<int>();
-            if (count < 0 || count > kStyleSamples) {
-                throw InputError(file.string() + ": style " + std::to_string(k + 1) + " has " +
-                                 std::to_string(count) + " samples (at most " +
-                                 std::to_string(kStyleSamples) + ")");
-            }
-            for (int i = 0; i < count; ++i) {
-                style.samples.push_back(
-                    readGrayImageFile(styleFolder(folder, k) / numberedPng(i, 2)));
-            }
-            styles.push_back(std::move(style));
-        }
-    } catch (const nlohmann::json::exception& error) {
-        throw InputError(file.string() + ": not a run's styles.json (" + error.what() + ")");
+        styles.push_back(std::move(style));
     }
     return styles;
 }

@@ -19,6 +19,12 @@ struct StrokeStyle {
     double slant = 0;     ///< heading of the chord from the path's start to its end, rad (y up)
 };
 
+/// What a style can be at all, so that a file holding one outside is refused as damaged: a
+/// stroke at most a metre long (beyond any board an arm of the studio reaches), a brush mark at
+/// most 100 mm wide (beyond any brush), a heading in [−π, π] (atan2's range).
+inline constexpr double kMaxStyleLengthMm = 1000;
+inline constexpr double kMaxStyleWidthMm = 100;
+
 /// Heading of the chord from a shape's first point to its last, rad (StrokeStyle::slant).
 double chordHeading(const PathShape& shape);
 

@@ -303,3 +303,20 @@ TEST(LearnCheckpoint, CarriesTheIslandsAndReadsVersionThree) {
     EXPECT_EQ(v3.population.members, plain.population.members);
     EXPECT_EQ(encodeCheckpoint(v3), encodeCheckpoint(plain));
 }
+
+// A style is a length, a width and a heading a stroke can have (learning/stroke_style.h): a
+// finite 1e308 is still no slant.
+TEST(LearnCheckpoint, RefusesStylesOutsideWhatAStyleCanBe) {
+    LearnState state = realState();
+    const std::vector<double> model = state.population.members[0];
+    state.styleElites = {{3, 0.4, {40, 4, 0.1}, model}};
+    LearnState slant = state;
+    slant.styleElites[0].style.slant = 1e308;
+    EXPECT_TRUE(contains(refusal(slant), "style slant (rad)")) << refusal(slant);
+    LearnState length = state;
+    length.styleElites[0].style.lengthMm = -3;
+    EXPECT_TRUE(contains(refusal(length), "style length (mm)")) << refusal(length);
+    LearnState width = state;
+    width.styleElites[0].style.widthMm = 1e9;
+    EXPECT_TRUE(contains(refusal(width), "style width (mm)")) << refusal(width);
+}

@@ -3,9 +3,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "core/errors.h"
 #include "learning/learned_model.h"
+#include "learning/learned_styles.h"
 #include "learning/path_genome.h"
 #include "learning/stroke_learner.h"
 #include "support/test_files.h"
@@ -118,4 +120,89 @@ TEST(LearnedModel, MissingRunOrClassIsAClearError) {
     fs::create_directories(run / "na");
     std::ofstream(run / "na" / "model.json") << trajectoryModelJson(finishedState());
     EXPECT_EQ(readLearnedModel(run, StrokeClass::Na).foundAtGeneration, 33);
+}
+
+// Values out of their meaning: read as 64 bits and held to the settings table's ranges (or the
+// model's physical bounds) before anything narrows them, each refusal naming file and field.
+TEST(LearnedModel, ValuesOutOfTheirMeaningAreRefusedNamingTheFieldAndTheRange) {
+    const std::string good = trajectoryModelJson(finishedState());
+    const auto with = [&](const std::string& key, const std::string& value) {
+        std::string text = good;
+        const std::size_t at = text.find("\"" + key + "\": ");
+        EXPECT_NE(at, std::string::npos) << key;
+        const std::size_t first = at + key.size() + 4;
+        const std::size_t end = text.find_first_of(",\n", first);
+        text.replace(first, end - first, value);
+        return errorMessage<InputError>([&] { parseLearnedModelJson(text, "RUN/na/model.json"); });
+    };
+    // 2³² + 2 points would be 2 in an int.
+    const std::string points = with("points", "4294967298");
+    EXPECT_TRUE(contains(points, "RUN/na/model.json: \"points\" is 4294967298")) << points;
+    EXPECT_TRUE(contains(points, "2 … 32")) << points;
+    const std::string seed = with("seed", "-5");
+    EXPECT_TRUE(contains(seed, "\"seed\" is -5, not a whole number in 0 … ")) << seed;
+    EXPECT_TRUE(contains(with("seed", "18446744073709551615"), "\"seed\""));
+    EXPECT_TRUE(contains(with("population", "4294967356"), "\"population\" is 4294967356"));
+    EXPECT_TRUE(contains(with("samples", "0"), "\"samples\" is 0"));
+    EXPECT_TRUE(contains(with("F", "1e308"), "\"F\" is 1e+308, not a number in (0, 2]"));
+    EXPECT_TRUE(contains(with("Cr", "-0.5"), "\"Cr\""));
+    EXPECT_TRUE(contains(with("generations", "-1"), "\"generations\""));
+    EXPECT_TRUE(contains(with("found_at_generation", "41"), "0 … 40"));
+    EXPECT_TRUE(contains(with("points", "6.0"), "\"points\" is 6.0"));
+    // A spread no sample can be drawn from.
+    std::string spread = good;
+    spread.replace(spread.find("0.02"), 4, "1e308");
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { parseLearnedModelJson(spread, "m"); }),
+                         "\"spread\" entry 1 is outside the model's bounds"));
+}
+
+TEST(LearnedModel, APathGenomeWhoseStepsLeaveTheStrokeBoxIsRefused) {
+    LearnState state = finishedState();
+    state.settings.fitness = FitnessKind::Class;
+    // Start at the box's right edge and step right: each entry is within its bounds, the path
+    // runs to x = 5.9, which decoding would have clamped onto the edge.
+    const PathGenomeLayout layout{6};
+    std::vector<double> genome(pathGenomeDimension(6), 0.01);
+    genome[layout.startX()] = 0.9;
+    genome[layout.startY()] = 0.5;
+    for (std::size_t s = 0; s < 5; ++s) {
+        genome[layout.heading(s)] = 0;
+        genome[layout.length(s)] = 1;
+    }
+    for (std::size_t t = 0; t < 6; ++t) {
+        genome[layout.pressure(t)] = 1;
+    }
+    state.population.bestEver = genome;
+    const std::string message = errorMessage<InputError>(
+        [&] { parseLearnedModelJson(trajectoryModelJson(state), "RUN/na/model.json"); });
+    EXPECT_TRUE(contains(message, "RUN/na/model.json: \"genome\": its mean path's point 2"))
+        << message;
+    EXPECT_TRUE(contains(message, "outside the stroke box")) << message;
+}
+
+// styles.json's values too: a slant is a heading, a sample count a few images.
+TEST(LearnedStyles, ValuesOutOfTheirMeaningAreRefusedNamingTheStyleAndTheField) {
+    const fs::path folder = freshFolder("learned_styles_values") / "heng";
+    fs::create_directories(folder);
+    const auto refusal = [&](const std::string& key, const std::string& value) {
+        std::map<std::string, std::string> style{{"length_mm", "50"}, {"width_mm", "4"},
+                                                 {"slant_deg", "3"},  {"fitness", "0.8"},
+                                                 {"samples", "0"},    {"recognised_as_class", "1"}};
+        style[key] = value;
+        std::string entries;
+        for (const auto& [name, text] : style) {
+            entries += (entries.empty() ? "" : ", ") + ("\"" + name + "\": " + text);
+        }
+        std::ofstream(folder / "styles.json")
+            << R"({"format": "calligraphy-styles", "styles": [{"source": "model", )" << entries
+            << "}]}\n";
+        return errorMessage<InputError>([&] { readLearnedStyles(folder); });
+    };
+    EXPECT_EQ(refusal("fitness", "0.8"), "");  // the good one is read
+    const std::string slant = refusal("slant_deg", "1e308");
+    EXPECT_TRUE(contains(slant, "styles.json: style 1: \"slant_deg\" is 1e+308")) << slant;
+    EXPECT_TRUE(contains(slant, "[-180, 180]")) << slant;
+    EXPECT_TRUE(contains(refusal("samples", "4294967298"), "\"samples\" is 4294967298"));
+    EXPECT_TRUE(contains(refusal("width_mm", "-1"), "\"width_mm\""));
+    EXPECT_TRUE(contains(refusal("recognised_as_class", "2"), "\"recognised_as_class\""));
 }
