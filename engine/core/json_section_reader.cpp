@@ -51,9 +51,11 @@ JsonSectionReader::JsonSectionReader(const json& object, std::string where, Abse
                                      std::string prefix)
     : object_(object), where_(std::move(where)), absent_(absent), prefix_(std::move(prefix)) {
     if (!object_.is_object()) {
+        // The whole file, or a section of it.
         const std::string what =
-            prefix_.empty() ? std::string() : "\"" + prefix_.substr(0, prefix_.size() - 1) + "\" ";
-        throw InputError(where_ + ": " + what + "must be an object, got " + describe(object_));
+            prefix_.empty() ? std::string("must be a JSON object")
+                            : "\"" + prefix_.substr(0, prefix_.size() - 1) + "\" must be an object";
+        throw InputError(where_ + ": " + what + ", got " + describe(object_));
     }
 }
 

@@ -30,8 +30,9 @@ struct SettingField {
     std::function<std::string(const Owner&)> choiceName;
     std::function<void(Owner&, const std::string&)> setChoice;
 
-    /// The key within its section: the row's last part ("points"), or the free-text key.
-    std::string_view name() const { return setting != nullptr ? setting->name() : textKey; }
+    /// The key within its section: the row's last part ("points"), or `textKey` where a file
+    /// names it otherwise (SettingFields::as) or it is a free-text key.
+    std::string_view name() const { return textKey.empty() ? setting->name() : textKey; }
 };
 
 /// Builds a list of SettingField, in the file's key order.
@@ -69,6 +70,12 @@ class SettingFields {
         field.setChoice = [member, fromName](Owner& owner, const std::string& choice) {
             owner.*member = fromName(choice);
         };
+        return *this;
+    }
+    /// The last field under another key than its row's name (a file older than the table, whose
+    /// key the table cannot take: project.json's "maxEpochs" for evaluator.epochs).
+    SettingFields& as(std::string_view key) {
+        fields_.back().textKey = key;
         return *this;
     }
     std::vector<SettingField<Owner>> list() const { return fields_; }
