@@ -97,16 +97,11 @@ void drawPanel(cv::Mat& image, const FitnessCurvePanel& panel, cv::Point offset)
     cv::rectangle(image, {plotLeft, plotTop}, {plotRight, plotBottom}, kAxis, 1);
 
     // Legend: one row above the plot, right-aligned, so it never hides a curve.
-    const int legendY = plotTop - 14;
-    int x = plotRight - 330;
-    cv::line(image, {x, legendY}, {x + 22, legendY}, kBest, 2, cv::LINE_AA);
-    plotText(image, "best so far", {x + 28, legendY + 5}, 0.4, kInk);
-    x += 130;
-    cv::line(image, {x, legendY}, {x + 22, legendY}, kMean, 2, cv::LINE_AA);
-    plotText(image, "mean", {x + 28, legendY + 5}, 0.4, kInk);
-    x += 85;
-    cv::rectangle(image, {x, legendY - 5}, {x + 22, legendY + 5}, kBand, cv::FILLED);
-    plotText(image, "min - max", {x + 28, legendY + 5}, 0.4, kInk);
+    plotLegend(image, plotRight - 330, plotTop - 14,
+               {{"best so far", kBest, LegendKey::Swatch::Line, 130},
+                {"mean", kMean, LegendKey::Swatch::Line, 85},
+                {"min - max", kBand, LegendKey::Swatch::Band, 0}},
+               kInk);
 }
 
 }  // namespace

@@ -17,4 +17,18 @@ void plotText(cv::Mat& image, const std::string& line, cv::Point origin, double 
                 cv::LINE_AA);
 }
 
+void plotLegend(cv::Mat& image, int left, int y, const std::vector<LegendKey>& keys,
+                const cv::Scalar& ink) {
+    int x = left;
+    for (const LegendKey& key : keys) {
+        if (key.swatch == LegendKey::Swatch::Line) {
+            cv::line(image, {x, y}, {x + 22, y}, key.colour, 2, cv::LINE_AA);
+        } else {
+            cv::rectangle(image, {x, y - 5}, {x + 22, y + 5}, key.colour, cv::FILLED);
+        }
+        plotText(image, key.label, {x + 28, y + 5}, 0.4, ink);
+        x += key.advance;
+    }
+}
+
 }  // namespace calligraphy

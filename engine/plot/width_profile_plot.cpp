@@ -87,16 +87,11 @@ std::vector<std::uint8_t> renderWidthProfilePlot(const WidthProfilePanel& panel)
     cv::polylines(image, learnt, false, kLearnt, 2, cv::LINE_AA);
     cv::rectangle(image, {plotLeft, plotTop}, {plotRight, plotBottom}, kAxis, 1);
 
-    const int legendY = plotTop - 14;
-    int x = plotRight - 330;
-    cv::line(image, {x, legendY}, {x + 22, legendY}, kLearnt, 2, cv::LINE_AA);
-    plotText(image, "learnt", {x + 28, legendY + 5}, 0.4, kInk);
-    x += 90;
-    cv::line(image, {x, legendY}, {x + 22, legendY}, kRealMedian, 2, cv::LINE_AA);
-    plotText(image, "real median", {x + 28, legendY + 5}, 0.4, kInk);
-    x += 120;
-    cv::rectangle(image, {x, legendY - 5}, {x + 22, legendY + 5}, kBand, cv::FILLED);
-    plotText(image, "real 10-90 %", {x + 28, legendY + 5}, 0.4, kInk);
+    plotLegend(image, plotRight - 330, plotTop - 14,
+               {{"learnt", kLearnt, LegendKey::Swatch::Line, 90},
+                {"real median", kRealMedian, LegendKey::Swatch::Line, 120},
+                {"real 10-90 %", kBand, LegendKey::Swatch::Band, 0}},
+               kInk);
 
     std::vector<std::uint8_t> png;
     cv::imencode(".png", image, png);
