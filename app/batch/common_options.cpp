@@ -14,6 +14,9 @@ namespace calligraphy::batch {
 const OptionSpec kDatasetOption{"--dataset", "FILE",
                                 "a dataset file instead of the embedded one (.csds)"};
 
+const OptionSpec kEvaluatorsOption{"--models", "MODELS",
+                                   "folder of trained evaluators (MODELS/<class>.cae)"};
+
 const StrokeDataset& chooseDataset(const ParsedOptions& options, StrokeDataset& storage) {
     if (options.has("--dataset")) {
         storage = loadDatasetFile(options.required("--dataset"));

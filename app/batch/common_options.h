@@ -14,6 +14,10 @@ namespace calligraphy::batch {
 /// --dataset FILE: a dataset file instead of the embedded one.
 extern const OptionSpec kDatasetOption;
 
+/// --models MODELS: a folder of trained evaluators, MODELS/<class>.cae (evaluatorPath), what
+/// `train-evaluator --out` writes and `learn`, `score` and `evaluate` read.
+extern const OptionSpec kEvaluatorsOption;
+
 /// The dataset a command works on: --dataset FILE (loaded into `storage`), or the embedded one.
 const StrokeDataset& chooseDataset(const ParsedOptions& options, StrokeDataset& storage);
 

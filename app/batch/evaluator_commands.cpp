@@ -155,7 +155,7 @@ std::string csvField(const std::string& text) {
 
 int scoreImages(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
-        {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
+        kEvaluatorsOption,
         {"--class", "ID", "score against this class's evaluator", true},
         {"--csv", "OUT", "where to write path,class,score"}};
     const std::optional<ParsedOptions> parsed =
@@ -253,7 +253,7 @@ BoxPlotPanel boxPlotPanel(const ClassVerification& verification) {
 
 int evaluateEvaluators(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
-        {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
+        kEvaluatorsOption,
         {"--out", "DIR", "folder for the scores, summary and box plots"},
         {"--class", "ID", "only this class or stroke type (default: the nine classes)", true},
         {"--seed", "S", "seed of the graded-stroke distortions (default 20190610)"},

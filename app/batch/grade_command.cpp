@@ -5,8 +5,10 @@
 // reading). One engine implementation (engine/grading/) serves these and the studio.
 
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <optional>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +18,7 @@
 #include "batch/common_options.h"
 #include "characters/character_text.h"
 #include "core/errors.h"
+#include "evaluation/model_file.h"
 #include "grading/grade_json.h"
 #include "grading/grading_models.h"
 #include "grading/stroke_grade.h"
@@ -36,12 +39,22 @@ const OptionSpec kModelsOption{
     "a folder of models (<class>.cae, stroke-types.cls: `train-evaluator --out`, "
     "`train-classifier --out`) or a `run --out` folder (its evaluator cache is used)"};
 
+// Both commands' options: the models first, the dataset last, their own between.
+std::vector<OptionSpec> gradingOptions(std::initializer_list<OptionSpec> own) {
+    std::vector<OptionSpec> specs{kModelsOption};
+    specs.insert(specs.end(), own);
+    specs.push_back(kDatasetOption);
+    return specs;
+}
+
+// A models folder holds a classifier or an evaluator of some type, under the names
+// `train-classifier --out` and `train-evaluator --out` give them.
 bool holdsModels(const fs::path& folder) {
     if (fs::exists(strokeTypeClassifierPath(folder))) {
         return true;
     }
     for (const StrokeClassInfo& info : strokeTypeTable()) {
-        if (fs::exists(folder / (std::string(info.id) + ".cae"))) {
+        if (fs::exists(evaluatorPath(folder, info.stroke))) {
             return true;
         }
     }
@@ -67,15 +80,13 @@ GradingModels loadModels(const StrokeDataset& dataset, const fs::path& given) {
 }
 
 int gradeStroke(const std::vector<std::string>& arguments) {
-    const std::vector<OptionSpec> specs{
-        kModelsOption,
-        {"--class", "ID", "the stroke class or type it is meant to be"},
-        {"--trajectory", "FILE.json",
-         "a trajectory file (the `write` format: stroke frame, pressure 0–5), written with the "
-         "robot"},
-        {"--image", "FILE.png", "a picture of the stroke (PNG/JPEG, either polarity)"},
-        {"--writer", "KIND", "for --trajectory: kinematic (default) or simulated"},
-        kDatasetOption};
+    const std::vector<OptionSpec> specs = gradingOptions(
+        {{"--class", "ID", "the stroke class or type it is meant to be"},
+         {"--trajectory", "FILE.json",
+          "a trajectory file (the `write` format: stroke frame, pressure 0–5), written with the "
+          "robot"},
+         {"--image", "FILE.png", "a picture of the stroke (PNG/JPEG, either polarity)"},
+         {"--writer", "KIND", "for --trajectory: kinematic (default) or simulated"}});
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
         {"grade",
@@ -134,14 +145,12 @@ int gradeStroke(const std::vector<std::string>& arguments) {
 }
 
 int gradeText(const std::vector<std::string>& arguments) {
-    const std::vector<OptionSpec> specs{
-        kModelsOption,
-        {"--text", "TEXT", "the characters written (UTF-8, as in the file, in order)"},
-        {"--strokes", "FILE.json",
-         "the strokes as written (format in engine/grading/grade_json.h; example: "
-         "resources/examples/yong_strokes.json)"},
-        {"--no-order", "", "do not check the strokes against the character's later strokes"},
-        kDatasetOption};
+    const std::vector<OptionSpec> specs = gradingOptions(
+        {{"--text", "TEXT", "the characters written (UTF-8, as in the file, in order)"},
+         {"--strokes", "FILE.json",
+          "the strokes as written (format in engine/grading/grade_json.h; example: "
+          "resources/examples/yong_strokes.json)"},
+         {"--no-order", "", "do not check the strokes against the character's later strokes"}});
     const std::optional<ParsedOptions> parsed = parseCommandLine(
         arguments, specs,
         {"grade-text", "--models RUN_OR_MODELS --text TEXT --strokes FILE.json [--no-order]",

@@ -75,7 +75,7 @@ void writeResults(const fs::path& folder, StrokeLearner& learner, const QualityJ
 
 int learn(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
-        {"--models", "MODELS", "folder of trained evaluators (MODELS/<class>.cae)"},
+        kEvaluatorsOption,
         {"--class", "ID", "the stroke class or type to learn", true},
         {"--out", "RUN", "run folder: RUN/<class>/…"},
         settingOption(settings::kGenerations),
