@@ -308,6 +308,23 @@ std::string summaryTable(const RunResults& results) {
     return html.str();
 }
 
+// A class's figure FIGURES/<prefix><class>.png, when the run drew it: the image, then its caption
+// opened with the bold title; the caller writes the rest of the caption and kFigureEnd. False,
+// writing nothing, when there is no such figure.
+bool openFigure(std::ostream& html, const Figures& figures, const std::string& prefix,
+                const std::string& name, const std::string& alt, const std::string& title,
+                const std::string& cssClass = "") {
+    const std::string file = prefix + name + ".png";
+    if (!figures.has(file)) {
+        return false;
+    }
+    html << "<figure>" << figures.img(file, name + " " + alt, cssClass) << "<figcaption><b>"
+         << title << "</b> ";
+    return true;
+}
+
+constexpr const char* kFigureEnd = "</figcaption></figure>";
+
 std::string classSection(const RunResults& results, const ClassRunResult& r,
                          const Figures& figures) {
     const std::string name = id(r);
@@ -330,31 +347,30 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         }
         html << ".</p>\n";
     }
-    if (figures.has("fig7_" + name + ".png")) {
-        html << "<figure>" << figures.img("fig7_" + name + ".png", name + " stages", "strokes")
-             << "<figcaption><b>Learning progress (cf. Fig. 7).</b> One stroke written by the "
-                "best model found so far, at 15 moments spread evenly over the run, from left "
-                "(the first generations) to right (the end).</figcaption></figure>\n";
+    if (openFigure(html, figures, "fig7_", name, "stages", "Learning progress (cf. Fig. 7).",
+                   "strokes")) {
+        html << "One stroke written by the best model found so far, at 15 moments spread evenly "
+                "over the run, from left (the first generations) to right (the end)."
+             << kFigureEnd << "\n";
     }
     html << "<div class=\"row\">";
-    if (figures.has("fig10_" + name + ".png")) {
-        html << "<figure>" << figures.img("fig10_" + name + ".png", name + " gallery", "strokes")
-             << "<figcaption><b>Final gallery (cf. Fig. 10).</b> " << r.gallery.size()
+    if (openFigure(html, figures, "fig10_", name, "gallery", "Final gallery (cf. Fig. 10).",
+                   "strokes")) {
+        html << r.gallery.size()
              << " strokes drawn from the final model and written by the robot, as a "
                 "calligrapher repeats a stroke. Mean score "
              << fixed(r.quality.galleryMeanScore, 3) << "; recognised as " << info(r).hanzi << ": "
              << fixed(r.quality.recognisedAsClass * 100, 0) << " %; diversity "
              << fixed(r.quality.galleryPairwiseDifference, 3) << " (real strokes "
-             << fixed(r.quality.realPairwiseDifference, 3) << ").</figcaption></figure>";
+             << fixed(r.quality.realPairwiseDifference, 3) << ")." << kFigureEnd;
     }
-    if (figures.has("path_" + name + ".png")) {
-        html << "<figure>" << figures.img("path_" + name + ".png", name + " mean path")
-             << "<figcaption><b>How the arm writes it.</b> The best model's mean path: points "
-                "numbered in writing order, from green to vermilion, arrows along the way, pale "
+    if (openFigure(html, figures, "path_", name, "mean path", "How the arm writes it.")) {
+        html << "The best model's mean path: points numbered in writing order, from green to "
+                "vermilion, arrows along the way, pale "
                 "width growing with pressure. In the class's direction for "
              << fixed(r.quality.meanPathDirection * 100, 0)
              << " % of real strokes; path / ink centre line " << fixed(r.quality.meanPathRetrace, 2)
-             << " (1 = the ink laid once, no scrubbing).</figcaption></figure>";
+             << " (1 = the ink laid once, no scrubbing)." << kFigureEnd;
     }
     if (figures.has("fig11_" + name + ".png")) {
         html << "<figure>" << figures.img("fig11_" + name + ".png", name + " styles", "strokes");
@@ -387,10 +403,10 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         }
     }
     html << "</div>\n<div class=\"row\">";
-    if (figures.has("width_" + name + ".png")) {
-        html << "<figure>" << figures.img("width_" + name + ".png", name + " width profile")
-             << "<figcaption><b>Brushwork: the width along the stroke.</b> The brush's width "
-                "at sixteen places from the stroke's start to its end, the gallery's median "
+    if (openFigure(html, figures, "width_", name, "width profile",
+                   "Brushwork: the width along the stroke.")) {
+        html << "The brush's width at sixteen places from the stroke's start to its end, the "
+                "gallery's median "
                 "(vermilion), against the class's real strokes at true scale: their 10–90 % band "
                 "and median. The entry press, the body and the ending are where real strokes "
                 "have them at "
@@ -398,30 +414,29 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << " % of the places (a real stroke: " << fixed(r.quality.realWidthAgreement * 100, 0)
              << " %). Shape fidelity " << fixed(r.quality.shapeFidelity, 2)
              << " against the round pen's " << fixed(r.quality.roundPenFidelity, 2) << "; "
-             << r.quality.blobSamples << " blob(s) in the gallery.</figcaption></figure>";
+             << r.quality.blobSamples << " blob(s) in the gallery." << kFigureEnd;
     }
-    if (figures.has("fig8_" + name + ".png")) {
-        html << "<figure>" << figures.img("fig8_" + name + ".png", name + " fitness")
-             << "<figcaption><b>Fitness per generation (cf. Fig. 8).</b> How well the "
-                "population's strokes score: the band spans the worst to the best model of "
-                "each generation, the blue line is their mean, the red one the best found so "
-                "far.</figcaption></figure>";
+    if (openFigure(html, figures, "fig8_", name, "fitness",
+                   "Fitness per generation (cf. Fig. 8).")) {
+        html << "How well the population's strokes score: the band spans the worst to the best "
+                "model of each generation, the blue line is their mean, the red one the best "
+                "found so far."
+             << kFigureEnd;
     }
     if (!r.failure.empty()) {
         html << "<p class=\"note\">This stroke failed in " << escape(r.failure)
              << "; the other strokes went on.</p>\n";
     }
-    if (figures.has("fig6_" + name + ".png")) {
-        html << "<figure>" << figures.img("fig6_" + name + ".png", name + " verification")
-             << "<figcaption><b>The judge of this stroke (cf. Fig. 6).</b> Scores its evaluator "
-                "gives "
-                "to graded test strokes it never trained on; good strokes should score high, poor "
+    if (openFigure(html, figures, "fig6_", name, "verification",
+                   "The judge of this stroke (cf. Fig. 6).")) {
+        html << "Scores its evaluator gives to graded test strokes it never trained on; good "
+                "strokes should score high, poor "
                 "ones low. AUC "
              << fixed(r.aucGoodVsPoor, 3) << ", Spearman's ρ " << fixed(r.spearman, 2)
              << (r.meetsTarget ? ""
                                : " — <span class=\"miss\">misses the target (AUC ≥ 0.95, "
                                  "medians rising)</span>")
-             << ".</figcaption></figure>";
+             << "." << kFigureEnd;
     }
     html << "</div>\n";
     if (figures.has("render_" + name + ".png")) {
