@@ -92,14 +92,9 @@ const std::vector<double>& GradingModels::brushReferenceScores(StrokeClass type)
     std::vector<GrayImage> images;
     for (const SampleSpec& sample : selectClassSamples(*dataset_, type).test) {
         const StrokeRecord& stroke = dataset_->stroke(sample.source);
-        const Path median = toPath(stroke.median);
-        if (median.size() < 2 || pathLength(median) <= 0) {
+        const PenStroke pen = medianPenStroke(stroke.median);
+        if (pen.empty()) {
             continue;
-        }
-        const int count = std::max(2, static_cast<int>(pathLength(median) / 10) + 1);
-        PenStroke pen;
-        for (const PathPoint& point : resampleEvenly(median, count)) {
-            pen.push_back({point.x, point.y, 0.5, std::nullopt});
         }
         const WrittenStroke ink = writer.write(
             trajectoryOfPenStroke(pen, meanHalfWidth(stroke, BrushworkSettings{}.fallbackHalfWidth),

@@ -64,6 +64,19 @@ double meanHalfWidth(const StrokeRecord& stroke, double fallback) {
     return area > 0 ? area / length / 2 : fallback;
 }
 
+PenStroke medianPenStroke(const Polyline& median, double pressure) {
+    const Path path = toPath(median);
+    if (path.size() < 2 || pathLength(path) <= 0) {
+        return {};
+    }
+    const int count = std::max(2, static_cast<int>(pathLength(path) / 10) + 1);
+    PenStroke pen;
+    for (const PathPoint& point : resampleEvenly(path, count)) {
+        pen.push_back({point.x, point.y, pressure, std::nullopt});
+    }
+    return pen;
+}
+
 StrokeTrajectory trajectoryOfPenStroke(const PenStroke& stroke, double halfWidthUnits,
                                        const WritingSetup& setup,
                                        const BrushworkSettings& settings) {

@@ -52,6 +52,12 @@ struct BrushworkSettings {
 /// it has no outline or median.
 double meanHalfWidth(const StrokeRecord& stroke, double fallback);
 
+/// A median (font units, in writing order) as a pen stroke written at an even `pressure`, a
+/// point every 10 font units: how the robot writes a real stroke's centre line with the brush
+/// (the verdict's yardstick, GradingModels::brushReferenceScores, and the studio's hint).
+/// Empty for a median shorter than 2 points or of no length.
+PenStroke medianPenStroke(const Polyline& median, double pressure = 0.5);
+
 /// The written stroke as the robot's trajectory (as-given order) for `setup`'s brush and box.
 StrokeTrajectory trajectoryOfPenStroke(const PenStroke& stroke, double halfWidthUnits,
                                        const WritingSetup& setup,

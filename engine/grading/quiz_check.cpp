@@ -16,10 +16,11 @@ namespace {
 // Added to both lengths before their ratio: a dot's few units do not swing it.
 constexpr double kLengthSlack = 25;
 
-// Where `to` lies from `from`, in words ("further to the left", "higher", "further to the
-// right and lower"); empty when they coincide. An axis is named when it carries at least 40 %
-// of the offset, so a mostly horizontal miss is not called "higher" for a few units.
-std::string directionWords(const PathPoint& from, const PathPoint& to) {
+// Where `to` lies from `from`, as a code ("left", "up", "right-down"; y up); empty when they
+// coincide. An axis is named when it carries at least 40 % of the offset, so a mostly
+// horizontal miss is not called "up" for a few units. The studio translates the code
+// (QuizCheck::hintDetail); directionWords says it in English.
+std::string directionCode(const PathPoint& from, const PathPoint& to) {
     const double dx = to.x - from.x, dy = to.y - from.y;
     const double size = std::hypot(dx, dy);
     if (size <= 0) {
@@ -27,15 +28,30 @@ std::string directionWords(const PathPoint& from, const PathPoint& to) {
     }
     std::string horizontal, vertical;
     if (std::abs(dx) >= 0.4 * size) {
-        horizontal = dx < 0 ? "further to the left" : "further to the right";
+        horizontal = dx < 0 ? "left" : "right";
     }
     if (std::abs(dy) >= 0.4 * size) {
-        vertical = dy > 0 ? "higher" : "lower";  // y up
+        vertical = dy > 0 ? "up" : "down";  // y up
     }
     if (!horizontal.empty() && !vertical.empty()) {
-        return horizontal + " and " + vertical;
+        return horizontal + "-" + vertical;
     }
     return horizontal.empty() ? vertical : horizontal;
+}
+
+// The code in words: "further to the left", "higher", "further to the right and lower".
+std::string directionWords(const std::string& code) {
+    const auto dash = code.find('-');
+    const auto words = [](const std::string& part) -> std::string {
+        if (part == "left" || part == "right") {
+            return "further to the " + part;
+        }
+        return part == "up" ? "higher" : part == "down" ? "lower" : "";
+    };
+    if (dash == std::string::npos) {
+        return words(code);
+    }
+    return words(code.substr(0, dash)) + " and " + words(code.substr(dash + 1));
 }
 
 // Which end of the stroke `end` is, seen from its other end: "left", "top", …
@@ -206,12 +222,17 @@ std::string strokeName(const CharacterRecord& character, int index) {
     return name;
 }
 
-std::string hookWords(const CharacterRecord& character, int index) {
+// "hook" when the stroke's type is a hook (钩), else "turn": what the end is missing.
+std::string hookCode(const CharacterRecord& character, int index) {
     const auto& type = character.strokes[static_cast<std::size_t>(index)].type;
     const bool hook =
         type && std::string_view(strokeClassInfo(*type).hanzi).find("钩") != std::string_view::npos;
-    return hook ? "the hook at the end is missing: flick the brush out at the end"
-                : "the turn at the end is missing: turn the brush at the end";
+    return hook ? "hook" : "turn";
+}
+
+std::string hookWords(const std::string& code) {
+    return code == "hook" ? "the hook at the end is missing: flick the brush out at the end"
+                          : "the turn at the end is missing: turn the brush at the end";
 }
 
 }  // namespace
@@ -299,10 +320,11 @@ QuizCheck checkPathAgainstMedian(const Path& written, const CharacterRecord& cha
     check.strokeIndex = strokeIndex;
     check.measures = c.measures;
     const QuizMeasures& m = c.measures;
-    const auto reject = [&](QuizProblem problem, std::string hint) {
+    const auto reject = [&](QuizProblem problem, std::string hint, std::string detail = {}) {
         check.accepted = false;
         check.problem = problem;
         check.hint = std::move(hint);
+        check.hintDetail = std::move(detail);
         return check;
     };
 
@@ -355,13 +377,14 @@ QuizCheck checkPathAgainstMedian(const Path& written, const CharacterRecord& cha
     if (swappedStart + swappedEnd < m.startDistance + m.endDistance &&
         m.reversedShapeDistance < m.shapeDistance && swappedStart <= m.tolerance &&
         swappedEnd <= m.tolerance && m.reversedShapeDistance <= rules.maxShape) {
-        return reject(QuizProblem::Backwards,
-                      "written backwards: start at the " +
-                          endWords(target.path.front(), target.path.back()) + " end");
+        const std::string end = endWords(target.path.front(), target.path.back());
+        return reject(QuizProblem::Backwards, "written backwards: start at the " + end + " end",
+                      end);
     }
     // 5.–9.
+    const std::string hook = hookCode(character, strokeIndex);
     if (c.hookMissing && c.startOk) {
-        return reject(QuizProblem::HookMissing, hookWords(character, strokeIndex));
+        return reject(QuizProblem::HookMissing, hookWords(hook), hook);
     }
     if (m.lengthRatio < rules.minLength) {
         return reject(QuizProblem::TooShort, "too short: carry the stroke on to its end");
@@ -370,19 +393,19 @@ QuizCheck checkPathAgainstMedian(const Path& written, const CharacterRecord& cha
         return reject(QuizProblem::TooLong, "too long: stop where the stroke ends");
     }
     if (!c.startOk) {
-        return reject(QuizProblem::StartOff,
-                      "start " + directionWords(w.path.front(), target.path.front()));
+        const std::string where = directionCode(w.path.front(), target.path.front());
+        return reject(QuizProblem::StartOff, "start " + directionWords(where), where);
     }
     if (!c.endOk) {
-        return reject(QuizProblem::EndOff,
-                      "end " + directionWords(w.path.back(), target.path.back()));
+        const std::string where = directionCode(w.path.back(), target.path.back());
+        return reject(QuizProblem::EndOff, "end " + directionWords(where), where);
     }
     if (!c.shapeOk) {
         return reject(QuizProblem::Shape,
                       "the shape differs from the stroke's: follow its line from start to end");
     }
     if (c.hookMissing) {
-        return reject(QuizProblem::HookMissing, hookWords(character, strokeIndex));
+        return reject(QuizProblem::HookMissing, hookWords(hook), hook);
     }
     check.accepted = true;
     check.problem = QuizProblem::None;

@@ -114,6 +114,11 @@ struct QuizCheck {
     QuizProblem problem = QuizProblem::None;
     /// One short sentence for the student: what to change (or "good" when accepted).
     std::string hint;
+    /// What the hint names, as a code (the studio translates problem and detail, not `hint`):
+    /// start-off and end-off the way to move ("left", "up", "right-down", …: y up), backwards
+    /// the end to start at ("left", "right", "top", "bottom"), hook-missing "hook" or "turn";
+    /// empty for the other problems (wrong-order names matchesStroke).
+    std::string hintDetail;
     int strokeIndex = 0;     ///< the stroke asked for (0-based)
     int matchesStroke = -1;  ///< wrong order: the later stroke it is (0-based); else −1
     QuizMeasures measures;
