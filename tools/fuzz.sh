@@ -20,7 +20,8 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 shift || true
 all=(dataset_file model_file checkpoint run_config trajectory_json learned_model brush_profile
-     project_file image_import calibration_photo file_bundle machine_program dataset_build)
+     project_file practice_log image_import calibration_photo file_bundle machine_program
+     dataset_build)
 harnesses=("${all[@]}")
 [[ $# -eq 0 ]] || harnesses=("$@")
 

@@ -7,6 +7,7 @@ calligraphy_engine_module(SOURCES
   learned_model.cpp
   learned_styles.cpp
   path_genome.cpp
+  practice_log.cpp
   learning_run_folder.cpp
   median_table.cpp
   model_gallery.cpp

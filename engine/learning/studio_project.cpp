@@ -267,6 +267,11 @@ std::string studioProjectJson(const StudioProjectManifest& manifest) {
         {"evaluators", entriesJson(manifest.evaluators)},
         {"runs", entriesJson(manifest.runs)},
     };
+    if (!manifest.practiceFile.empty()) {
+        json withPractice = document;
+        withPractice["practice"] = {{"file", manifest.practiceFile}};
+        return withPractice.dump(2) + "\n";
+    }
     return document.dump(2) + "\n";
 }
 
@@ -308,6 +313,10 @@ StudioProjectManifest parseStudioProjectJson(const std::string& text, const std:
         }
     }
     manifest.runs = entriesFrom(document, "runs", where);
+    if (project.has("practice")) {  // absent from projects saved before practice was kept
+        manifest.practiceFile =
+            relativeFile(Section(project.member("practice"), where + " \"practice\""));
+    }
     return manifest;
 }
 
@@ -336,6 +345,10 @@ void writeStudioProject(const fs::path& folder, const StudioProject& project) {
             std::string("runs/") + number + "-" + classId(state.settings.stroke) + ".checkpoint";
         writeFileAtomically(folder / relative, encodeCheckpoint(state));
         manifest.runs.push_back({state.settings.stroke, relative});
+    }
+    if (!project.practice.empty()) {
+        manifest.practiceFile = "practice.json";
+        writeFileAtomically(folder / manifest.practiceFile, practiceLogJson(project.practice));
     }
     writeFileAtomically(folder / "project.json", studioProjectJson(manifest));
 }
@@ -372,6 +385,11 @@ StudioProject readStudioProject(const fs::path& folder) {
                              classId(entry.stroke) + "\"");
         }
         project.runs.push_back(std::move(state));
+    }
+    if (!manifest.practiceFile.empty()) {
+        const fs::path file = folder / manifest.practiceFile;
+        project.practice =
+            parsePracticeLogJson(readOutsideText(file, file.string()), file.string());
     }
     return project;
 }

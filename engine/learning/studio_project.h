@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "evaluation/evaluator_training.h"
+#include "learning/practice_log.h"
 #include "learning/stroke_learner.h"
 
 namespace calligraphy {
@@ -22,6 +23,9 @@ namespace calligraphy {
 ///                                  "runs": [{"class", "file"}…]}
 ///   FOLDER/models/<class>.cae     the evaluators, as `--batch train-evaluator` writes them
 ///   FOLDER/runs/NN-<class>.checkpoint   each run's state, as `--batch learn` checkpoints it
+///   FOLDER/practice.json          the students' practice (learning/practice_log.h), named by
+///                                 project.json's optional "practice": {"file"}; a project saved
+///                                 before it (or without practice) has none
 ///
 /// No Qt: the studio (ui/session) calls these, and the fuzzer (tests/fuzz/fuzz_project_file)
 /// reads project.json through the very same parser.
@@ -38,6 +42,7 @@ struct StudioProjectManifest {
     TrainingOptions trainingOptions;  ///< the Evaluator panel's (maxEpochs, patience, seed)
     std::vector<StudioProjectEntry> evaluators;  ///< at most one per class
     std::vector<StudioProjectEntry> runs;
+    std::string practiceFile;  ///< "" when the project keeps no practice
 };
 
 /// project.json's text (two-space indented, keys sorted). "learn" holds every learning setting
@@ -64,6 +69,7 @@ struct StudioProject {
     std::vector<LearnState> runs;
     LearnSettings learnSettings;
     TrainingOptions trainingOptions;
+    std::vector<PracticeSession> practice;  ///< the Practice panel's sessions, oldest first
 };
 
 /// Writes the project into `folder` (created when missing): every file atomically and

@@ -11,7 +11,7 @@
 set(_harness_modules
   "dataset_file=strokes" "model_file=evaluation" "checkpoint=learning" "run_config=pipeline"
   "trajectory_json=trajectory" "learned_model=learning" "brush_profile=calibration"
-  "project_file=learning" "image_import=strokes" "calibration_photo=calibration,io,robot"
+  "project_file=learning" "practice_log=learning" "image_import=strokes" "calibration_photo=calibration,io,robot"
   "file_bundle=core" "machine_program=machine" "dataset_build=strokes")
 set(_harnesses)
 foreach(entry IN LISTS _harness_modules)

@@ -19,6 +19,7 @@
 #include "evaluation/model_file.h"
 #include "learning/learn_checkpoint.h"
 #include "learning/learned_model.h"
+#include "learning/practice_log.h"
 #include "learning/studio_project.h"
 #include "robot/stroke_writer.h"
 #include "strokes/dataset_file.h"
@@ -115,6 +116,28 @@ int main(int argc, char** argv) {
         fs::copy_file(out / "projects" / name / "project.json",
                       out / "project_file" / (std::string(name) + ".json"));
     }
+
+    // A practice log as the studio keeps it: one session, an accepted and a rejected stroke.
+    PracticeAttempt attempt{"永",
+                            1,
+                            "heng",
+                            true,
+                            "none",
+                            "heng",
+                            0.8,
+                            40.0,
+                            0.9,
+                            false,
+                            1.0,
+                            0.5,
+                            {{100, 600, 0.5, 1.0}, {500, 610, 0.6, 1.5}}};
+    PracticeAttempt missed = attempt;
+    missed.accepted = false;
+    missed.problem = "backwards";
+    missed.score.reset();
+    writeFileAtomically(
+        out / "practice_log" / "one-session.json",
+        practiceLogJson({{"student", "2026-12-22T09:30:00+08:00", {attempt, missed}}}));
 
     BrushProfileRecord brush;
     brush.profile = {0.6, 0.8};

@@ -30,6 +30,8 @@ calligraphy_add_test(NAME path_genome_test LABELS unit
 
 calligraphy_add_test(NAME studio_project_test LABELS unit
   SOURCES studio_project_test.cpp LIBS calligraphy_engine)
+calligraphy_add_test(NAME practice_log_test LABELS unit
+  SOURCES practice_log_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME stroke_type_cache_test LABELS unit
   SOURCES stroke_type_cache_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME style_archive_test LABELS unit
