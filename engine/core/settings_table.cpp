@@ -37,6 +37,7 @@ const std::vector<const Setting*>& allSettings() {
         &kCharactersEnabled,
         &kCharactersRefine,
         &kReportInkOnPaper,
+        &kPracticeMissesBeforeHint,
     };
     return all;
 }

@@ -129,6 +129,13 @@ inline constexpr Setting kReportInkOnPaper =
     booleanSetting("report.ink_on_paper", true,
                    "stroke images as black ink on white (false: white on black, as scored)");
 
+// The studio's practice sheet (docs/studio.md#practice): the configuration carries it so that
+// the whole table is one set of keys, but only the studio's character quiz reads it.
+inline constexpr Setting kPracticeMissesBeforeHint =
+    integerSetting("practice.misses_before_hint", "", 3, 1, 20,
+                   "the studio's character quiz: misses of one stroke before the robot writes it "
+                   "as a hint");
+
 /// Every row above, in the configuration's key order.
 const std::vector<const Setting*>& allSettings();
 

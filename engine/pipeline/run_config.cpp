@@ -339,6 +339,11 @@ RunConfig parseRunConfig(const std::string& text, const std::string& source,
     config.report.inkOnPaper = report.boolean(settings::kReportInkOnPaper);
     report.rejectUnknownKeys();
 
+    Section practice = top.section("practice");
+    config.practice.missesBeforeHint =
+        static_cast<int>(practice.integer(settings::kPracticeMissesBeforeHint));
+    practice.rejectUnknownKeys();
+
     top.rejectUnknownKeys();
     return config;
 }
@@ -425,6 +430,7 @@ Json toJson(const RunConfig& config) {
           {"text", config.characters.text},
           {"refine", config.characters.refine}}},
         {"report", {{"title", config.report.title}, {"ink_on_paper", config.report.inkOnPaper}}},
+        {"practice", {{"misses_before_hint", config.practice.missesBeforeHint}}},
     };
 }
 

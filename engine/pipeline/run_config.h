@@ -32,8 +32,8 @@ namespace calligraphy {
 /// characters.text              string          characters of the data  "永和九年岁在癸丑"
 /// report.title                 string          any                     "Calligraphy Studio — …"
 /// and every row of core/settings_table.h (seed, evaluator.*, classifier.*, verification.*,
-/// learning.*, gallery.*, render.*, characters.*, report.ink_on_paper), whose defaults the structs
-/// below take.
+/// learning.*, gallery.*, render.*, characters.*, report.ink_on_paper, practice.*), whose defaults
+/// the structs below take.
 struct EvaluatorConfig {
     int epochs = static_cast<int>(settings::kEvaluatorEpochs.integerDefault);
     int batch = static_cast<int>(settings::kEvaluatorBatch.integerDefault);
@@ -96,6 +96,11 @@ struct ReportConfig {
     bool inkOnPaper = settings::kReportInkOnPaper.booleanDefault;
 };
 
+/// The studio's practice sheet; the main job does not read it (core/settings_table.h).
+struct PracticeConfig {
+    int missesBeforeHint = static_cast<int>(settings::kPracticeMissesBeforeHint.integerDefault);
+};
+
 struct RunConfig {
     std::string description;
     std::vector<StrokeClass> classes;  ///< classes or types, in the table's order; never empty
@@ -110,6 +115,7 @@ struct RunConfig {
     RenderConfig render;
     CharactersConfig characters;
     ReportConfig report;
+    PracticeConfig practice;
 
     RunConfig();  ///< all nine classes, the defaults above
 };
