@@ -25,9 +25,16 @@ add_library(calligraphy_ui STATIC
   evolution/fitness_chart.cpp
   gallery/envelope_view.cpp
   gallery/gallery_panel.cpp
+  practice/grade_words.cpp
+  practice/practice_board.cpp
+  practice/practice_canvas.cpp
+  practice/practice_history_chart.cpp
+  practice/practice_panel.cpp
+  practice/practice_quiz.cpp
   session/gallery_export.cpp
   session/studio_session.cpp
   session/studio_session_characters.cpp
+  session/studio_session_practice.cpp
   session/worker_threads.cpp
   session/writing_playback.cpp
   teaching/practice_grid_view.cpp

@@ -22,6 +22,7 @@
 #include "evolution/evolution_panel.h"
 #include "gallery/gallery_panel.h"
 #include "language.h"
+#include "practice/practice_panel.h"
 #include "session/studio_session.h"
 #include "studio_identity.h"
 #include "teaching/teaching_window.h"
@@ -38,8 +39,8 @@ namespace {
 
 // Bump when the set of docks changes, so that an old saved state is ignored rather than
 // half-applied (QMainWindow::restoreState refuses a state of another version).
-// 2: evaluator, evolution, gallery; 3: the 3D arm; 4: characters.
-constexpr int kLayoutVersion = 4;
+// 2: evaluator, evolution, gallery; 3: the 3D arm; 4: characters; 5: practice.
+constexpr int kLayoutVersion = 5;
 
 const QString kGeometryKey = QStringLiteral("mainWindow/geometry");
 const QString kStateKey = QStringLiteral("mainWindow/state");
@@ -87,6 +88,8 @@ MainWindow::MainWindow(const StrokeDataset& dataset, QWidget* parent)
     armDock_ = addPanel(arm_, tr("3D arm"), QStringLiteral("armDock"));
     characters_ = new CharactersPanel(*session_);
     charactersDock_ = addPanel(characters_, tr("Characters"), QStringLiteral("charactersDock"));
+    practice_ = new PracticePanel(*session_);
+    practiceDock_ = addPanel(practice_, tr("Practice"), QStringLiteral("practiceDock"));
     connect(characters_, &CharactersPanel::watchRequested, this,
             [this](const WritingSetup& setup, const WritingMotion& motion, const QString& label) {
                 arm_->showMotion(setup, motion, label);
@@ -119,8 +122,8 @@ QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QS
 }
 
 std::vector<QDockWidget*> MainWindow::docks() const {
-    return {browserDock_, detailsDock_, evaluatorDock_, evolutionDock_,
-            galleryDock_, armDock_,     charactersDock_};
+    return {browserDock_, detailsDock_, evaluatorDock_,  evolutionDock_,
+            galleryDock_, armDock_,     charactersDock_, practiceDock_};
 }
 
 void MainWindow::createMenus() {
@@ -215,6 +218,7 @@ void MainWindow::resetLayout() {
     tabifyDockWidget(evolutionDock_, galleryDock_);
     tabifyDockWidget(galleryDock_, armDock_);
     tabifyDockWidget(armDock_, charactersDock_);
+    tabifyDockWidget(charactersDock_, practiceDock_);
     evolutionDock_->raise();
     // The thumbnails get most of the width; the details need about a third.
     resizeDocks({browserDock_, detailsDock_}, {width() * 3 / 4, width() / 4}, Qt::Horizontal);
@@ -299,7 +303,8 @@ void MainWindow::saveLayout() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    const bool hasWork = !session_->runs().empty() || !session_->evaluatorClasses().empty();
+    const bool hasWork = !session_->runs().empty() || !session_->evaluatorClasses().empty() ||
+                         !session_->practiceSessions().empty();
     QString folder = session_->projectFolder();
     if (hasWork && folder.isEmpty()) {
         const auto answer = QMessageBox::question(

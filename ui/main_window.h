@@ -17,6 +17,7 @@ class DatasetBrowser;
 class EvaluatorPanel;
 class EvolutionPanel;
 class GalleryPanel;
+class PracticePanel;
 class StrokeDetailPanel;
 class StudioSession;
 class TeachingWindow;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
     GalleryPanel* galleryPanel() const { return gallery_; }
     ArmPanel* armPanel() const { return arm_; }
     CharactersPanel* charactersPanel() const { return characters_; }
+    PracticePanel* practicePanel() const { return practice_; }
     /// View ▸ Teaching mode: the latest run's stroke full screen (`fullScreen` false: as a
     /// normal window, for tests and screenshots). Returns the window.
     TeachingWindow* openTeachingMode(bool fullScreen = true);
@@ -92,6 +94,7 @@ class MainWindow : public QMainWindow {
     GalleryPanel* gallery_ = nullptr;
     ArmPanel* arm_ = nullptr;
     CharactersPanel* characters_ = nullptr;
+    PracticePanel* practice_ = nullptr;
     TeachingWindow* teaching_ = nullptr;
     QDockWidget* browserDock_ = nullptr;
     QDockWidget* detailsDock_ = nullptr;
@@ -100,6 +103,7 @@ class MainWindow : public QMainWindow {
     QDockWidget* galleryDock_ = nullptr;
     QDockWidget* armDock_ = nullptr;
     QDockWidget* charactersDock_ = nullptr;
+    QDockWidget* practiceDock_ = nullptr;
     QString lastError_;
     QMenu* viewMenu_ = nullptr;
 };

@@ -27,6 +27,9 @@ calligraphy_add_test(NAME ui_studio_session_test LABELS ui
 calligraphy_add_test(NAME ui_studio_panels_test LABELS ui
   SOURCES studio_panels_test.cpp
   LIBS calligraphy_ui calligraphy_ui_test_support calligraphy_ui_tiny_evaluator Qt5::Test)
+calligraphy_add_test(NAME ui_practice_test LABELS ui
+  SOURCES practice_test.cpp
+  LIBS calligraphy_ui calligraphy_ui_test_support calligraphy_ui_tiny_evaluator Qt5::Test)
 calligraphy_add_test(NAME ui_responsiveness_test LABELS ui
   SOURCES responsiveness_test.cpp
   LIBS calligraphy_ui calligraphy_ui_test_support calligraphy_ui_tiny_evaluator Qt5::Test)

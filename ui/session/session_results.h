@@ -8,6 +8,7 @@
 #include "characters/character_evaluation.h"
 #include "core/gray_image.h"
 #include "evaluation/stroke_evaluator.h"
+#include "grading/stroke_grade.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_style.h"
 #include "trajectory/stroke_trajectory.h"
@@ -103,6 +104,24 @@ struct WrittenText {
     CharacterRequest request;
     WritingSetup setup;  ///< the character writing set-up (the arm's board and box)
     std::vector<EvaluatedCharacter> characters;
+};
+
+/// A student's stroke for the Practice panel to grade (docs/studio.md#practice): stroke
+/// `stroke` of dataset character `character`, as written (font units, pressure, pen time).
+struct PracticeRequest {
+    std::uint32_t character = 0;
+    int stroke = 0;
+    grading::PenStroke written;
+    bool checkOrder = true;  ///< against the character's later strokes (off for one stroke)
+    int id = 0;              ///< the asker's number, returned with the grade
+};
+
+/// The engine's grade of it (grading/stroke_grade.h), and beside it the robot's own stroke of
+/// the type graded the same way: the stroke's median written with the robot's brush.
+struct PracticeGrade {
+    PracticeRequest request;
+    grading::StrokeGrade grade;
+    std::optional<double> robotScore, robotPercentile;
 };
 
 }  // namespace calligraphy::ui

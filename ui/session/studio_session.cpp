@@ -97,7 +97,10 @@ StrokeReadout readStrokes(StrokeTypeClassifier& classifier, const std::vector<Gr
 }  // namespace
 
 StudioSession::StudioSession(const StrokeDataset& dataset, QObject* parent)
-    : QObject(parent), dataset_(dataset), workers_(new WorkerThreads(this)) {}
+    : QObject(parent), dataset_(dataset), workers_(new WorkerThreads(this)) {
+    // The practice grader's models are built from the evaluators of the moment.
+    connect(this, &StudioSession::evaluatorsChanged, this, [this] { practiceModels_.reset(); });
+}
 
 StudioSession::~StudioSession() {
     // No shutDown(): its pending results would be delivered to panels already half gone.
@@ -671,6 +674,7 @@ void StudioSession::saveProject(const QString& folder, bool wait) {
     }
     contents->learnSettings = learnSettings_;
     contents->trainingOptions = trainingOptions_;
+    contents->practice = practice_;
     projectFolder_ = folder;
     if (wait) {
         try {
@@ -722,7 +726,7 @@ void StudioSession::openRunFolder(const QString& folder) {
     for (const auto& [stroke, entry] : evaluators_) {
         current[stroke] = entry.file;
     }
-    workers_->start([this, what, folder, current] {
+    workers_->start([this, what, folder, current, practice = practice_] {
         try {
             const RunFolderContents run = readRunFolder(folder.toStdString());
             StudioProject contents;
@@ -736,6 +740,7 @@ void StudioSession::openRunFolder(const QString& folder) {
             contents.runs = run.runs;
             contents.learnSettings = run.runs.empty() ? learnSettings_ : run.runs.back().settings;
             contents.trainingOptions = trainingOptions_;
+            contents.practice = practice;  // a run folder holds no practice: the session's stays
             adoptContents(what, folder, std::move(contents), false);
         } catch (const std::exception& error) {
             post(this, [this, what, reason = reasonOf(error)] { fail(what, reason); });
@@ -766,11 +771,14 @@ void StudioSession::adoptContents(const QString& what, const QString& folder, St
         }
         learnSettings_ = contents->learnSettings;
         trainingOptions_ = contents->trainingOptions;
+        practice_ = contents->practice;
+        practiceSittingOpen_ = false;  // the next attempt starts a sitting of its own
         if (isProject) {
             projectFolder_ = folder;
         }
         emit evaluatorsChanged();
         emit runsChanged();
+        emit practiceChanged();
         emit projectOpened(folder);
     });
 }

@@ -4,6 +4,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "evaluation/evaluator_training.h"
 #include "evaluation/stroke_type_classifier.h"
 #include "evaluation/verification.h"
+#include "learning/practice_log.h"
 #include "learning/stroke_learner.h"
 #include "learning/studio_project.h"
 #include "session/gallery_export.h"
@@ -28,6 +30,7 @@
 namespace calligraphy::ui {
 
 class WorkerThreads;
+struct PracticeModels;
 
 /// Pause and stop requests shared between the GUI thread and a learning worker.
 struct LearningControl {
@@ -135,6 +138,22 @@ class StudioSession : public QObject {
     /// workFailed naming what is wrong (a character not in the data, a class without a model).
     void writeCharacters(const CharacterRequest& request);
 
+    // ----- Practice (studio_session_practice.cpp) -----
+    /// Grades a student's stroke on a worker with the engine's grader (grading/stroke_grade.h)
+    /// and this session's evaluators (and the stroke-type classifier when one has been loaded
+    /// or is in the cache folder; it is never trained for this) → practiceGraded, or workFailed
+    /// for bad points. Without an evaluator of the type, the median check alone decides.
+    void gradePractice(const PracticeRequest& request);
+    /// The student the next attempts are written down for (a new name starts a new sitting).
+    void setPracticeStudent(const QString& name);
+    QString practiceStudent() const;
+    /// Appends an attempt to the current sitting (started, with today's date, by the first).
+    void recordPracticeAttempt(PracticeAttempt attempt);
+    /// Every sitting, oldest first: the project's and this session's.
+    const std::vector<PracticeSession>& practiceSessions() const { return practice_; }
+    /// Seconds since this studio's practice clock started (attempts' times are on it).
+    double practiceSeconds() const;
+
     // ----- Settings and the project -----
     const LearnSettings& learnSettings() const { return learnSettings_; }
     void setLearnSettings(const LearnSettings& settings) { learnSettings_ = settings; }
@@ -186,6 +205,9 @@ class StudioSession : public QObject {
     void learningNote(int run, const QString& text);
     void galleryReady(const calligraphy::ui::GallerySample& sample);
     void charactersWritten(const calligraphy::ui::WrittenText& text);
+    void practiceGraded(const calligraphy::ui::PracticeGrade& grade);
+    /// An attempt was added to practiceSessions() (or a project replaced them).
+    void practiceChanged();
     void bestResampled(int run, const calligraphy::GrayImage& image);
     void exportStarted(const QString& path);
     void exported(const QString& path);
@@ -227,6 +249,14 @@ class StudioSession : public QObject {
     /// second studio (or a second window) writing the same project is refused.
     std::unique_ptr<FolderLock> projectLock_;
     bool claimProjectFolder(const QString& folder, const QString& what);
+
+    /// The practice grader's models, built once from the evaluators and kept (their real
+    /// strokes' reference scores take a second to work out); dropped when the evaluators change.
+    std::shared_ptr<PracticeModels> practiceModels_;
+    std::vector<PracticeSession> practice_;
+    bool practiceSittingOpen_ = false;  ///< the last sitting is this studio's own
+    QString practiceStudent_;
+    std::chrono::steady_clock::time_point practiceClock_ = std::chrono::steady_clock::now();
 
     std::shared_ptr<std::atomic<bool>> training_;  ///< the stop flag of the training job
     std::shared_ptr<LearningControl> learning_;

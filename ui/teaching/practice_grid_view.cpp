@@ -15,30 +15,34 @@ void PracticeGridView::setGrid(Grid grid) {
     update();
 }
 
-void PracticeGridView::setInk(const GrayImage& ink) {
+QImage PracticeGridView::inkLayer(const GrayImage& ink, QColor colour) {
     if (ink.empty()) {
-        ink_ = QImage();
-    } else {
-        // Ink as a near-black layer whose opacity is the coverage: the red guides show through
-        // thin ink as they do through real ink.
-        ink_ = QImage(ink.width, ink.height, QImage::Format_ARGB32_Premultiplied);
-        for (int y = 0; y < ink.height; ++y) {
-            auto* row = reinterpret_cast<QRgb*>(ink_.scanLine(y));
-            for (int x = 0; x < ink.width; ++x) {
-                const int alpha =
-                    std::clamp(static_cast<int>(ink.at(x, y) * 255.0f + 0.5f), 0, 255);
-                row[x] = qPremultiply(qRgba(20, 18, 16, alpha));
-            }
+        return {};
+    }
+    QImage layer(ink.width, ink.height, QImage::Format_ARGB32_Premultiplied);
+    for (int y = 0; y < ink.height; ++y) {
+        auto* row = reinterpret_cast<QRgb*>(layer.scanLine(y));
+        for (int x = 0; x < ink.width; ++x) {
+            const int alpha = std::clamp(static_cast<int>(ink.at(x, y) * 255.0f + 0.5f), 0, 255);
+            row[x] = qPremultiply(qRgba(colour.red(), colour.green(), colour.blue(), alpha));
         }
     }
+    return layer;
+}
+
+void PracticeGridView::setInk(const GrayImage& ink) {
+    ink_ = inkLayer(ink, QColor(20, 18, 16));
     update();
 }
 
-void PracticeGridView::paintEvent(QPaintEvent*) {
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
+QRectF PracticeGridView::sheetRect() const {
     const int side = std::min(width(), height()) - 16;
-    const QRectF box((width() - side) / 2.0, (height() - side) / 2.0, side, side);
+    return {(width() - side) / 2.0, (height() - side) / 2.0, static_cast<double>(side),
+            static_cast<double>(side)};
+}
+
+void PracticeGridView::paintSheet(QPainter& painter) const {
+    const QRectF box = sheetRect();
     painter.fillRect(box, QColor(252, 248, 236));
     const QColor red(205, 60, 45);
     painter.setPen(QPen(red, 3));
@@ -50,9 +54,15 @@ void PracticeGridView::paintEvent(QPaintEvent*) {
         painter.drawLine(box.topLeft(), box.bottomRight());
         painter.drawLine(box.topRight(), box.bottomLeft());
     }
+}
+
+void PracticeGridView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    paintSheet(painter);
     if (!ink_.isNull()) {
         painter.setRenderHint(QPainter::SmoothPixmapTransform);
-        painter.drawImage(box, ink_);
+        painter.drawImage(sheetRect(), ink_);
     }
 }
 

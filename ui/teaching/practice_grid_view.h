@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <QColor>
 #include <QImage>
 #include <QWidget>
 
@@ -8,9 +9,13 @@
 
 namespace calligraphy::ui {
 
+/// The sheet shows the stroke box and this much paper round it (mm): a pressed brush's belly
+/// reaches several millimetres past the box the trajectory's points stay in.
+inline constexpr double kSheetMarginMm = 15;
+
 /// A square practice sheet as a calligraphy class uses it: the red frame with the 田字格
 /// (centre lines) or 米字格 (centre lines and diagonals) guides, and on it the ink the robot has
-/// laid down so far inside its stroke box.
+/// laid down so far inside its stroke box (widened by kSheetMarginMm).
 class PracticeGridView : public QWidget {
     Q_OBJECT
 
@@ -30,8 +35,16 @@ class PracticeGridView : public QWidget {
     bool hasHeightForWidth() const override { return true; }
     int heightForWidth(int width) const override { return width; }
 
+    /// Where the sheet lies in the widget (the ink's square).
+    QRectF sheetRect() const;
+    /// Ink coverage as a layer of `colour` whose opacity is the coverage: the red guides show
+    /// through thin ink as they do through real ink.
+    static QImage inkLayer(const GrayImage& ink, QColor colour);
+
   protected:
     void paintEvent(QPaintEvent* event) override;
+    /// The paper and its guides.
+    void paintSheet(QPainter& painter) const;
 
   private:
     Grid grid_ = Grid::Mi;

@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QStackedWidget>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -16,6 +17,7 @@
 #include "dataset/display_names.h"
 #include "dataset/gray_image_conversion.h"
 #include "learning/trajectory_model.h"
+#include "practice/practice_board.h"
 #include "session/studio_session.h"
 #include "teaching/practice_grid_view.h"
 #include "widgets/image_grid.h"
@@ -27,9 +29,6 @@ namespace {
 constexpr int kFrameMs = 16;
 constexpr int kVariants = 10;
 constexpr int kSingleSteps = 20;  // one press of "step" moves a twentieth of the motion
-// The sheet shows the stroke box and this much paper round it (mm): a pressed brush's belly
-// reaches several millimetres past the box the trajectory's points stay in.
-constexpr double kSheetMarginMm = 15;
 
 QLabel* bigLabel(int pixelSize, bool bold) {
     auto* label = new QLabel;
@@ -77,8 +76,16 @@ TeachingWindow::TeachingWindow(StudioSession& session, QWidget* parent)
         }
         showStep(current_ + std::max(1, steps() / kSingleSteps));
     });
+    yourTurn_ = new QAction(tr("&Your turn"), this);
+    yourTurn_->setCheckable(true);
+    yourTurn_->setShortcut(Qt::Key_Y);
+    yourTurn_->setToolTip(
+        tr("A student writes it on the sheet, and the studio grades each "
+           "stroke (Y; again to watch the robot)"));
+    connect(yourTurn_, &QAction::toggled, this, &TeachingWindow::setYourTurn);
     addAction(play_);
     addAction(step_);
+    addAction(yourTurn_);
 
     run_ = new QComboBox;
     run_->setObjectName(QStringLiteral("teachingRun"));
@@ -126,6 +133,7 @@ TeachingWindow::TeachingWindow(StudioSession& session, QWidget* parent)
     }
     controls->addWidget(buttonFor(play_));
     controls->addWidget(buttonFor(step_));
+    controls->addWidget(buttonFor(yourTurn_));
     controls->addStretch();
     controls->addWidget(buttonFor(close));
 
@@ -138,9 +146,14 @@ TeachingWindow::TeachingWindow(StudioSession& session, QWidget* parent)
     names->addWidget(character_, 1);
     names->addWidget(characterCaption_);
     names->addStretch();
+    board_ = new PracticeBoard(session_, true);
+    board_->setObjectName(QStringLiteral("teachingPractice"));
+    sheets_ = new QStackedWidget;
+    sheets_->addWidget(sheet_);
+    sheets_->addWidget(board_);
     auto* middle = new QHBoxLayout;
     middle->addLayout(names, 1);
-    middle->addWidget(sheet_, 2);
+    middle->addWidget(sheets_, 2);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(controls);
@@ -181,6 +194,9 @@ void TeachingWindow::showRun(int run) {
     }
     run_->setCurrentIndex(index);
     shownRun_ = run;
+    yourTurn_->setChecked(false);
+    example_.reset();
+    lessonCharacterIndex_.reset();
     lessonCharacter_.reset();
     lessonStrokes_.clear();
     lessonStroke_ = -1;
@@ -195,6 +211,7 @@ void TeachingWindow::showRun(int run) {
     const std::vector<StrokeRef>& examples = session_.dataset().strokesOf(stroke, Split::Train);
     if (!examples.empty()) {
         const CharacterRecord& character = session_.dataset().character(examples.front());
+        example_ = examples.front();
         character_->setCharacter(character, examples.front().stroke);
         //: Under the example character: %1 the character.
         characterCaption_->setText(tr("in %1").arg(QString::fromStdString(character.utf8())));
@@ -216,7 +233,10 @@ void TeachingWindow::showCharacter(const WrittenText& text, int index) {
     }
     const EvaluatedCharacter& character = text.characters[static_cast<std::size_t>(index)];
     play_->setChecked(false);
+    yourTurn_->setChecked(false);
     shownRun_ = -1;
+    example_.reset();
+    lessonCharacterIndex_ = character.composed.character;
     lessonCharacter_ = session_.dataset().characters().at(character.composed.character);
     lessonTypes_.clear();
     for (const ComposedStroke& stroke : character.composed.strokes) {
@@ -259,6 +279,24 @@ void TeachingWindow::showLessonStroke() {
             .arg(QString::fromUtf8(type.english.data(), static_cast<int>(type.english.size()))));
     character_->setCharacter(*lessonCharacter_, stroke);
     characterCaption_->setText(QString::fromStdString(lessonCharacter_->utf8()));
+}
+
+void TeachingWindow::setYourTurn(bool yourTurn) {
+    if (yourTurn) {
+        play_->setChecked(false);
+        if (lessonCharacterIndex_) {
+            board_->startCharacter(*lessonCharacterIndex_);
+        } else if (example_) {
+            board_->startStroke(example_->character, example_->stroke);
+        } else {
+            yourTurn_->setChecked(false);  // nothing shown yet to write
+            return;
+        }
+    }
+    sheets_->setCurrentWidget(yourTurn ? static_cast<QWidget*>(board_) : sheet_);
+    yourTurn_->setText(yourTurn ? tr("&Watch the robot") : tr("&Your turn"));
+    play_->setEnabled(!yourTurn);
+    step_->setEnabled(!yourTurn);
 }
 
 void TeachingWindow::setPlaying(bool playing) {

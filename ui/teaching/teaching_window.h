@@ -15,12 +15,14 @@ class QAction;
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QStackedWidget;
 class QTimer;
 
 namespace calligraphy::ui {
 
 class CharacterView;
 class ImageGrid;
+class PracticeBoard;
 class PracticeGridView;
 class StudioSession;
 
@@ -33,6 +35,9 @@ class StudioSession;
 /// Or a whole character (the Characters panel's): written stroke after stroke, each stroke's
 /// type named in large type with its number ("stroke 2 of 5") and lit in the character beside
 /// it; a single step (→) finishes the stroke being written, the next press the next one.
+///
+/// "Your turn" (Y) hands the sheet to the class: the stroke or the character shown, written
+/// by a student and graded stroke by stroke (PracticeBoard, in large type); again to watch.
 class TeachingWindow : public QWidget {
     Q_OBJECT
 
@@ -48,6 +53,8 @@ class TeachingWindow : public QWidget {
     QLabel* english() const { return english_; }
     QAction* playAction() const { return play_; }
     QAction* stepAction() const { return step_; }
+    QAction* yourTurnAction() const { return yourTurn_; }
+    PracticeBoard* practiceBoard() const { return board_; }
     QCheckBox* loop() const { return loop_; }
     PracticeGridView* sheet() const { return sheet_; }
     ImageGrid* variants() const { return variants_; }
@@ -62,6 +69,7 @@ class TeachingWindow : public QWidget {
     void finished();
     void showLessonStroke();
     void setPlaying(bool playing);
+    void setYourTurn(bool yourTurn);
 
     StudioSession& session_;
     WritingPlayback playback_;
@@ -71,6 +79,12 @@ class TeachingWindow : public QWidget {
     QCheckBox* loop_ = nullptr;
     QAction* play_ = nullptr;
     QAction* step_ = nullptr;
+    QAction* yourTurn_ = nullptr;
+    QStackedWidget* sheets_ = nullptr;
+    PracticeBoard* board_ = nullptr;
+    /// What "Your turn" asks for: the example stroke (stroke mode) or the character.
+    std::optional<StrokeRef> example_;
+    std::optional<std::uint32_t> lessonCharacterIndex_;
     QLabel* hanzi_ = nullptr;
     QLabel* pinyin_ = nullptr;
     QLabel* english_ = nullptr;
