@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "io/image_header.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -20,20 +21,42 @@ std::string formatMegapixels(double megapixels) {
     return text;
 }
 
-// Walks the chunks (length, type, data, CRC); true when IEND is reached inside the bytes.
-bool pngReachesIend(const std::uint8_t* data, std::size_t size) {
+struct PngChunks {
+    bool reachesIend = false;
+    std::uint64_t imageData = 0;  ///< the IDAT chunks' bytes before IEND
+};
+
+// Walks the chunks (length, type, data, CRC) to IEND, adding up the image data.
+PngChunks walkPng(const std::uint8_t* data, std::size_t size) {
+    PngChunks chunks;
     std::size_t at = 8;
     while (size - at >= 12) {
         const std::uint64_t length = bigEndian32(data + at);
         if (std::memcmp(data + at + 4, "IEND", 4) == 0) {
-            return true;
+            chunks.reachesIend = true;
+            return chunks;
         }
         if (length > size - at - 12) {
-            return false;
+            return chunks;
+        }
+        if (std::memcmp(data + at + 4, "IDAT", 4) == 0) {
+            chunks.imageData += length;
         }
         at += 12 + static_cast<std::size_t>(length);
     }
-    return false;
+    return chunks;
+}
+
+// Deflate's highest ratio: a 258-byte match in one bit or so.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+// The bytes of filtered rows a PNG of `header` holds at the least (each row's filter byte and
+// Adam7's extra rows only add to it): its samples in the file, as IHDR gives them.
+std::uint64_t pngRowBytes(const std::uint8_t* data, const ImageHeader& header) {
+    const std::uint64_t bits = data[24];
+    const std::uint8_t colour = data[25];
+    const std::uint64_t samples = colour == 2 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 1;
+    return (header.width * samples * bits + 7) / 8 * header.height;
 }
 
 struct JpegScan {
@@ -68,9 +91,11 @@ JpegScan scanJpeg(const std::uint8_t* data, std::size_t size) {
         }
         const bool startOfFrame =
             marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-        if (startOfFrame && !scan.frame && length >= 7) {
-            scan.frame =
-                ImageHeader{"JPEG", bigEndian16(data + at + 7), bigEndian16(data + at + 5)};
+        if (startOfFrame && !scan.frame && length >= 8) {
+            // Precision (8 or 12 bits), height, width, components (1 grey, 3 colour, 4 CMYK).
+            scan.frame = ImageHeader{"JPEG", bigEndian16(data + at + 7), bigEndian16(data + at + 5),
+                                     std::clamp<std::uint64_t>(data[at + 9], 1, 4),
+                                     data[at + 4] > 8 ? 2u : 1u};
         }
         at += 2 + length;
         if (marker == 0xDA) {  // SOS: the entropy-coded data follows
@@ -95,10 +120,16 @@ std::optional<ImageHeader> readImageHeader(const std::uint8_t* data, std::size_t
     }
     switch (*format) {
         case ImageFormat::Png:
-            if (size < 24 || std::memcmp(data + 12, "IHDR", 4) != 0) {
+            if (size < 26 || std::memcmp(data + 12, "IHDR", 4) != 0) {
                 return std::nullopt;
             }
-            return ImageHeader{"PNG", bigEndian32(data + 16), bigEndian32(data + 20)};
+            // Decoded: grey is one channel, colour three; grey with alpha, colour with alpha
+            // and a palette (which may carry transparency) four; 16-bit samples stay 16-bit.
+            return ImageHeader{"PNG", bigEndian32(data + 16), bigEndian32(data + 20),
+                               data[25] == 0   ? 1u
+                               : data[25] == 2 ? 3u
+                                               : 4u,
+                               data[24] == 16 ? 2u : 1u};
         case ImageFormat::Jpeg:
             return scanJpeg(data, size).frame;
         case ImageFormat::Bmp:
@@ -141,13 +172,46 @@ ImageHeader checkImageBeforeDecoding(const std::vector<std::uint8_t>& bytes,
                          std::to_string(kMaxImagePixels / 1000000) +
                          " this studio decodes; scale it down first");
     }
-    if (*format == ImageFormat::Png && !pngReachesIend(data, size)) {
-        throw InputError(source + ": is a truncated or corrupt PNG (its chunks end before IEND)");
+    if (std::max(header->width, header->height) > kMaxImageSide) {
+        throw InputError(source + ": is a " + name + " of " + dimensions +
+                         " pixels, too long and thin: a side may be at most " +
+                         std::to_string(kMaxImageSide) + " pixels; crop or scale it first");
+    }
+    const std::uint64_t decoded =
+        header->width * header->height * header->channels * header->bytesPerSample;
+    if (decoded > kMaxDecodedImageBytes) {
+        throw InputError(source + ": is a " + name + " of " + dimensions + " pixels with " +
+                         std::to_string(header->channels) + " channels of " +
+                         std::to_string(8 * header->bytesPerSample) + " bits, " +
+                         std::to_string(decoded / 1000000) + " MB decoded, more than the " +
+                         std::to_string(kMaxDecodedImageBytes / 1000000) + " MB (" +
+                         std::to_string(kMaxImagePixels / 1000000) +
+                         " megapixels of 8-bit colour with alpha) this studio decodes; save "
+                         "it with 8 bits a sample or scale it down first");
+    }
+    if (*format == ImageFormat::Png) {
+        const PngChunks chunks = walkPng(data, size);
+        if (!chunks.reachesIend) {
+            throw InputError(source +
+                             ": is a truncated or corrupt PNG (its chunks end before IEND)");
+        }
+        const std::uint64_t rows = pngRowBytes(data, *header);
+        if (chunks.imageData < rows / kMaxDeflateRatio) {
+            throw InputError(source + ": is a truncated or corrupt PNG (" +
+                             std::to_string(chunks.imageData) + " bytes of image data cannot " +
+                             "hold " + dimensions + " pixels, " + std::to_string(rows) +
+                             " bytes, even at deflate's highest ratio)");
+        }
     }
     if (*format == ImageFormat::Jpeg && !scanJpeg(data, size).endMarker) {
         throw InputError(source +
                          ": is a truncated or corrupt JPEG (no end-of-image marker after "
                          "its scan)");
+    }
+    if (*format == ImageFormat::Tiff) {
+        if (const auto problem = tiffDataProblem(data, size, *header)) {
+            throw InputError(source + ": is a truncated or corrupt TIFF (" + *problem + ")");
+        }
     }
     return *header;
 }

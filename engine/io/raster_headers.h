@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "io/image_header.h"
 
@@ -38,6 +39,13 @@ std::optional<ImageHeader> bmpHeader(const std::uint8_t* data, std::size_t size)
 /// OpenCV decodes, in classic TIFF or BigTIFF; nullopt when the directory lies outside the
 /// bytes or lacks either tag.
 std::optional<ImageHeader> tiffHeader(const std::uint8_t* data, std::size_t size);
+
+/// Why the first directory's pixel data cannot hold its image, or nullopt when it can (a
+/// valid TIFF): no strip or tile offsets, fewer strips or tiles than the size needs, one lying
+/// past the end of the file, or fewer bytes than the image needs (uncompressed) or than
+/// LZW, Deflate or PackBits could expand to it (at most 4,096:1). `header` is tiffHeader's.
+std::optional<std::string> tiffDataProblem(const std::uint8_t* data, std::size_t size,
+                                           const ImageHeader& header);
 
 /// The width and height after the magic of a PBM/PGM/PPM (white space and # comments between
 /// them); nullopt when they are not both there as decimal numbers.

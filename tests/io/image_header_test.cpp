@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <zlib.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -20,9 +21,12 @@
 #include "io/image_file.h"
 #include "io/image_format.h"
 #include "io/image_header.h"
+#include "support/test_files.h"
 
 namespace fs = std::filesystem;
 using namespace calligraphy;
+using calligraphy::testing::contains;
+using calligraphy::testing::errorMessage;
 
 namespace {
 
@@ -201,4 +205,180 @@ TEST(ImageFile, RefusesADicomFileInsteadOfAborting) {
                   std::string::npos)
             << e.what();
     }
+}
+
+// ------------------------------------------------------------------------------------------
+// What a hostile probe found: a 16-bit RGBA PNG under the pixel limit took 25 s and 2.5 GB; a
+// valid 1 × 40,000,000 PNG was called damaged; a 134-byte TIFF claiming 40 megapixels had
+// 630 MB allocated before it read as "no ink". Each is now refused from its header.
+
+namespace {
+
+std::string be32(std::uint32_t v) {
+    return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+            static_cast<char>(v)};
+}
+
+// A PNG chunk with its CRC (over type and data), as libpng checks it.
+std::string pngChunk(const std::string& type, const std::string& data) {
+    const std::string covered = type + data;
+    const auto crc = static_cast<std::uint32_t>(
+        ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(covered.data()),
+                static_cast<uInt>(covered.size())));
+    return be32(static_cast<std::uint32_t>(data.size())) + covered + be32(crc);
+}
+
+// A well-formed PNG claiming WIDTH×HEIGHT of `depth`-bit samples of colour type `colour`, with
+// `idat` bytes of image data: what a small file says before a decoder allocates its image.
+std::string pngClaiming(std::uint32_t width, std::uint32_t height, int depth, int colour,
+                        std::size_t idat) {
+    const std::string ihdr = be32(width) + be32(height) + static_cast<char>(depth) +
+                             static_cast<char>(colour) + std::string(3, '\0');
+    return "\x89PNG\r\n\x1a\n" + pngChunk("IHDR", ihdr) + pngChunk("IDAT", std::string(idat, 'x')) +
+           pngChunk("IEND", "");
+}
+
+// A little-endian classic TIFF of one 8-bit grey strip: WIDTH×HEIGHT claimed, `strip` bytes
+// of data (uncompressed, or LZW), as a 134-byte file can claim 40 megapixels.
+std::string tiffClaiming(std::uint32_t width, std::uint32_t height, std::uint32_t strip,
+                         int compression = 1, bool withStrips = true) {
+    const auto le = [](std::uint64_t v, int n) {
+        std::string s;
+        for (int i = 0; i < n; ++i) {
+            s += static_cast<char>(v >> (8 * i));
+        }
+        return s;
+    };
+    std::vector<std::pair<int, std::uint32_t>> tags{
+        {256, width}, {257, height}, {258, 8},     {259, static_cast<std::uint32_t>(compression)},
+        {262, 1},     {277, 1},      {278, height}};
+    const std::size_t entries = tags.size() + (withStrips ? 2 : 0);
+    const std::uint32_t data = static_cast<std::uint32_t>(8 + 2 + 12 * entries + 4);
+    if (withStrips) {
+        tags.insert(tags.begin() + 5, {273, data});
+        tags.push_back({279, strip});
+    }
+    std::string tiff = std::string("II*\0", 4) + le(8, 4) + le(entries, 2);
+    for (const auto& [tag, value] : tags) {
+        tiff += le(static_cast<std::uint64_t>(tag), 2) + le(4, 2) + le(1, 4) + le(value, 4);
+    }
+    return tiff + le(0, 4) + std::string(strip, '\0');
+}
+
+// A valid 8-bit grey PNG of white, its rows (filter byte 0, then 255s) deflated a megabyte at
+// a time.
+std::string validWhitePng(std::uint32_t width, std::uint32_t height) {
+    z_stream zip{};
+    EXPECT_EQ(deflateInit(&zip, 9), Z_OK);
+    std::string row(1, '\0');
+    row += std::string(width, '\xff');
+    std::string rows;
+    while (rows.size() < (1u << 20)) {
+        rows += row;
+    }
+    const std::uint64_t rowsPerChunk = rows.size() / row.size();
+    std::string deflated;
+    std::vector<unsigned char> out(1 << 16);
+    for (std::uint64_t done = 0; done < height;) {
+        const std::uint64_t count = std::min<std::uint64_t>(rowsPerChunk, height - done);
+        done += count;
+        zip.next_in = reinterpret_cast<Bytef*>(rows.data());
+        zip.avail_in = static_cast<uInt>(count * row.size());
+        const int flush = done == height ? Z_FINISH : Z_NO_FLUSH;
+        do {
+            zip.next_out = out.data();
+            zip.avail_out = static_cast<uInt>(out.size());
+            deflate(&zip, flush);
+            deflated.append(reinterpret_cast<char*>(out.data()), out.size() - zip.avail_out);
+        } while (zip.avail_out == 0);
+    }
+    deflateEnd(&zip);
+    const std::string ihdr = be32(width) + be32(height) + std::string("\x08\0\0\0\0", 5);
+    return "\x89PNG\r\n\x1a\n" + pngChunk("IHDR", ihdr) + pngChunk("IDAT", deflated) +
+           pngChunk("IEND", "");
+}
+
+std::string readRefusal(const std::string& name, const std::string& content) {
+    const fs::path path = scratch(name);
+    write(path, content);
+    return errorMessage<InputError>([&] { (void)readGrayImageFile(path); });
+}
+
+}  // namespace
+
+TEST(ImageLimits, ASixteenBitRgbaImageOverTheDecodedLimitIsRefusedFromItsHeader) {
+    // 6320² = 39.9 megapixels, under the pixel limit; 4 channels of 16 bits are 320 MB decoded.
+    const std::string message = readRefusal("deep.png", pngClaiming(6320, 6320, 16, 6, 320000));
+    EXPECT_TRUE(contains(message,
+                         "deep.png: is a PNG of 6320×6320 pixels with 4 channels of 16 "
+                         "bits, 319 MB decoded, more than the 160 MB"))
+        << message;
+    EXPECT_TRUE(contains(message, "40 megapixels of 8-bit colour with alpha")) << message;
+    // The same size in 8-bit grey is 40 MB: past this check (then refused for its missing data).
+    EXPECT_TRUE(contains(readRefusal("grey.png", pngClaiming(6320, 6320, 8, 0, 100)),
+                         "cannot hold 6320×6320 pixels"));
+}
+
+TEST(ImageLimits, AValidButExtremelyThinImageIsTooThinNotDamaged) {
+    // A real, valid PNG of 1 × 40,000,000 white pixels, written by zlib (libpng, and so
+    // OpenCV, refuses more than 1,000,000 rows either way: it was "damaged").
+    const std::string message = readRefusal("thin.png", validWhitePng(1, 40'000'000));
+    EXPECT_TRUE(contains(message, "thin.png: is a PNG of 1×40000000 pixels, too long and thin"))
+        << message;
+    EXPECT_TRUE(contains(message, "at most 65535 pixels")) << message;
+    EXPECT_FALSE(contains(message, "damaged")) << message;
+}
+
+TEST(ImageLimits, ATiffWhoseStripsCannotHoldItsSizeIsRefusedBeforeDecoding) {
+    // 6324² = 39,992,976 pixels claimed by a 134-byte file.
+    const std::string small = tiffClaiming(6324, 6324, 12);
+    EXPECT_EQ(small.size(), 134u);
+    const std::string message = readRefusal("forged.tiff", small);
+    EXPECT_TRUE(contains(message,
+                         "forged.tiff: is a truncated or corrupt TIFF (its strips hold 12 "
+                         "bytes of the 39992976"))
+        << message;
+    EXPECT_TRUE(contains(readRefusal("lzw.tiff", tiffClaiming(6324, 6324, 8, 5)), "4096:1"));
+    EXPECT_TRUE(contains(readRefusal("none.tiff", tiffClaiming(6324, 6324, 8, 1, false)),
+                         "no strip offsets"));
+    // A strip said to run past the end of the file.
+    std::string past = tiffClaiming(4, 4, 16);
+    past.resize(past.size() - 8);
+    EXPECT_TRUE(contains(readRefusal("past.tiff", past), "strip 1 lies past the end of the file"));
+    // The same forgery, honest: 4×4 pixels in their 16 bytes, read.
+    const fs::path honest = scratch("honest.tiff");
+    write(honest, tiffClaiming(4, 4, 16));
+    EXPECT_EQ(readGrayImageFile(honest).width, 4);
+}
+
+TEST(ImageLimits, RealFilesPassTheChecks) {
+    // What OpenCV writes (LZW TIFF, deflate PNG at its highest level, 16-bit samples), uniform
+    // so that it compresses as far as it can.
+    const cv::Mat white(3000, 3000, CV_16UC1, cv::Scalar(65535));
+    for (const std::string extension : {".png", ".tiff"}) {
+        std::vector<std::uint8_t> encoded;
+        ASSERT_TRUE(cv::imencode(extension, white, encoded, {cv::IMWRITE_PNG_COMPRESSION, 9}));
+        EXPECT_NO_THROW(checkImageBeforeDecoding(encoded, "white" + extension)) << extension;
+    }
+}
+
+TEST(ImageLimits, SixteenBitSamplesAreReducedByTheirFullScale) {
+    // Grey 32768 of 65535 is mid-grey; colour with alpha composited over white as at 8 bits.
+    const fs::path grey = scratch("grey16.png");
+    ASSERT_TRUE(cv::imwrite(grey.string(), cv::Mat(4, 5, CV_16UC1, cv::Scalar(32768))));
+    EXPECT_NEAR(readGrayImageFile(grey).at(2, 2), 32768.0 / 65535.0, 1e-6);
+    cv::Mat deep(4, 5, CV_16UC4, cv::Scalar(0, 0, 0, 32768));  // black, half transparent
+    cv::Mat shallow;
+    deep.convertTo(shallow, CV_8U, 1.0 / 257.0);
+    const fs::path deepPath = scratch("rgba16.png"), shallowPath = scratch("rgba8.png");
+    ASSERT_TRUE(cv::imwrite(deepPath.string(), deep));
+    ASSERT_TRUE(cv::imwrite(shallowPath.string(), shallow));
+    EXPECT_NEAR(readGrayImageFile(deepPath).at(1, 1), readGrayImageFile(shallowPath).at(1, 1),
+                1.0 / 255.0);
+    EXPECT_NEAR(readGrayImageFile(deepPath).at(1, 1), 0.5, 0.01);
+    // 32-bit integer samples have no full scale: refused, not read as white.
+    const fs::path integer = scratch("int32.tiff");
+    ASSERT_TRUE(cv::imwrite(integer.string(), cv::Mat(4, 5, CV_32SC1, cv::Scalar(7))));
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { (void)readGrayImageFile(integer); }),
+                         "32-bit integer samples"));
 }
