@@ -23,6 +23,7 @@
 #include "evaluation/model_file.h"
 #include "evaluation/stroke_type_classifier.h"
 #include "learning/learn_memory.h"
+#include "learning/learned_styles.h"
 #include "learning/learning_run_folder.h"
 #include "learning/stroke_learner.h"
 #include "learning/stroke_priors.h"
@@ -71,6 +72,10 @@ void writeResults(const fs::path& folder, StrokeLearner& learner, const QualityJ
               << std::setprecision(2) << quality.meanPathDirection << " and path/centre line "
               << quality.meanPathRetrace << ", true size in range " << std::setprecision(0)
               << quality.extentInRange * 100 << " % → " << folder.string() << "\n";
+    // The style images of an earlier run were replaced; what a user put beside them stays.
+    for (const fs::path& kept : foreignStyleFiles(folder)) {
+        std::cout << "kept " << kept.string() << " (not written by the studio)\n";
+    }
 }
 
 int learn(const std::vector<std::string>& arguments) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "learning/learned_styles.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -69,8 +70,69 @@ std::vector<LearnedStyle> judgeLearnedStyles(StrokeLearner& learner,
     return styles;
 }
 
+namespace {
+
+bool allDigits(const std::string& text) {
+    return !text.empty() &&
+           std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// A name this module writes: styles/<k>/<NN>.png, numbers only.
+bool writtenByUs(const fs::directory_entry& style, const fs::directory_entry& file) {
+    const std::string name = file.path().filename().string();
+    return style.is_directory() && !style.is_symlink() &&
+           allDigits(style.path().filename().string()) && file.is_regular_file() &&
+           !file.is_symlink() && name.size() > 4 && name.substr(name.size() - 4) == ".png" &&
+           allDigits(name.substr(0, name.size() - 4));
+}
+
+// Walks `folder`/styles/: removes this module's files and the folders they leave empty when
+// `removeOurs`; returns the rest.
+std::vector<fs::path> sweepStyles(const fs::path& folder, bool removeOurs) {
+    std::vector<fs::path> others;
+    const fs::path styles = folder / "styles";
+    if (!fs::is_directory(fs::symlink_status(styles))) {
+        if (fs::exists(fs::symlink_status(styles))) {
+            others.push_back(styles);
+        }
+        return others;
+    }
+    for (const fs::directory_entry& style : fs::directory_iterator(styles)) {
+        if (!style.is_directory() || style.is_symlink()) {
+            others.push_back(style.path());
+            continue;
+        }
+        for (const fs::directory_entry& file : fs::directory_iterator(style.path())) {
+            if (!writtenByUs(style, file)) {
+                others.push_back(file.path());
+            } else if (removeOurs) {
+                fs::remove(file.path());
+            }
+        }
+        if (removeOurs && fs::is_empty(style.path())) {
+            fs::remove(style.path());
+        }
+    }
+    if (removeOurs && fs::is_empty(styles)) {
+        fs::remove(styles);
+    }
+    std::sort(others.begin(), others.end());
+    return others;
+}
+
+}  // namespace
+
+std::vector<fs::path> clearLearnedStyles(const fs::path& folder) {
+    return sweepStyles(folder, true);
+}
+
+std::vector<fs::path> foreignStyleFiles(const fs::path& folder) {
+    return sweepStyles(folder, false);
+}
+
 void writeLearnedStyles(const fs::path& folder, const std::vector<LearnedStyle>& styles) {
-    fs::remove_all(folder / "styles");  // an earlier run's, perhaps with more variants
+    // An earlier run's, perhaps with more variants; whatever else a user put there stays.
+    clearLearnedStyles(folder);
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (std::size_t k = 0; k < styles.size(); ++k) {
         const LearnedStyle& s = styles[k];

@@ -32,8 +32,15 @@ std::vector<LearnedStyle> judgeLearnedStyles(StrokeLearner& learner,
 
 /// RUN/<class>/styles.json (each style's length, width, slant, fitness, recognised share) and
 /// styles/<k>/NN.png (k = 1 the model, 2 … the variants).
+/// An earlier run's style images are removed first (clearLearnedStyles), nothing else.
 void writeLearnedStyles(const std::filesystem::path& folder,
                         const std::vector<LearnedStyle>& styles);
+/// Removes the style images this module wrote in `folder`/styles/ (files <k>/<NN>.png, numbers
+/// only, not links), then the folders they leave empty; anything else — a user's notes, a link,
+/// a file of another name — stays, and is returned, sorted.
+std::vector<std::filesystem::path> clearLearnedStyles(const std::filesystem::path& folder);
+/// What clearLearnedStyles would leave: the files in `folder`/styles/ this module did not write.
+std::vector<std::filesystem::path> foreignStyleFiles(const std::filesystem::path& folder);
 /// Reads them back; empty when the folder has no styles.json (a run of the paper's fitness, or
 /// one made before style variants). InputError naming the file when it is malformed.
 std::vector<LearnedStyle> readLearnedStyles(const std::filesystem::path& folder);

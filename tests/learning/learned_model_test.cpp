@@ -206,3 +206,33 @@ TEST(LearnedStyles, ValuesOutOfTheirMeaningAreRefusedNamingTheStyleAndTheField) 
     EXPECT_TRUE(contains(refusal("width_mm", "-1"), "\"width_mm\""));
     EXPECT_TRUE(contains(refusal("recognised_as_class", "2"), "\"recognised_as_class\""));
 }
+
+// A new run's styles replace only the images an earlier run wrote (styles/<k>/<NN>.png): what
+// a user put in the folder stays, and is named.
+TEST(LearnedStyles, AnEarlierRunsImagesGoAndTheUsersFilesStay) {
+    const fs::path folder = freshFolder("learned_styles_clear") / "heng";
+    const auto put = [](const fs::path& file, const std::string& text) {
+        fs::create_directories(file.parent_path());
+        std::ofstream(file) << text;
+    };
+    put(folder / "styles" / "1" / "00.png", "an earlier run's");
+    put(folder / "styles" / "5" / "03.png", "an earlier run's fifth style");
+    put(folder / "styles" / "notes.txt", "my notes");
+    put(folder / "styles" / "1" / "best.png", "my favourite, renamed");
+    put(folder / "styles" / "mine" / "00.png", "my own folder");
+    LearnedStyle style;
+    style.style = {50, 4, 0.1};
+    style.samples = {GrayImage(28, 28, 1.0f)};
+    writeLearnedStyles(folder, {style});
+    EXPECT_TRUE(fs::exists(folder / "styles" / "1" / "00.png"));
+    EXPECT_FALSE(fs::exists(folder / "styles" / "5"));
+    EXPECT_EQ(readLearnedStyles(folder).size(), 1u);
+    const std::vector<fs::path> kept = foreignStyleFiles(folder);
+    const std::vector<fs::path> expected{folder / "styles" / "1" / "best.png",
+                                         folder / "styles" / "mine" / "00.png",
+                                         folder / "styles" / "notes.txt"};
+    EXPECT_EQ(kept, expected);
+    std::ifstream notes(folder / "styles" / "notes.txt");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "my notes");
+    EXPECT_TRUE(fs::exists(folder / "styles" / "mine" / "00.png"));
+}
