@@ -2,9 +2,221 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>GradeWords</name>
+    <message>
+        <location filename="../ui/practice/grade_words.cpp" line="+16"/>
+        <source>further to the left</source>
+        <translation>再靠左一些</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>further to the right</source>
+        <translation>再靠右一些</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>higher</source>
+        <translation>再高一些</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>lower</source>
+        <translation>再低一些</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 and %2</source>
+        <extracomment>Where to start or end a stroke: %1 across (&quot;further to the left&quot;), %2 up or down.</extracomment>
+        <translation>%1、%2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Written backwards: start at the left end.</source>
+        <translation>写反了：从左端起笔。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Written backwards: start at the right end.</source>
+        <translation>写反了：从右端起笔。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Written backwards: start at the top end.</source>
+        <translation>写反了：从上端起笔。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Written backwards: start at the bottom end.</source>
+        <translation>写反了：从下端起笔。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the stroke</source>
+        <translation>该笔画</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>stroke %1</source>
+        <translation>第 %1 笔</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>stroke %1 (%2)</source>
+        <extracomment>A stroke of a character: %1 its number, %2 its type (横).</extracomment>
+        <translation>第 %1 笔（%2）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>not a stroke</source>
+        <translation>不是笔画</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Good: the right stroke, written the right way.</source>
+        <translation>很好：笔画对，方向也对。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Scribbled: write the stroke in one smooth movement, without going back and forth.</source>
+        <translation>涂画了：请一笔流畅地写成，不要来回涂抹。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The stroke loops round: write it in one smooth movement, without a loop.</source>
+        <translation>笔画绕了圈：请一笔流畅地写成，不要打圈。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This is a later stroke, %1: write %2 first.</source>
+        <extracomment>%1 the later stroke written (&quot;stroke 4 (横)&quot;), %2 the one asked for.</extracomment>
+        <translation>这是后面的笔画，%1：请先写%2。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Two strokes joined: lift the brush at the end of %1.</source>
+        <translation>两笔连在一起了：写完%1后请提笔。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The hook at the end is missing: flick the brush out at the end.</source>
+        <translation>末端少了钩：收笔时向外出钩。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The turn at the end is missing: turn the brush at the end.</source>
+        <translation>末端少了转折：收笔时转笔。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Too short: carry the stroke on to its end.</source>
+        <translation>太短了：请把笔画写到尽头。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Too long: stop where the stroke ends.</source>
+        <translation>太长了：写到笔画的终点就停笔。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Start %1.</source>
+        <extracomment>%1 where to move the start: &quot;further to the left&quot;, &quot;higher and further to the right&quot;.</extracomment>
+        <translation>起笔%1。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>End %1.</source>
+        <translation>收笔%1。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The shape differs from the stroke&apos;s: follow its line from start to end.</source>
+        <translation>形状与该笔画不同：请从起笔到收笔沿着它的走向写。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This reads as %1, not %2.</source>
+        <extracomment>%1 what the classifier reads the stroke as (横折), %2 the stroke asked for (横折钩).</extracomment>
+        <translation>这看起来是%1，不是%2。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This does not read as one stroke: write a single clear stroke.</source>
+        <translation>这看起来不像一个笔画：请清楚地写一笔。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The brushwork scores below real strokes of its type: follow the stroke&apos;s line steadily, press into it evenly and lift the brush at its end.</source>
+        <translation>笔墨得分低于同类的真实笔画：请沿着笔画的走向稳稳地写，均匀用力，并在末端提笔。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>✓ Accepted</source>
+        <translation>✓ 通过</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>✗ Not yet</source>
+        <translation>✗ 还不对</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>reads as %1</source>
+        <translation>看起来是%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>does not read as %1</source>
+        <translation>看起来不是%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>backwards</source>
+        <translation>写反了</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the right way</source>
+        <translation>方向正确</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 · %2</source>
+        <extracomment>The verdict&apos;s reading: %1 &quot;reads as 横&quot;, %2 &quot;the right way&quot; or &quot;backwards&quot;.</extracomment>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no evaluator of this type: train one to score the brushwork</source>
+        <translation>没有这种笔画的评估器：训练一个即可给笔墨评分</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>score %1</source>
+        <translation>评分 %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> (better than %1 % of real %2 strokes)</source>
+        <extracomment>%1 the percentile (0–100) of the score among real strokes of type %2.</extracomment>
+        <translation>（优于 %1% 的真实%2笔画）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source> (%1 %)</source>
+        <translation>（%1%）</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source> · the robot %1</source>
+        <translation> · 机器人 %1</translation>
+    </message>
+</context>
+<context>
     <name>Split</name>
     <message>
-        <location filename="../ui/dataset/display_names.cpp" line="+83"/>
+        <location filename="../ui/dataset/display_names.cpp" line="+84"/>
         <source>Train</source>
         <extracomment>The training split of the dataset.</extracomment>
         <translation>训练集</translation>
@@ -192,7 +404,7 @@
 <context>
     <name>StudioApp</name>
     <message>
-        <location filename="../ui/studio_app.cpp" line="+32"/>
+        <location filename="../ui/studio_app.cpp" line="+71"/>
         <source>Calligraphy Studio</source>
         <translation>书法工作室</translation>
     </message>
@@ -204,7 +416,7 @@
 %1</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-41"/>
         <source>Opening %1</source>
         <translation>正在打开 %1</translation>
     </message>
@@ -214,7 +426,7 @@
         <translation>没有这个文件或文件夹。</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>The studio opens a project folder (or the project.json in it), a --batch run folder or a --batch learn folder.</source>
         <translation>工作室可以打开项目文件夹（或其中的 project.json）、--batch run 运行文件夹或 --batch learn 学习文件夹。</translation>
     </message>
@@ -222,7 +434,7 @@
 <context>
     <name>calligraphy::ui::ArmPanel</name>
     <message>
-        <location filename="../ui/arm/arm_panel.cpp" line="+30"/>
+        <location filename="../ui/arm/arm_panel.cpp" line="+31"/>
         <location line="+142"/>
         <source>&amp;Play</source>
         <translation>播放(&amp;P)</translation>
@@ -298,7 +510,7 @@
 <context>
     <name>calligraphy::ui::ArmView</name>
     <message>
-        <location filename="../ui/arm/arm_view.cpp" line="+33"/>
+        <location filename="../ui/arm/arm_view.cpp" line="+34"/>
         <source>Drag to turn the view, scroll to zoom</source>
         <translation>拖动以旋转视角，滚动以缩放</translation>
     </message>
@@ -311,7 +523,7 @@
 <context>
     <name>calligraphy::ui::CharactersPanel</name>
     <message>
-        <location filename="../ui/character_writing/characters_panel.cpp" line="+30"/>
+        <location filename="../ui/character_writing/characters_panel.cpp" line="+31"/>
         <source>%1  %2</source>
         <extracomment>A stroke type: %1 its Chinese name (笔画), %2 its pinyin.</extracomment>
         <translation>%1  %2</translation>
@@ -463,7 +675,7 @@
 <context>
     <name>calligraphy::ui::DatasetBrowser</name>
     <message>
-        <location filename="../ui/dataset/dataset_browser.cpp" line="+67"/>
+        <location filename="../ui/dataset/dataset_browser.cpp" line="+68"/>
         <source>All types</source>
         <extracomment>Every stroke type: the nine classes and the others (竖, 点, …).</extracomment>
         <translation>全部笔画</translation>
@@ -509,7 +721,7 @@
 <context>
     <name>calligraphy::ui::EnvelopeView</name>
     <message>
-        <location filename="../ui/gallery/envelope_view.cpp" line="+65"/>
+        <location filename="../ui/gallery/envelope_view.cpp" line="+66"/>
         <source>no model</source>
         <translation>无模型</translation>
     </message>
@@ -517,7 +729,7 @@
 <context>
     <name>calligraphy::ui::EvaluatorPanel</name>
     <message>
-        <location filename="../ui/evaluator/evaluator_panel.cpp" line="+64"/>
+        <location filename="../ui/evaluator/evaluator_panel.cpp" line="+65"/>
         <source>poor</source>
         <translation>差</translation>
     </message>
@@ -768,7 +980,7 @@
 <context>
     <name>calligraphy::ui::EvolutionPanel</name>
     <message>
-        <location filename="../ui/evolution/evolution_panel.cpp" line="+39"/>
+        <location filename="../ui/evolution/evolution_panel.cpp" line="+40"/>
         <source>%1 · %2</source>
         <extracomment>Under a stroke of the Evolution panel: %1 which individual, %2 its fitness.</extracomment>
         <translation>%1 · %2</translation>
@@ -890,12 +1102,12 @@
         <translation>l：每个模型每代采样的笔画数（式 14）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The run&apos;s seed: the same seed gives the same run</source>
         <translation>本次学习的随机种子：相同的种子得到相同的结果</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>F: the scale factor of the mutation, Eq. 7 (the paper: 0.9)</source>
         <translation>F：变异的缩放因子，式 7（论文：0.9）</translation>
     </message>
@@ -1005,19 +1217,19 @@
         <translation>点的顺序</translation>
     </message>
     <message>
-        <location line="-92"/>
-        <location line="+153"/>
+        <location line="-94"/>
+        <location line="+155"/>
         <location line="+27"/>
         <source>best %1</source>
         <translation>最好 %1</translation>
     </message>
     <message>
-        <location line="-133"/>
+        <location line="-135"/>
         <source>The stroke class or type to learn; it needs a trained evaluator</source>
         <translation>要学习的笔画类别或类型；需要已训练好的评估器</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+48"/>
         <source>Fitness</source>
         <translation>适应度</translation>
     </message>
@@ -1056,7 +1268,7 @@
 <context>
     <name>calligraphy::ui::FitnessChart</name>
     <message>
-        <location filename="../ui/evolution/fitness_chart.cpp" line="+22"/>
+        <location filename="../ui/evolution/fitness_chart.cpp" line="+23"/>
         <source>min–max</source>
         <translation>最小–最大</translation>
     </message>
@@ -1084,7 +1296,7 @@
 <context>
     <name>calligraphy::ui::GalleryPanel</name>
     <message>
-        <location filename="../ui/gallery/gallery_panel.cpp" line="+62"/>
+        <location filename="../ui/gallery/gallery_panel.cpp" line="+64"/>
         <source>&amp;Resample gallery</source>
         <translation>重新采样作品集(&amp;R)</translation>
     </message>
@@ -1109,12 +1321,12 @@
         <translation>对比</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>The seed the samples are drawn with</source>
         <translation>抽取样本所用的种子</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Run</source>
         <translation>学习记录</translation>
     </message>
@@ -1253,7 +1465,7 @@
         <translation>第 %1 次学习 · %2 · %3/%4 代 · 最好 %5</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+82"/>
         <source>%1 · %2</source>
         <extracomment>Under a gallery stroke: %1 its style variant (A or B), %2 its score.</extracomment>
         <translation>%1 · %2</translation>
@@ -1285,13 +1497,13 @@
 <context>
     <name>calligraphy::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+255"/>
+        <location filename="../ui/main_window.cpp" line="+52"/>
+        <location line="+259"/>
         <source>Calligraphy Studio</source>
         <translation>书法工作室</translation>
     </message>
     <message>
-        <location line="-246"/>
+        <location line="-250"/>
         <source>Project saved to %1</source>
         <translation>项目已保存到 %1</translation>
     </message>
@@ -1349,6 +1561,11 @@
         <location line="+2"/>
         <source>Characters</source>
         <translation>汉字</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Practice</source>
+        <translation>练习</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -1452,7 +1669,7 @@
         <translation>关于 &amp;Qt</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+68"/>
         <source>Open a run folder (--batch run --out DIR, or --batch learn --out RUN)</source>
         <translation>打开运行文件夹（--batch run --out DIR 或 --batch learn --out RUN）</translation>
     </message>
@@ -1463,7 +1680,7 @@
     </message>
     <message>
         <location line="+7"/>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>Save project to a folder</source>
         <translation>把项目保存到文件夹</translation>
     </message>
@@ -1484,9 +1701,299 @@
     </message>
 </context>
 <context>
+    <name>calligraphy::ui::PracticeBoard</name>
+    <message>
+        <location filename="../ui/practice/practice_board.cpp" line="+67"/>
+        <source>S&amp;kip this stroke</source>
+        <translation>跳过这一笔(&amp;K)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Give this stroke up and go on to the next</source>
+        <translation>放弃这一笔，去写下一笔</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start &amp;again</source>
+        <translation>重新开始(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The same character from its first stroke, on a clean sheet</source>
+        <translation>在干净的纸上从第一笔起重写这个字</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Choose a character or a stroke type, then write on the sheet.</source>
+        <translation>选择一个字或一种笔画，然后在纸上书写。</translation>
+    </message>
+    <message>
+        <location line="+78"/>
+        <source>Done: %1</source>
+        <translation>完成：%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the next stroke</source>
+        <translation>下一笔</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Write %1 as in %2</source>
+        <extracomment>Practising one stroke type: %1 its name (&quot;横 (héng)&quot;), %2 the character it is from.</extracomment>
+        <translation>书写%1（取自“%2”）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stroke %1 of %2 of %3: write %4</source>
+        <extracomment>The character quiz: %1 the stroke&apos;s number, %2 the count, %3 the character, %4 name.</extracomment>
+        <translation>“%3”的第 %1 笔（共 %2 笔）：写%4</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>No ink: press the pen down as you write.</source>
+        <translation>没有墨迹：书写时请把笔压下去。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Grading…</source>
+        <translation>评分中…</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>The robot shows the stroke in red: now write it.</source>
+        <extracomment>After the robot writes the stroke as a hint.</extracomment>
+        <translation>机器人用红色示范了这一笔：现在请你来写。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(missed %1 of %2 before the robot shows it)</source>
+        <extracomment>%1 misses so far of %2 before the robot shows the stroke.</extracomment>
+        <translation>（已错 %1 次，错满 %2 次机器人示范）</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>✓</source>
+        <translation>✓</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>skipped</source>
+        <translation>已跳过</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>✗</source>
+        <translation>✗</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>robot&apos;s hint</source>
+        <translation>机器人示范</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 min %2 s</source>
+        <extracomment>The time a quiz took: %1 minutes, %2 seconds.</extracomment>
+        <translation>%1 分 %2 秒</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Result: %1</source>
+        <translation>结果：%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stroke</source>
+        <translation>笔画</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>type</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>score</source>
+        <translation>评分</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>percentile</source>
+        <translation>百分位</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 of %2 strokes accepted in %3 attempts · mean score %4 · mean percentile %5 · %6</source>
+        <extracomment>The result card&apos;s total: %1 accepted strokes of %2, %3 attempts, %4 mean score, %5 the mean percentile, %6 the time taken.</extracomment>
+        <translation>%2 笔中通过 %1 笔，共写 %3 次 · 平均评分 %4 · 平均百分位 %5 · %6</translation>
+    </message>
+</context>
+<context>
+    <name>calligraphy::ui::PracticeHistoryChart</name>
+    <message>
+        <location filename="../ui/practice/practice_history_chart.cpp" line="+41"/>
+        <source>No scored attempts of this type yet.</source>
+        <translation>这种笔画还没有评过分的书写。</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>attempts, oldest first (score, Eq. 10)</source>
+        <translation>历次书写，从早到晚（评分，式 10）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the robot</source>
+        <translation>机器人</translation>
+    </message>
+</context>
+<context>
+    <name>calligraphy::ui::PracticePanel</name>
+    <message>
+        <location filename="../ui/practice/practice_panel.cpp" line="+35"/>
+        <source>Student&apos;s name</source>
+        <translation>学生姓名</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Character quiz</source>
+        <translation>汉字测验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>One stroke type</source>
+        <translation>单一笔画</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Any character of the dataset</source>
+        <translation>数据集中的任何一个字</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;Write it</source>
+        <translation>开始书写(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A clean sheet: write the character stroke by stroke, or the stroke</source>
+        <translation>一张干净的纸：逐笔书写这个字，或书写这一笔画</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>米字格 grid</source>
+        <translation>米字格</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>田字格 grid</source>
+        <translation>田字格</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The pressure a mouse or a finger writes with (a pen tablet uses the pen&apos;s own): 0.5 writes the stroke as wide as the font&apos;s</source>
+        <translation>鼠标或手指书写时的压力（数位板使用笔本身的压力）：0.5 写出的笔画与字体一样宽</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Trace over the character</source>
+        <translation>描红</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A faint outline of the character under the sheet&apos;s ink</source>
+        <translation>在墨迹下面淡淡地显示这个字的轮廓</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Misses of one stroke before the robot writes it as a hint</source>
+        <translation>同一笔错几次后，机器人示范这一笔</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Export CSV…</source>
+        <translation>导出 CSV(&amp;E)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Every attempt of every sitting, with its grade, as a CSV file</source>
+        <translation>每次练习的每一笔及其评分，导出为 CSV 文件</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Student</source>
+        <translation>学生</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Practise</source>
+        <translation>练习</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Mouse pressure</source>
+        <translation>鼠标压力</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sheet</source>
+        <translation>格子</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Misses before a hint</source>
+        <translation>示范前可错次数</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>History of</source>
+        <translation>历史记录：</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>“%1” is not one character of the dataset.</source>
+        <translation>“%1”不是数据集中的一个字。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The dataset has no stroke of this type to practise.</source>
+        <translation>数据集中没有这种笔画可供练习。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exporting the practice</source>
+        <translation>导出练习记录</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export the practice as CSV</source>
+        <translation>将练习记录导出为 CSV</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+</context>
+<context>
     <name>calligraphy::ui::RunSelector</name>
     <message>
-        <location filename="../ui/widgets/run_selector.cpp" line="+21"/>
+        <location filename="../ui/widgets/run_selector.cpp" line="+22"/>
         <source>Run %1 · %2</source>
         <extracomment>A learning run in a run selector: %1 its number, %2 the class.</extracomment>
         <translation>第 %1 次学习 · %2</translation>
@@ -1495,7 +2002,7 @@
 <context>
     <name>calligraphy::ui::StrokeDetailPanel</name>
     <message>
-        <location filename="../ui/dataset/stroke_detail_panel.cpp" line="+33"/>
+        <location filename="../ui/dataset/stroke_detail_panel.cpp" line="+34"/>
         <source>Select a stroke in the dataset browser.</source>
         <translation>请在数据集浏览器中选择一个笔画。</translation>
     </message>
@@ -1549,7 +2056,7 @@
 <context>
     <name>calligraphy::ui::StrokeListModel</name>
     <message>
-        <location filename="../ui/dataset/stroke_list_model.cpp" line="+97"/>
+        <location filename="../ui/dataset/stroke_list_model.cpp" line="+98"/>
         <source>%1
 %2 (%3)
 %4</source>
@@ -1562,7 +2069,7 @@
 <context>
     <name>calligraphy::ui::StrokeReadout</name>
     <message>
-        <location filename="../ui/widgets/stroke_readout_text.cpp" line="+13"/>
+        <location filename="../ui/widgets/stroke_readout_text.cpp" line="+14"/>
         <source> · recognised %1/%2 · diversity %3 (real %4)</source>
         <extracomment>The stroke-type classifier&apos;s reading of a run&apos;s strokes: %1 of %2 read as the run&apos;s class, their diversity %3 beside real strokes&apos; %4.</extracomment>
         <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
@@ -1571,7 +2078,7 @@
 <context>
     <name>calligraphy::ui::StudioSession</name>
     <message>
-        <location filename="../ui/session/studio_session.cpp" line="+150"/>
+        <location filename="../ui/session/studio_session.cpp" line="+154"/>
         <source>Training the evaluators</source>
         <translation>训练评估器</translation>
     </message>
@@ -1653,27 +2160,37 @@
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Opening the project</source>
         <translation>打开项目</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+19"/>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>Stop the training or learning first.</source>
         <translation>请先停止训练或学习。</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="-43"/>
         <source>Opening the run folder</source>
         <translation>正在打开运行文件夹</translation>
     </message>
     <message>
         <location filename="../ui/character_writing/characters_panel.cpp" line="-103"/>
-        <location filename="../ui/session/studio_session_characters.cpp" line="+32"/>
+        <location filename="../ui/session/studio_session_characters.cpp" line="+33"/>
         <source>Writing characters</source>
         <translation>书写汉字</translation>
+    </message>
+    <message>
+        <location filename="../ui/session/studio_session_practice.cpp" line="+31"/>
+        <source>Grading the stroke</source>
+        <translation>评判笔画</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>There is no character %1 in the dataset.</source>
+        <translation>数据集中没有第 %1 个字。</translation>
     </message>
 </context>
 <context>
@@ -1685,12 +2202,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+207"/>
+        <location line="+246"/>
         <source>&amp;Play</source>
         <translation>播放(&amp;P)</translation>
     </message>
     <message>
-        <location line="-204"/>
+        <location line="-243"/>
         <source>Write the stroke (Space)</source>
         <translation>书写笔画（空格）</translation>
     </message>
@@ -1705,7 +2222,18 @@
         <translation>让毛笔前进笔画的二十分之一（→）</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+15"/>
+        <location line="+218"/>
+        <source>&amp;Your turn</source>
+        <translation>轮到你了(&amp;Y)</translation>
+    </message>
+    <message>
+        <location line="-214"/>
+        <source>A student writes it on the sheet, and the studio grades each stroke (Y; again to watch the robot)</source>
+        <translation>由学生在纸上书写，工作室逐笔评分（Y；再按一次观看机器人书写）</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>米字格 grid</source>
         <translation>米字格</translation>
     </message>
@@ -1750,12 +2278,12 @@
         <translation>…</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+37"/>
         <source>What the robot learned: ten strokes of its best model</source>
         <translation>机器人学到的：其最好模型写出的十个笔画</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+55"/>
         <source>in %1</source>
         <extracomment>Under the example character: %1 the character.</extracomment>
         <translation>出自「%1」</translation>
@@ -1766,13 +2294,18 @@
         <translation>规划机械臂的运动</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+51"/>
         <source>stroke %1 of %2 · %3</source>
         <extracomment>Teaching a character: %1 the stroke&apos;s number, %2 how many strokes, %3 its English name.</extracomment>
         <translation>第 %1 笔，共 %2 笔 · %3</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+21"/>
+        <source>&amp;Watch the robot</source>
+        <translation>观看机器人(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;Pause</source>
         <translation>暂停(&amp;P)</translation>
     </message>

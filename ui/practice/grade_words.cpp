@@ -166,12 +166,14 @@ QString GradeWords::figures(const PracticeGrade& result) {
     QString text = tr("score %1").arg(*brush.score, 0, 'f', 2);
     if (brush.percentile) {
         //: %1 the percentile (0–100) of the score among real strokes of type %2.
-        text += tr(" (%1th percentile of real %2)").arg(*brush.percentile, 0, 'f', 0).arg(type);
+        text += tr(" (better than %1 % of real %2 strokes)")
+                    .arg(*brush.percentile, 0, 'f', 0)
+                    .arg(type);
     }
     if (result.robotScore) {
         text += tr(" · the robot %1").arg(*result.robotScore, 0, 'f', 2);
         if (result.robotPercentile) {
-            text += tr(" (%1th)").arg(*result.robotPercentile, 0, 'f', 0);
+            text += tr(" (%1 %)").arg(*result.robotPercentile, 0, 'f', 0);
         }
     }
     return text;

@@ -27,8 +27,8 @@ class GradeWords {
     static QString headline(const grading::StrokeGrade& grade);
     /// Which stroke it reads as and which way it went: "reads as 横 · the right way".
     static QString reading(const grading::StrokeGrade& grade, const CharacterRecord& character);
-    /// The brushwork figures beside the robot's: "score 0.83 (41st percentile of real 横) ·
-    /// the robot 0.86 (55th)"; "" without an evaluator of the type.
+    /// The brushwork figures beside the robot's: "score 0.83 (better than 41 % of real 横
+    /// strokes) · the robot 0.86 (55 %)"; a note without an evaluator of the type.
     static QString figures(const PracticeGrade& grade);
 };
 
