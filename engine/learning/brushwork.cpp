@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "core/statistics.h"
 #include "robot/brush.h"
@@ -206,6 +207,54 @@ double shapeFidelity(const GrayImage& sample, const std::vector<GrayImage>& real
     return best;
 }
 
+ShapeSet::ShapeSet(const std::vector<GrayImage>& shapes) {
+    if (shapes.empty()) {
+        return;
+    }
+    width_ = shapes.front().width;
+    height_ = shapes.front().height;
+    words_ = (static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) + 63) / 64;
+    for (const GrayImage& shape : shapes) {
+        if (shape.width != width_ || shape.height != height_) {
+            throw std::invalid_argument("ShapeSet: shapes of different sizes");
+        }
+        const std::vector<std::uint64_t> packed = pack(shape);
+        bits_.insert(bits_.end(), packed.begin(), packed.end());
+    }
+    count_ = shapes.size();
+}
+
+std::vector<std::uint64_t> ShapeSet::pack(const GrayImage& image) const {
+    std::vector<std::uint64_t> packed(words_, 0);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        if (image.pixels[i] > 0.5f) {
+            packed[i / 64] |= std::uint64_t{1} << (i % 64);
+        }
+    }
+    return packed;
+}
+
+double ShapeSet::nearestOverlap(const GrayImage& image) const {
+    if (count_ == 0 || image.width != width_ || image.height != height_) {
+        return 0.0;
+    }
+    const std::vector<std::uint64_t> sample = pack(image);
+    double best = 0;
+    for (std::size_t s = 0; s < count_; ++s) {
+        const std::uint64_t* shape = bits_.data() + s * words_;
+        int both = 0, either = 0;
+        for (std::size_t w = 0; w < words_; ++w) {
+            both += __builtin_popcountll(sample[w] & shape[w]);
+            either += __builtin_popcountll(sample[w] | shape[w]);
+        }
+        // The same division inkOverlap makes, so that both give the same bits.
+        if (either > 0) {
+            best = std::max(best, static_cast<double>(both) / static_cast<double>(either));
+        }
+    }
+    return best;
+}
+
 BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, StrokeClass stroke,
                                              double gammaMm) {
     BrushworkReference reference;
@@ -238,8 +287,15 @@ BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, Strok
     if (!isLearnable(dataset, stroke)) {
         return reference;  // too few strokes for a test set: widths and blob limits only
     }
-    const std::vector<SampleSpec> test = selectClassSamples(dataset, stroke).test;
+    const ClassSelection selection = selectClassSamples(dataset, stroke);
+    const std::vector<SampleSpec>& test = selection.test;
     reference.realShapes = renderSamples(dataset, test);
+    std::vector<SampleSpec> training;
+    for (const StrokeRef& ref :
+         evenlySpread(dataset.strokesOf(stroke, Split::Train), kFitnessShapes)) {
+        training.push_back({ref, std::nullopt});
+    }
+    reference.trainingShapes = ShapeSet(renderSamples(dataset, training));
     WritingSetup setup = defaultWritingSetup();
     setup.mapping.gamma = gammaMm;
     const std::unique_ptr<StrokeWriter> pen = makeStrokeWriter(WriterKind::Kinematic, setup);

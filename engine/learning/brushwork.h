@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/gray_image.h"
@@ -69,6 +70,26 @@ double inkOverlap(const GrayImage& a, const GrayImage& b);
 /// A sample's shape fidelity: its overlap with the nearest of `real` (0 when there is none).
 double shapeFidelity(const GrayImage& sample, const std::vector<GrayImage>& real);
 
+/// Shapes packed one bit a pixel (ink above half intensity, as inkOverlap counts it), so that
+/// the class fitness can take every sample's overlap with the nearest of a few hundred real
+/// strokes: 13 words a 28×28 shape, a few thousand word operations a sample.
+class ShapeSet {
+  public:
+    ShapeSet() = default;
+    /// std::invalid_argument when the shapes are not all of one size.
+    explicit ShapeSet(const std::vector<GrayImage>& shapes);
+    /// shapeFidelity(image, shapes), the same to the last bit; 0 for an image of another size.
+    double nearestOverlap(const GrayImage& image) const;
+    std::size_t size() const { return count_; }
+    bool empty() const { return count_ == 0; }
+
+  private:
+    std::vector<std::uint64_t> pack(const GrayImage& image) const;
+    int width_ = 0, height_ = 0;
+    std::size_t words_ = 0, count_ = 0;
+    std::vector<std::uint64_t> bits_;  ///< count_ × words_
+};
+
 /// What a class's written strokes are held against, from its real strokes.
 struct BrushworkReference {
     WidthBand widthBand;            ///< from the training split
@@ -81,8 +102,13 @@ struct BrushworkReference {
     /// studio's brush at the constant pressure that gives the stroke's mean width (the simplest
     /// writer there is), held against realShapes as a sample is. What learning must beat.
     double roundPenFidelity = 0;
+    /// Up to kFitnessShapes training strokes as scored: what the class fitness holds each
+    /// sample's shape against (shapeFidelityFactor). The training split, so that the fidelity
+    /// the report measures on the test split is never the one learning climbed.
+    ShapeSet trainingShapes;
 };
 inline constexpr std::size_t kShapeReferences = 100;
+inline constexpr std::size_t kFitnessShapes = 300;
 
 /// Measures the reference of `stroke` (a class or any stroke type of the dataset).
 BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, StrokeClass stroke,

@@ -92,7 +92,8 @@ double classSampleQuality(const SampleMeasure& sample, const StrokePriors& prior
            std::exp(-3.0 * turningExcess(sample.turning, priors)) *
            std::exp(-3.0 * std::max(0.0, sample.retrace - 1.1)) * (0.2 + 0.8 * sample.direction) *
            std::exp(-kWidthProfileWeight *
-                    widthProfileExcess(sample.widthProfileMm, priors.brushwork.widthBand));
+                    widthProfileExcess(sample.widthProfileMm, priors.brushwork.widthBand)) *
+           std::pow(sample.shapeFidelity, kShapeFidelityWeight);
 }
 
 double classModelFitness(const std::vector<double>& qualities, double diversity,
@@ -132,19 +133,51 @@ void StrokeFitness::setGuide(const FitnessGuide& guide) {
     medians_ = guide.priors != nullptr ? MedianTable(guide.priors->medians) : MedianTable();
 }
 
+namespace {
+// The width station nearest to point t of T along the path (evenly spaced in arc fraction).
+int pressureStation(std::size_t t, std::size_t points) {
+    const double fraction = static_cast<double>(t) / static_cast<double>(points - 1);
+    return std::clamp(static_cast<int>(std::floor(fraction * kWidthStations)), 0,
+                      kWidthStations - 1);
+}
+// How far outside the real 10–90 % band a mean pressure may go, as a factor of width; at the
+// stroke's two ends only an upper one: a brush may lift at the tip of a taper.
+constexpr double kBandPressureMargin = 1.2;
+constexpr double kBandEndFloor = 0.4;
+}  // namespace
+
 DeBounds classPathBounds(int points, const StrokePriors& priors, const WritingSetup& setup) {
     DeBounds bounds = pathGenomeBounds(points, strokeBoxScale(priors, setup.mapping.gamma),
                                        segmentHeadingRanges(priors, points));
     // No mean pressure deeper than makes the brush as wide as the class's widest real place:
     // a short stroke pressed harder ends in a blob, which the auto-encoder's normalised image
     // forgives. Never below the inner floor, so that the range stays an interval.
-    if (priors.peakWidthHighMm > 0 && setup.mapping.depthPerPressure > 0) {
-        const double widest = depthForRadius(setup.brush, 0.5 * priors.peakWidthHighMm) /
-                              setup.mapping.depthPerPressure;
-        const PathGenomeLayout layout{static_cast<std::size_t>(points)};
+    if (setup.mapping.depthPerPressure <= 0) {
+        return bounds;
+    }
+    const auto pressureFor = [&](double widthMm) {
+        return depthForRadius(setup.brush, 0.5 * widthMm) / setup.mapping.depthPerPressure;
+    };
+    const PathGenomeLayout layout{static_cast<std::size_t>(points)};
+    if (priors.peakWidthHighMm > 0) {
+        const double widest = pressureFor(priors.peakWidthHighMm);
         for (std::size_t t = 0; t < layout.points; ++t) {
             double& upper = bounds.upper[layout.pressure(t)];
             upper = std::clamp(widest, kMinInnerPressure + 0.2, upper);
+        }
+    }
+    const WidthBand& band = priors.brushwork.widthBand;
+    if (band.measured) {
+        for (std::size_t t = 0; t < layout.points; ++t) {
+            const int station = pressureStation(t, layout.points);
+            const bool end = t == 0 || t + 1 == layout.points;
+            double& lower = bounds.lower[layout.pressure(t)];
+            double& upper = bounds.upper[layout.pressure(t)];
+            upper = std::clamp(pressureFor(kBandPressureMargin * band.high[station]), lower + 0.2,
+                               upper);
+            lower = std::clamp(
+                pressureFor((end ? kBandEndFloor : 1.0 / kBandPressureMargin) * band.low[station]),
+                lower, upper - 0.2);
         }
     }
     return bounds;
@@ -215,6 +248,10 @@ std::vector<GrayImage> StrokeFitness::writeBatch(const std::vector<std::vector<d
                 measures[s].direction = medians_.directionAgreement(motion.shape);
                 measures[s].turning = totalTurning(motion.shape);
                 measures[s].slant = chordHeading(motion.shape);
+                const ShapeSet& shapes = guide_.priors->brushwork.trainingShapes;
+                if (!shapes.empty()) {
+                    measures[s].shapeFidelity = shapes.nearestOverlap(images[s]);
+                }
             }
         } catch (const InputError&) {
             written[s] = 0;  // unwritable sample (e.g. collapsed to one point): scores 0

@@ -63,11 +63,14 @@ struct SampleMeasure {
     double peakWidthMm = 0;           ///< the brush's largest width (StrokeMotion)
     double centreLineMm = 0;          ///< the path that lays new ink (StrokeMotion)
     WidthProfileMm widthProfileMm{};  ///< the brush's width along the path (StrokeMotion)
-    double retrace = 1;               ///< path / centre line (StrokeMotion)
-    double direction = 1;             ///< directionAgreement of its path
-    double turning = 0;               ///< totalTurning of its path's shape
-    double slant = 0;                 ///< chordHeading of its path's shape (StrokeStyle)
-    double quality = 0;               ///< the class fitness of this one sample (classSampleQuality)
+    /// Its scored image's overlap with the nearest real training stroke (ShapeSet), 1 when the
+    /// priors hold no shapes.
+    double shapeFidelity = 1;
+    double retrace = 1;    ///< path / centre line (StrokeMotion)
+    double direction = 1;  ///< directionAgreement of its path
+    double turning = 0;    ///< totalTurning of its path's shape
+    double slant = 0;      ///< chordHeading of its path's shape (StrokeStyle)
+    double quality = 0;    ///< the class fitness of this one sample (classSampleQuality)
 };
 
 /// The share of `samples` the classifier reads as the class (SampleMeasure::readAsClass; 0 for
@@ -89,11 +92,16 @@ double meanShapeFidelity(const std::vector<GrayImage>& images, const StrokePrior
 /// The class fitness of one sample: score · (0.02 + 0.98·P(class)) · e^(−6·extent excess, aimed
 /// 8 % inside the real range) · e^(−6·peak-width excess, 8 % inside) · e^(−3·turning excess)
 /// · e^(−3·max(0, retrace − 1.1)) · (0.2 + 0.8·direction) · e^(−kWidthProfileWeight·width
-/// profile excess): the last asks for the brushwork of real strokes — the width along the
-/// stroke within the class's real band (the entry press, the body, the ending), which neither
-/// the normalised image nor the mean width sees. Each factor is softened (none reaches 0 on its
-/// own) so that early generations, where most samples are poor, still rank.
+/// profile excess) · shape fidelity^kShapeFidelityWeight. The width term asks for the brushwork
+/// of real strokes — the width along the stroke within the class's real band (the entry press,
+/// the body, the ending), which neither the normalised image nor the mean width sees. The
+/// shape term asks for a shape a real stroke has: the overlap with the nearest of the class's
+/// training strokes (ShapeSet), which the auto-encoder, reconstructing any smooth ink well,
+/// does not ask for (measured at the quick preset: five of nine classes above the round pen's
+/// fidelity with it, two without). Each factor is softened (none reaches 0 on its own) so that
+/// early generations, where most samples are poor, still rank.
 inline constexpr double kWidthProfileWeight = 2.0;
+inline constexpr double kShapeFidelityWeight = 1.0;
 double classSampleQuality(const SampleMeasure& sample, const StrokePriors& priors);
 /// The model's class fitness from its samples' qualities and their images' diversity D: mean
 /// quality · (0.7 + 0.3·v), v = min(1, D / (0.6·real diversity)), falling as e^(1 − D/(1.5·real))
@@ -104,7 +112,11 @@ double classModelFitness(const std::vector<double>& qualities, double diversity,
 /// The class fitness's search space: the path genome in the class's box (strokeBoxScale), each
 /// segment's heading within the range real strokes of the class take there
 /// (segmentHeadingRanges), each mean pressure no deeper than makes the set-up's brush as wide
-/// as the class's widest real place (peakWidthHighMm).
+/// as the class's widest real place (peakWidthHighMm), and within the width the class's real
+/// band (StrokePriors::brushwork) gives at that point's fraction of the stroke: from 1/1.2 of
+/// its 10 % width to 1.2 × its 90 % (at the two ends from 0.4 × the 10 % width, so a taper may
+/// lift). A range per point, never a profile: where in it the pressure lies the learner finds;
+/// it starts with the entry press, the body and the ending a brush has rather than any width.
 DeBounds classPathBounds(int points, const StrokePriors& priors, const WritingSetup& setup);
 /// A random path model (randomPathGenome) within classPathBounds, of the class's size: its length
 /// drawn from the class's real 5–95 % range up to the class's box. Only a prior of "a stroke of

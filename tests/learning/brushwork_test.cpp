@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 
 #include "learning/brushwork.h"
 #include "learning/stroke_priors.h"
@@ -110,6 +112,56 @@ TEST(Brushwork, ShapeFidelityIsTheOverlapWithTheNearestRealStroke) {
     EXPECT_EQ(reference.realShapes.size(), test.size());
     EXPECT_GT(reference.roundPenFidelity, 0.5);
     EXPECT_LT(reference.roundPenFidelity, 0.98);
+}
+
+// The class fitness's packed shapes give the report's fidelity to the bit, for real strokes,
+// noise and a blank, and nothing for an image of another size.
+TEST(Brushwork, PackedShapesGiveTheNearestOverlapToTheBit) {
+    const StrokeDataset& dataset = defaultDataset();
+    const std::vector<GrayImage> real =
+        renderSamples(dataset, selectClassSamples(dataset, StrokeClass::Na).test);
+    const ShapeSet shapes(real);
+    EXPECT_EQ(shapes.size(), real.size());
+    std::vector<GrayImage> probes = {real[2], GrayImage(28, 28, 0.0f)};
+    std::uint64_t state = 12345;
+    for (int k = 0; k < 20; ++k) {
+        GrayImage noise(28, 28, 0.0f);
+        for (float& v : noise.pixels) {
+            state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+            v = static_cast<float>((state >> 40) % 1000) / 1000.0f * (k % 2 ? 1.0f : 0.7f);
+        }
+        probes.push_back(noise);
+    }
+    for (const GrayImage& probe : probes) {
+        EXPECT_EQ(shapes.nearestOverlap(probe), shapeFidelity(probe, real));
+    }
+    EXPECT_EQ(shapes.nearestOverlap(real[2]), 1.0);
+    EXPECT_EQ(shapes.nearestOverlap(GrayImage(32, 32, 1.0f)), 0.0);
+    EXPECT_EQ(ShapeSet().nearestOverlap(real[2]), 0.0);
+    EXPECT_THROW(ShapeSet({GrayImage(28, 28), GrayImage(32, 32)}), std::invalid_argument);
+}
+
+// Learning climbs the training split's shapes; the report measures the test split's.
+TEST(Brushwork, TheFitnessShapesAreTrainingStrokesNotTheReportsTestStrokes) {
+    const StrokeDataset& dataset = defaultDataset();
+    const BrushworkReference reference = measureBrushworkReference(dataset, StrokeClass::Heng);
+    EXPECT_EQ(reference.trainingShapes.size(), kFitnessShapes);
+    // The test strokes are not among them (each would overlap itself fully; two different
+    // strokes may now and then give the same 28×28 pixels) ...
+    int identical = 0;
+    for (const GrayImage& test : reference.realShapes) {
+        identical += reference.trainingShapes.nearestOverlap(test) == 1.0 ? 1 : 0;
+    }
+    EXPECT_LT(identical, 10);
+    // ... yet real 横 resemble them far more than a 捺 does.
+    const std::vector<GrayImage> na =
+        renderSamples(dataset, selectClassSamples(dataset, StrokeClass::Na).test);
+    double heng = 0, other = 0;
+    for (std::size_t k = 0; k < 20; ++k) {
+        heng += reference.trainingShapes.nearestOverlap(reference.realShapes[k]) / 20;
+        other += reference.trainingShapes.nearestOverlap(na[k]) / 20;
+    }
+    EXPECT_GT(heng, other + 0.15);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -170,21 +171,39 @@ TEST(StrokePriors, EachSegmentHeadsWhereTheClassRealStrokesRun) {
 }
 
 // A short stroke pressed hard is a blob the normalised image forgives: 短撇's mean pressure is
-// bounded where the brush grows as wide as the widest real 短撇, and no deeper.
-TEST(ClassFitness, NoMeanPressureMakesTheBrushWiderThanTheClassWidestRealPlace) {
+// bounded where the brush grows as wide as the widest real 短撇, and no deeper. Within that,
+// each point's pressure lies where the class's real width band runs: a pressed head, a taper
+// that may lift at the tip.
+TEST(ClassFitness, EachMeanPressureLiesWithinTheClassRealWidthBand) {
     const StrokePriors duanpie = measureStrokePriors(defaultDataset(), StrokeClass::DuanPie);
+    const WidthBand& band = duanpie.brushwork.widthBand;
+    ASSERT_TRUE(band.measured);
     const WritingSetup setup = defaultWritingSetup();
-    const DeBounds bounds = classPathBounds(6, duanpie, setup);
-    const PathGenomeLayout layout{6};
-    for (std::size_t t = 0; t < 6; ++t) {
+    constexpr int kPoints = 6;
+    const DeBounds bounds = classPathBounds(kPoints, duanpie, setup);
+    const DeBounds generic = pathGenomeBounds(kPoints, strokeBoxScale(duanpie, 60));
+    const PathGenomeLayout layout{kPoints};
+    const auto diameter = [&](double pressure) {
+        return 2 * footprintRadius(setup.brush, setup.mapping.depthPerPressure * pressure);
+    };
+    const double widestBand = *std::max_element(band.high.begin(), band.high.end());
+    const double narrowestBand = *std::min_element(band.low.begin(), band.low.end());
+    for (std::size_t t = 0; t < kPoints; ++t) {
+        const double lower = bounds.lower[layout.pressure(t)];
         const double upper = bounds.upper[layout.pressure(t)];
+        EXPECT_GT(upper, lower);
         EXPECT_LT(upper, kMaxPressure);
-        EXPECT_GT(upper, bounds.lower[layout.pressure(t)]);
-        const double diameter =
-            2 * footprintRadius(setup.brush, setup.mapping.depthPerPressure * upper);
-        EXPECT_LE(diameter, duanpie.peakWidthHighMm + 1e-6) << "point " << t;
-        EXPECT_GT(diameter, 0.8 * duanpie.peakWidthHighMm) << "point " << t;
+        EXPECT_LE(diameter(upper), duanpie.peakWidthHighMm + 1e-6) << "point " << t;
+        EXPECT_LE(diameter(upper), 1.2 * widestBand + 1e-6) << "point " << t;
+        EXPECT_GE(lower, generic.lower[layout.pressure(t)]);
+        if (t > 0 && t + 1 < kPoints) {
+            EXPECT_GE(diameter(lower), narrowestBand / 1.2 - 1e-6) << "point " << t;
+        }
     }
+    // The head is pressed, the tail tapers: the band's head is wider than its tail, and so is
+    // the least pressure the head may have.
+    ASSERT_GT(band.low.front(), band.low.back());
+    EXPECT_GT(bounds.lower[layout.pressure(0)], bounds.lower[layout.pressure(kPoints - 1)]);
 }
 
 TEST(ClassFitness, EachIngredientLowersAPoorSample) {
@@ -213,7 +232,10 @@ TEST(ClassFitness, EachIngredientLowersAPoorSample) {
     for (double& w : lifted.widthProfileMm) {  // a hairline: the brush barely on the paper
         w *= 0.2;
     }
-    for (const SampleMeasure& poor : {rejected, scrubbed, backwards, huge, blob, curled, lifted}) {
+    SampleMeasure unlike = good;  // a shape no real 横 has
+    unlike.shapeFidelity = 0.3;
+    for (const SampleMeasure& poor :
+         {rejected, scrubbed, backwards, huge, blob, curled, lifted, unlike}) {
         EXPECT_LT(classSampleQuality(poor, priors), 0.5 * best);
     }
     // Variety: samples that all look alike lose part of their fitness.
