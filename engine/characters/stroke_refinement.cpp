@@ -7,6 +7,7 @@
 
 #include "characters/character_writer.h"
 #include "characters/em_square.h"
+#include "characters/procrustes.h"
 #include "core/errors.h"
 #include "core/random.h"
 #include "learning/differential_evolution.h"
@@ -54,6 +55,30 @@ std::vector<double> placementVector(std::size_t points) {
     std::vector<double> omega(3 * points, 0.0);
     for (std::size_t t = 0; t < points; ++t) {
         omega[3 * t + 2] = 1.0;
+    }
+    return omega;
+}
+
+// The member that moves every placed point onto the glyph's median at the same fraction of its
+// length (as far as the reach allows), pressures as placed: the placement's line traced along
+// the glyph, where the image loss usually finds the most of the outline. DE then searches
+// between it and the placement.
+std::vector<double> medianVector(const StrokeTrajectory& placed, const StrokeRecord& stroke,
+                                 double reach) {
+    std::vector<double> omega = placementVector(placed.points.size());
+    std::vector<PlanePoint> median;
+    for (const Point2& p : stroke.median) {
+        median.push_back({p.x, p.y});
+    }
+    if (median.size() < 2 || placed.points.size() < 2) {
+        return omega;
+    }
+    const std::vector<PlanePoint> target =
+        resampleByArcLength(median, static_cast<int>(placed.points.size()));
+    for (std::size_t t = 0; t < placed.points.size(); ++t) {
+        const PlanePoint unit = characterFrameOf(target[t]);
+        omega[3 * t] = std::clamp(unit.x - placed.points[t].x, -reach, reach);
+        omega[3 * t + 1] = std::clamp(unit.y - placed.points[t].y, -reach, reach);
     }
     return omega;
 }
@@ -157,7 +182,7 @@ void checkRefinementSettings(const RefinementSettings& settings) {
 
 StrokeRefinement refinePlacedStroke(PlacedTrajectory& placed, const GrayImage& outline,
                                     const WritingSetup& setup, const RefinementSettings& settings,
-                                    std::uint64_t strokeSeed) {
+                                    std::uint64_t strokeSeed, const StrokeRecord* glyphStroke) {
     checkRefinementSettings(settings);
     if (settings.points > static_cast<int>(placed.trajectory.points.size())) {
         placed.trajectory = resampled(placed.trajectory, settings.points);
@@ -172,11 +197,20 @@ StrokeRefinement refinePlacedStroke(PlacedTrajectory& placed, const GrayImage& o
     de.seed = mix64(settings.seed ^ strokeSeed);
     de.repair = BoundRepair::BounceBack;
     DePopulation population = initialiseDe(problem, de);
-    population.members[0] = placement;
-    population.fitness[0] = result.iouBefore;
-    if (result.iouBefore >= population.bestEverFitness) {
-        population.bestEver = placement;
-        population.bestEverFitness = result.iouBefore;
+    const auto seedMember = [&](std::size_t index, const std::vector<double>& member,
+                                double fitness) {
+        population.members[index] = member;
+        population.fitness[index] = fitness;
+        if (fitness >= population.bestEverFitness) {
+            population.bestEver = member;
+            population.bestEverFitness = fitness;
+        }
+    };
+    seedMember(0, placement, result.iouBefore);
+    if (glyphStroke != nullptr && population.members.size() > 1) {
+        const std::vector<double> traced =
+            medianVector(placed.trajectory, *glyphStroke, settings.reachUnits / kEmUnits);
+        seedMember(1, traced, problem.iouOf(traced));
     }
     evolveDe(problem, de, population, settings.generations);
 
@@ -204,7 +238,8 @@ std::vector<StrokeRefinement> refineCharacter(const CharacterRecord& record,
         // written as its stroke, by the same quiz check a student's stroke is held to.
         PlacedTrajectory& placed = composed.strokes[s].placed;
         const PlacedTrajectory before = placed;
-        StrokeRefinement result = refinePlacedStroke(placed, outline, setup, settings, strokeSeed);
+        StrokeRefinement result =
+            refinePlacedStroke(placed, outline, setup, settings, strokeSeed, &record.strokes.at(s));
         if (placedQuizProblem(placed.trajectory, record, s) != "none" &&
             placedQuizProblem(before.trajectory, record, s) == "none") {
             placed = before;

@@ -43,10 +43,13 @@ void checkRefinementSettings(const RefinementSettings& settings);
 /// Refines `placed` — per point an offset (dx, dy) within the reach and a pressure factor — against
 /// `outline` (the stroke's own outline filled in the em square at settings.pixels,
 /// strokeOutlineImage): keeps the best of the placement and DE's best, so the IoU never falls.
+/// With `glyphStroke`, the placement traced along that stroke's median (each point moved onto the
+/// median at its own fraction of the length, within the reach) is a second member DE starts from.
 /// Deterministic in (settings.seed, strokeSeed).
 StrokeRefinement refinePlacedStroke(PlacedTrajectory& placed, const GrayImage& outline,
                                     const WritingSetup& setup, const RefinementSettings& settings,
-                                    std::uint64_t strokeSeed);
+                                    std::uint64_t strokeSeed,
+                                    const StrokeRecord* glyphStroke = nullptr);
 
 /// Refines every stroke of a composed character of `record` (in stroke order, each seeded by
 /// the character and its number). Returns one entry per stroke.

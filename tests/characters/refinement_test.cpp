@@ -63,6 +63,33 @@ TEST(StrokeRefinement, BringsADisplacedStrokeBackOntoItsOutline) {
     EXPECT_LT(placed.trajectory.points.front().x, placed.trajectory.points.back().x);
 }
 
+// The glyph's median is where DE starts besides the placement: with no generation at all, a
+// displaced stroke given its glyph stroke is already back on the outline; without, only DE's
+// first random members near the placement are tried.
+TEST(StrokeRefinement, StartsFromThePlacementTracedAlongTheGlyphsMedian) {
+    const WritingSetup setup = characterWritingSetup();
+    Composed yong = composedYong(setup);
+    const StrokeRecord& glyph = yong.record->strokes[1];
+    PlacedTrajectory displaced = yong.character.strokes[1].placed;
+    for (TrajectoryPoint& p : displaced.trajectory.points) {
+        p.x += 40.0 / kEmUnits;
+    }
+    RefinementSettings settings;
+    settings.enabled = true;
+    settings.generations = 0;
+    const GrayImage outline = strokeOutlineImage(glyph, settings.pixels);
+    PlacedTrajectory alone = displaced, traced = displaced;
+    const StrokeRefinement without = refinePlacedStroke(alone, outline, setup, settings, 7);
+    const StrokeRefinement with = refinePlacedStroke(traced, outline, setup, settings, 7, &glyph);
+    EXPECT_DOUBLE_EQ(with.iouBefore, without.iouBefore);
+    EXPECT_GT(with.iouAfter, with.iouBefore + 0.2);
+    EXPECT_GT(with.iouAfter, without.iouAfter + 0.1);  // more than DE's random first members
+    // Traced in its own order: it still starts at the glyph stroke's start.
+    const PlanePoint start = characterFrameOf({glyph.median.front().x, glyph.median.front().y});
+    EXPECT_NEAR(traced.trajectory.points.front().x, start.x, 1e-9);
+    EXPECT_NEAR(traced.trajectory.points.front().y, start.y, 1e-9);
+}
+
 TEST(StrokeRefinement, EveryStrokeOfACharacterIsAtLeastAsGoodAndTheCharacterBetter) {
     const WritingSetup setup = characterWritingSetup();
     Composed yong = composedYong(setup);
