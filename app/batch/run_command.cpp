@@ -22,6 +22,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/folder_lock.h"
+#include "core/run_folder_layout.h"
 #include "learning/learn_memory.h"
 #include "pipeline/main_job.h"
 #include "pipeline/run_config.h"
@@ -91,9 +92,7 @@ int runMainJobCommand(const std::vector<std::string>& arguments, const MainJobRu
     // folder is refused while the first holds it, and what killed runs left half-written goes.
     checkMainJobFolder(job.out);
     job.cache = options.value("--cache", "");
-    const fs::path cache = !job.cache.empty()                ? job.cache
-                           : !config.evaluator.cache.empty() ? fs::path(config.evaluator.cache)
-                                                             : job.out / "evaluators";
+    const fs::path cache = evaluatorCacheRoot(config, job);
     checkWritableFolder(cache, "run: the evaluator cache");
     const FolderLock lock(job.out, "run folder");
     markRunFolder(job.out, kMainJobFolderKind);
@@ -121,14 +120,15 @@ int runMainJobCommand(const std::vector<std::string>& arguments, const MainJobRu
     if (!result.failures.empty()) {
         std::cerr << "run: finished with " << result.failures.size() << " failed class"
                   << (result.failures.size() == 1 ? "" : "es") << " (see "
-                  << (job.out / "report.html").string() << "):\n";
+                  << RunFolderLayout(job.out).report().string() << "):\n";
         for (const std::string& failure : result.failures) {
             std::cerr << "  " << failure << "\n";
         }
-        std::cout << "run: finished with failures: " << (job.out / "report.html").string() << "\n";
+        std::cout << "run: finished with failures: " << RunFolderLayout(job.out).report().string()
+                  << "\n";
         return kExitInternalFailure;
     }
-    std::cout << "run: finished: " << (job.out / "report.html").string() << "\n";
+    std::cout << "run: finished: " << RunFolderLayout(job.out).report().string() << "\n";
     return kExitSuccess;
 }
 

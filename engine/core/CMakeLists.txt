@@ -14,6 +14,7 @@ calligraphy_engine_module(SOURCES
   parallel.cpp
   process_identity.cpp
   process_scratch.cpp
+  run_folder_layout.cpp
   sealed_file.cpp
   setting.cpp
   settings_table.cpp

@@ -8,6 +8,7 @@
 #include "core/csv_number.h"
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "core/run_folder_layout.h"
 #include "core/settings_table.h"
 #include "learning/model_json_values.h"
 #include "learning/path_genome.h"
@@ -161,7 +162,7 @@ LearnedModel parseLearnedModelJson(const std::string& text, const std::string& w
 }
 
 fs::path learnedModelPath(const fs::path& run, StrokeClass stroke) {
-    return run / strokeClassInfo(stroke).id / "model.json";
+    return LearnFolderLayout(run / strokeClassInfo(stroke).id).model();
 }
 
 LearnedModel readLearnedModel(const fs::path& run, StrokeClass stroke) {

@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/image_grid.h"
 #include "core/json_reading.h"
+#include "core/run_folder_layout.h"
 #include "core/statistics.h"
 #include "io/image_file.h"
 #include "learning/learn_checkpoint.h"
@@ -37,9 +38,7 @@ std::string historyCsv(const LearnState& state) {
 }  // namespace
 
 std::string numberedPng(int value, int width) {
-    std::ostringstream name;
-    name << std::setw(width) << std::setfill('0') << value << ".png";
-    return name.str();
+    return LearnFolderLayout::numberedPng(value, width);
 }
 
 namespace {
@@ -157,18 +156,19 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
                                      const QualityJudge& judge, int galleryCount,
                                      std::vector<GrayImage>* galleryOut) {
     const LearnState& state = learner.state();
-    writeFileAtomically(folder / "history.csv", historyCsv(state));
-    writeFileAtomically(folder / "model.json", trajectoryModelJson(state));
+    const LearnFolderLayout layout(folder);
+    writeFileAtomically(layout.history(), historyCsv(state));
+    writeFileAtomically(layout.model(), trajectoryModelJson(state));
     std::vector<SampleMeasure> measures;
     const std::vector<GrayImage> gallery = learner.gallery(galleryCount, nullptr, &measures);
     for (std::size_t i = 0; i < gallery.size(); ++i) {
-        writePngFile(gallery[i], folder / "gallery" / numberedPng(static_cast<int>(i), 3));
+        writePngFile(gallery[i], layout.gallerySample(static_cast<int>(i)));
     }
     for (std::size_t k = 0; k < state.stages.size(); ++k) {
-        writePngFile(state.stages[k], folder / "stages" / numberedPng(static_cast<int>(k + 1), 2));
+        writePngFile(state.stages[k], layout.stage(static_cast<int>(k + 1)));
     }
-    writePngFile(tileImages(gallery, 5, 3), folder / "gallery.png");
-    writePngFile(tileImages(state.stages, 15, 3), folder / "stages.png");
+    writePngFile(tileImages(gallery, 5, 3), layout.gallerySheet());
+    writePngFile(tileImages(state.stages, 15, 3), layout.stagesSheet());
     StrokeTrajectory meanPath;
     meanPath.points = bestModel(state).mean;
     meanPath.order = state.settings.order;
@@ -179,7 +179,7 @@ LearningQuality writeLearningResults(const fs::path& folder, StrokeLearner& lear
                            judgeLearnedStyles(learner, *judge.classifier, gallery, measures));
     }
     // Last: its presence marks the folder as a finished run.
-    writeFileAtomically(folder / "quality.json", qualityJson(state.settings.stroke, quality));
+    writeFileAtomically(layout.quality(), qualityJson(state.settings.stroke, quality));
     if (galleryOut != nullptr) {
         *galleryOut = gallery;
     }
@@ -207,11 +207,11 @@ std::string describeMisreadings(const LearningQuality& quality, StrokeClass stro
 }
 
 bool isFinishedLearningFolder(const fs::path& folder) {
-    return fs::exists(folder / "quality.json");
+    return fs::exists(LearnFolderLayout(folder).quality());
 }
 
 LearningQuality readLearningQuality(const fs::path& folder) {
-    const fs::path file = folder / "quality.json";
+    const fs::path file = LearnFolderLayout(folder).quality();
     const auto json = readOutsideJson(file, file.string());
     try {
         LearningQuality quality;
@@ -260,14 +260,15 @@ LearningQuality readLearningQuality(const fs::path& folder) {
 
 std::vector<GrayImage> readLearningGallery(const fs::path& folder) {
     std::vector<GrayImage> gallery;
-    for (int i = 0; fs::exists(folder / "gallery" / numberedPng(i, 3)); ++i) {
-        gallery.push_back(readGrayImageFile(folder / "gallery" / numberedPng(i, 3)));
+    const LearnFolderLayout layout(folder);
+    for (int i = 0; fs::exists(layout.gallerySample(i)); ++i) {
+        gallery.push_back(readGrayImageFile(layout.gallerySample(i)));
     }
     return gallery;
 }
 
 fs::path learningCheckpointPath(const fs::path& folder) {
-    return folder / "checkpoint";
+    return LearnFolderLayout(folder).checkpoint();
 }
 
 void writeLearningCheckpoint(const fs::path& folder, const LearnState& state) {

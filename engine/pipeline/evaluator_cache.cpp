@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/run_folder_layout.h"
 #include "evaluation/model_file.h"
 #include "strokes/embedded_dataset.h"
 
@@ -101,7 +102,7 @@ std::optional<StrokeEvaluator> EvaluatorCache::find(StrokeClass stroke) const {
 }
 
 void EvaluatorCache::store(StrokeEvaluator& evaluator) const {
-    writeFileAtomically(folder() / "key.txt", key_.description);
+    writeFileAtomically(evaluatorCacheKeyFile(folder()), key_.description);
     saveEvaluator(evaluator, modelPath(evaluator.strokeClass()));
 }
 

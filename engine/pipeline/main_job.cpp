@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/run_folder_layout.h"
 #include "nn/precision.h"
 #include "pipeline/main_job_steps.h"
 
@@ -15,7 +16,8 @@ namespace fs = std::filesystem;
 
 void prepareMainJobFolder(const RunConfig& config, const MainJobOptions& options) {
     const fs::path& out = options.out;
-    const fs::path stored = out / "config.json";
+    const RunFolderLayout layout(out);
+    const fs::path stored = layout.config();
     if (options.resume) {
         if (!fs::exists(stored)) {
             throw InputError("--resume: " + out.string() +
@@ -32,11 +34,11 @@ void prepareMainJobFolder(const RunConfig& config, const MainJobOptions& options
     }
     // A fresh run replaces the outputs of an earlier one, never the evaluator cache, and only
     // the names this job writes.
-    for (const char* name : {"run", "figures", "verification", "renders", "characters"}) {
-        fs::remove_all(out / name);
+    for (const fs::path& folder : layout.ownedFolders()) {
+        fs::remove_all(folder);
     }
-    for (const char* name : {"report.html", "summary.json", "timings.json"}) {
-        fs::remove(out / name);
+    for (const fs::path& file : layout.ownedFiles()) {
+        fs::remove(file);
     }
     writeFileAtomically(stored, runConfigJson(config));
 }

@@ -92,6 +92,10 @@ struct MainJobResult {
 /// (no class could learn without it) ends the job.
 MainJobResult runMainJob(const RunConfig& config, const MainJobOptions& options);
 
+/// Where the evaluator cache lives: options.cache, else config.evaluator.cache, else
+/// DIR/evaluators (RunFolderLayout::evaluators). The run command checks it before any work.
+std::filesystem::path evaluatorCacheRoot(const RunConfig& config, const MainJobOptions& options);
+
 /// What runMainJob does first: with options.resume, checks that options.out holds a run of this
 /// configuration (InputError otherwise); without, removes an earlier run's outputs (never the
 /// evaluator cache) and writes config.json. calligraphy-mpi's rank 0 calls it before handing

@@ -7,6 +7,7 @@
 
 #include "characters/benchmark_set.h"
 #include "core/errors.h"
+#include "core/run_folder_layout.h"
 #include "pipeline/main_job_steps.h"
 
 namespace calligraphy {
@@ -46,8 +47,9 @@ const char* characterTextFolder(CharacterText text) {
 TextJob characterTextJob(const MainJobContext& job, CharacterText text) {
     const CharactersRunResult& characters = job.results.characters;
     TextJob textJob;
-    textJob.models = job.options.out / "run";
-    textJob.out = job.options.out / "characters" / characterTextFolder(text);
+    const RunFolderLayout layout(job.options.out);
+    textJob.models = layout.learnFolders();
+    textJob.out = layout.characters() / characterTextFolder(text);
     textJob.composition.seed = job.config.seed;
     textJob.refinement.seed = job.config.seed;
     if (text == CharacterText::Benchmark) {
@@ -85,7 +87,7 @@ void writeCharactersStep(MainJobContext& job) {
             missing + ".";
         return;
     }
-    characters.folder = job.options.out / "characters";
+    characters.folder = RunFolderLayout(job.options.out).characters();
     const TextJob benchmark = characterTextJob(job, CharacterText::Benchmark);
     job.progress.beginStep(7, kMainJobSteps, "characters",
                            config.text + " placed and refined, " +

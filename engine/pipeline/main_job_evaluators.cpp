@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/parallel.h"
+#include "core/run_folder_layout.h"
 #include "evaluation/model_file.h"
 #include "learning/stroke_type_cache.h"
 #include "learning/stroke_type_training.h"
@@ -129,7 +130,7 @@ void loadDatasetStep(MainJobContext& job) {
 fs::path evaluatorCacheRoot(const RunConfig& config, const MainJobOptions& options) {
     return !options.cache.empty()            ? options.cache
            : !config.evaluator.cache.empty() ? fs::path(config.evaluator.cache)
-                                             : options.out / "evaluators";
+                                             : RunFolderLayout(options.out).evaluators();
 }
 
 void openEvaluatorCache(MainJobContext& job) {

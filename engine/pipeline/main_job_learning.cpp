@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "core/errors.h"
+#include "core/run_folder_layout.h"
 #include "evaluation/model_file.h"
 #include "learning/learned_styles.h"
 #include "learning/learning_run_folder.h"
@@ -151,9 +152,10 @@ Learnt learnOne(MainJobContext& job, LearningSession& session, ClassRunResult& r
 
 bool learnClassesStep(MainJobContext& job) {
     const RunConfig& config = job.config;
-    const fs::path runFolder = job.options.out / "run";
+    const RunFolderLayout layout(job.options.out);
+    const fs::path runFolder = layout.learnFolders();
     LearningSession session{makeStrokeWriter(config.learning.writer), nullptr,
-                            LearningTimings(job.options.out / "timings.json")};
+                            LearningTimings(layout.timings())};
     if (job.options.resume) {
         session.timings.load();
     }

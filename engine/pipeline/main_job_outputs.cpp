@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/run_folder_layout.h"
 #include "io/color_image_file.h"
 #include "pipeline/main_job_steps.h"
 #include "pipeline/run_report.h"
@@ -44,14 +45,15 @@ void renderClassesStep(MainJobContext& job) {
     render::WritingRenderOptions options;
     options.width = render.width;
     options.height = render.height;
-    const fs::path runFolder = job.options.out / "run";
+    const RunFolderLayout layout(job.options.out);
+    const fs::path runFolder = layout.learnFolders();
     for (std::size_t i = 0; i < results.classes.size(); ++i) {
         ClassRunResult& result = results.classes[i];
         if (!result.failure.empty()) {
             continue;
         }
         const std::string id = strokeClassId(result.stroke);
-        const fs::path png = job.options.out / "renders" / (id + ".png");
+        const fs::path png = layout.render(id);
         const std::vector<StrokeClass>& elsewhere = job.options.rendersMadeElsewhere;
         if (std::find(elsewhere.begin(), elsewhere.end(), result.stroke) != elsewhere.end() &&
             fs::exists(png)) {
@@ -77,12 +79,12 @@ void renderClassesStep(MainJobContext& job) {
 }
 
 void writeReportStep(MainJobContext& job) {
-    const fs::path& out = job.options.out;
-    job.progress.beginStep(8, kMainJobSteps, "report", (out / "report.html").string(), 0);
+    const RunFolderLayout layout(job.options.out);
+    job.progress.beginStep(8, kMainJobSteps, "report", layout.report().string(), 0);
     job.results.totalSeconds = job.progress.elapsedSeconds();
-    writeRunReport(job.results, out);
-    job.progress.note("report: " + (out / "report.html").string() + ", " +
-                      (out / "summary.json").string() + ", " + (out / "figures").string() + "/");
+    writeRunReport(job.results, layout.folder());
+    job.progress.note("report: " + layout.report().string() + ", " + layout.summary().string() +
+                      ", " + layout.figures().string() + "/");
 }
 
 }  // namespace calligraphy

@@ -55,9 +55,6 @@ struct MainJobContext {
 /// "0.9055": `digits` decimals.
 std::string fixedDigits(double value, int digits);
 
-/// Where the evaluator cache lives: options.cache, else config.evaluator.cache, else
-/// DIR/evaluators.
-std::filesystem::path evaluatorCacheRoot(const RunConfig& config, const MainJobOptions& options);
 /// Step 2's start: the training options, the cache key and the cache (job.cache).
 void openEvaluatorCache(MainJobContext& job);
 

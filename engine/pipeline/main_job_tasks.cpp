@@ -7,6 +7,7 @@
 #include "characters/stroke_types.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
+#include "core/run_folder_layout.h"
 #include "evaluation/model_file.h"
 #include "learning/learned_model.h"
 #include "learning/learning_run_folder.h"
@@ -195,8 +196,8 @@ MainJobTaskPlan planMainJobTasks(const RunConfig& config, const MainJobOptions& 
     openEvaluatorCache(job);
     MainJobTaskPlan plan;
     plan.cacheFolder = job.cache->folder();
-    plan.runFolder = options.out / "run";
-    plan.rendersFolder = options.out / "renders";
+    plan.runFolder = RunFolderLayout(options.out).learnFolders();
+    plan.rendersFolder = RunFolderLayout(options.out).renders();
     if (!findCachedStrokeTypeClassifier(plan.cacheFolder, classifierTrainingOptions(config))) {
         plan.tasks.push_back({MainJobTaskKind::Classifier});
     }
@@ -271,7 +272,7 @@ FileBundle mainJobTaskInputs(const MainJobTaskPlan& plan, const MainJobTask& tas
     const std::string names[] = {
         fs::relative(evaluatorPath(plan.cacheFolder, task.stroke), plan.cacheFolder)
             .generic_string(),
-        "key.txt",
+        fs::relative(evaluatorCacheKeyFile(plan.cacheFolder), plan.cacheFolder).generic_string(),
         fs::relative(strokeTypeClassifierPath(plan.cacheFolder), plan.cacheFolder).generic_string(),
         "stroke-types.key"};
     for (const std::string& name : names) {
@@ -300,10 +301,10 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
         options.cache = scratch / "cache";
         options.resume = true;  // a class folder among the inputs is continued, not replaced
         options.stop = hooks.stop;
-        const fs::path runFolder = options.out / "run";
+        const RunFolderLayout layout(options.out);
+        const fs::path runFolder = layout.learnFolders();
         const std::string classFolder =
-            "run/" +
-            fs::relative(learningClassFolder(runFolder, task.stroke), runFolder).generic_string();
+            fs::relative(learningClassFolder(runFolder, task.stroke), options.out).generic_string();
         const int every = std::max(1, config.learning.checkpointEvery);
         options.onLearningGeneration = [&](StrokeClass, const DeLogLine& line) {
             if (hooks.onGeneration) {
@@ -319,7 +320,7 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
         MainJobContext& job = single.job;
         loadDatasetStep(job);
         openEvaluatorCache(job);
-        placeFiles(inputs, {job.cache->folder(), runFolder, options.out / "renders"});
+        placeFiles(inputs, {job.cache->folder(), runFolder, layout.renders()});
         const std::string& failure = job.results.classes.front().failure;
         switch (task.kind) {
             case MainJobTaskKind::Classifier:
@@ -337,8 +338,8 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
                     return result;
                 }
                 if (failure.empty()) {
-                    for (const fs::path& file :
-                         {job.cache->modelPath(task.stroke), job.cache->folder() / "key.txt"}) {
+                    for (const fs::path& file : {job.cache->modelPath(task.stroke),
+                                                 evaluatorCacheKeyFile(job.cache->folder())}) {
                         bundleFile(result.files, job.cache->folder(),
                                    fs::relative(file, job.cache->folder()).generic_string());
                         result.files.back().path = relativeToCache(job, file);
@@ -351,7 +352,7 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
                 }
                 const bool completed = learnClassesStep(job);
                 result.files = bundleFolder(options.out, classFolder);
-                LearningTimings timings(options.out / "timings.json");
+                LearningTimings timings(layout.timings());
                 timings.load();
                 result.learningSeconds = timings.get(strokeClassId(task.stroke));
                 if (!completed) {
@@ -366,7 +367,8 @@ MainJobTaskResult runMainJobTask(const RunConfig& config, const MainJobTask& tas
                     return result;
                 }
                 if (failure.empty()) {
-                    result.files = bundleFolder(options.out, "renders");
+                    result.files = bundleFolder(
+                        options.out, fs::relative(layout.renders(), options.out).generic_string());
                 }
                 break;
             }
@@ -391,9 +393,9 @@ void placeMainJobTaskFiles(const MainJobTaskPlan& plan, const FileBundle& files)
 void placeMainJobTaskResult(const MainJobTaskPlan& plan, const MainJobOptions& options,
                             const MainJobTask& task, const MainJobTaskResult& result) {
     // quality.json marks a finished class folder: it lands after everything it vouches for.
-    placeFiles(result.files, foldersOf(plan), "quality.json");
+    placeFiles(result.files, foldersOf(plan), LearnFolderLayout({}).quality().string());
     if (task.kind == MainJobTaskKind::Learning && result.learningSeconds > 0) {
-        LearningTimings timings(options.out / "timings.json");
+        LearningTimings timings(RunFolderLayout(options.out).timings());
         timings.load();
         timings.add(strokeClassId(task.stroke), result.learningSeconds);
     }

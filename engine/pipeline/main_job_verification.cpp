@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/run_folder_layout.h"
 #include "core/statistics.h"
 #include "evaluation/model_file.h"
 #include "evaluation/verification.h"
@@ -75,7 +76,7 @@ void verifyEvaluatorsStep(MainJobContext& job) {
                 result.evaluatorTrainingSeconds += epoch.seconds;
             }
             verify(evaluator, *job.dataset, job.config, result,
-                   job.options.out / "verification" / (id + ".csv"));
+                   RunFolderLayout(job.options.out).verification() / (id + ".csv"));
         } catch (const std::exception& error) {
             job.fail(result, "verification", error.what());
             continue;

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "core/run_folder_layout.h"
 #include "learning/learning_run_folder.h"
 
 namespace calligraphy {
@@ -18,7 +19,7 @@ namespace {
 // The evaluator cache a `run` folder used: the one its summary.json names when it is still
 // there, else the only (or first) hash folder under DIR/evaluators/ holding models.
 fs::path evaluatorFolder(const fs::path& folder) {
-    const fs::path summary = folder / "summary.json";
+    const fs::path summary = RunFolderLayout(folder).summary();
     if (fs::exists(summary)) {
         const auto json = readOutsideJson(summary, summary.string());
         const auto cache = json.find("evaluator_cache");
@@ -31,8 +32,9 @@ fs::path evaluatorFolder(const fs::path& folder) {
         }
     }
     std::vector<fs::path> candidates;
-    if (fs::is_directory(folder / "evaluators")) {
-        for (const auto& entry : fs::directory_iterator(folder / "evaluators")) {
+    const fs::path evaluators = RunFolderLayout(folder).evaluators();
+    if (fs::is_directory(evaluators)) {
+        for (const auto& entry : fs::directory_iterator(evaluators)) {
             if (entry.is_directory()) {
                 candidates.push_back(entry.path());
             }
@@ -59,8 +61,9 @@ RunFolderContents readRunFolder(const fs::path& folder) {
         throw InputError(folder.string() + ": not a folder");
     }
     RunFolderContents contents;
-    const bool mainJob = fs::is_directory(folder / "run");
-    contents.runs = readRuns(mainJob ? folder / "run" : folder);
+    const fs::path learnFolders = RunFolderLayout(folder).learnFolders();
+    const bool mainJob = fs::is_directory(learnFolders);
+    contents.runs = readRuns(mainJob ? learnFolders : folder);
     if (mainJob) {
         const fs::path models = evaluatorFolder(folder);
         for (const StrokeClassInfo& info : strokeTypeTable()) {

@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/folder_lock.h"
+#include "core/run_folder_layout.h"
 #include "pipeline/run_config.h"
 #include "strokes/stroke_class.h"
 
@@ -39,7 +40,7 @@ std::string fileStart(const fs::path& file, std::size_t count) {
 
 // A run of an earlier version wrote config.json first, exactly as runConfigJson writes it.
 bool isEarlierMainJobFolder(const fs::path& out) {
-    const fs::path stored = out / "config.json";
+    const fs::path stored = RunFolderLayout(out).config();
     std::error_code error;
     const auto size = fs::file_size(stored, error);
     if (error || !fs::is_regular_file(fs::symlink_status(stored, error)) || size > (1u << 20)) {
@@ -60,7 +61,7 @@ bool isEarlierMainJobFolder(const fs::path& out) {
 // first checkpoint).
 bool isEarlierLearnClassFolder(const fs::path& folder) {
     std::error_code error;
-    if (fileStart(folder / "checkpoint", 7) == "CSLEARN") {
+    if (fileStart(LearnFolderLayout(folder).checkpoint(), 7) == "CSLEARN") {
         return true;
     }
     for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/image_grid.h"
+#include "core/run_folder_layout.h"
 #include "io/image_file.h"
 #include "pipeline/report_characters.h"
 #include "pipeline/report_html.h"
@@ -147,17 +148,17 @@ void makeFigures(const RunResults& results, Figures& figures) {
     for (const ClassRunResult& result : results.classes) {
         if (verified(result)) {
             boxes.push_back(boxPanel(result));
-            figures.add("fig6_" + id(result) + ".png",
+            figures.add(figureName(ClassFigure::Verification, id(result)),
                         renderBoxPlots({boxPanel(result)}, 1, id(result) + ": scores by grade"));
         }
         if (!result.history.empty()) {
             curves.push_back(fitnessPanel(result));
-            figures.add("fig8_" + id(result) + ".png",
+            figures.add(figureName(ClassFigure::Fitness, id(result)),
                         renderFitnessPlots({fitnessPanel(result)}, 1,
                                            id(result) + ": fitness per generation"));
         }
         if (!result.stages.empty()) {
-            figures.add("fig7_" + id(result) + ".png",
+            figures.add(figureName(ClassFigure::Stages, id(result)),
                         forDisplay(tileImages(result.stages, static_cast<int>(result.stages.size()),
                                               3, 3, 0.0f),
                                    ink));
@@ -167,37 +168,39 @@ void makeFigures(const RunResults& results, Figures& figures) {
             }
         }
         if (!result.gallery.empty()) {
-            figures.add("fig10_" + id(result) + ".png",
+            figures.add(figureName(ClassFigure::Gallery, id(result)),
                         forDisplay(tileImages(result.gallery, 5, 3, 3, 0.0f), ink));
         }
         if (const std::size_t shown = learnedStylesShown(results, result); shown > 0) {
-            figures.add("fig11_" + id(result) + ".png", learnedStyleSheet(result, shown, ink));
+            figures.add(figureName(ClassFigure::Styles, id(result)),
+                        learnedStyleSheet(result, shown, ink));
         } else if (!result.styles.empty()) {
-            figures.add("fig11_" + id(result) + ".png", styleSheet(result, ink));
+            figures.add(figureName(ClassFigure::Styles, id(result)), styleSheet(result, ink));
         }
         if (result.quality.realWidthBand.measured && result.quality.widthAgreement >= 0) {
-            figures.add("width_" + id(result) + ".png", renderWidthProfilePlot(widthPanel(result)));
+            figures.add(figureName(ClassFigure::WidthProfile, id(result)),
+                        renderWidthProfilePlot(widthPanel(result)));
         }
         if (result.meanPath.points.size() >= 2) {
-            figures.add("path_" + id(result) + ".png",
+            figures.add(figureName(ClassFigure::MeanPath, id(result)),
                         renderMeanPathPlot(result.meanPath, id(result) + ": mean path"));
         }
         if (result.render) {
-            figures.add("render_" + id(result) + ".png", readFileBytes(*result.render));
+            figures.add(figureName(ClassFigure::Render, id(result)), readFileBytes(*result.render));
         }
     }
     if (!boxes.empty()) {
         figures.add(
-            "fig6_verification.png",
+            figureName(OverviewFigure::Verification),
             renderBoxPlots(boxes, 3, "Scores of graded test strokes (cf. the paper's Fig. 6)"));
     }
     if (!curves.empty()) {
         figures.add(
-            "fig8_fitness.png",
+            figureName(OverviewFigure::Fitness),
             renderFitnessPlots(curves, 3, "Fitness per generation (cf. the paper's Fig. 8)"));
     }
     if (!allStages.empty()) {
-        figures.add("fig7_stages.png",
+        figures.add(figureName(OverviewFigure::Stages),
                     forDisplay(tileImages(allStages, kLearningStages, 3, 3, 0.0f), ink));
     }
 }
@@ -308,13 +311,13 @@ std::string summaryTable(const RunResults& results) {
     return html.str();
 }
 
-// A class's figure FIGURES/<prefix><class>.png, when the run drew it: the image, then its caption
-// opened with the bold title; the caller writes the rest of the caption and kFigureEnd. False,
-// writing nothing, when there is no such figure.
-bool openFigure(std::ostream& html, const Figures& figures, const std::string& prefix,
+// A class's figure, when the run drew it: the image, then its caption opened with the bold
+// title; the caller writes the rest of the caption and kFigureEnd. False, writing nothing, when
+// there is no such figure.
+bool openFigure(std::ostream& html, const Figures& figures, ClassFigure figure,
                 const std::string& name, const std::string& alt, const std::string& title,
                 const std::string& cssClass = "") {
-    const std::string file = prefix + name + ".png";
+    const std::string file = figureName(figure, name);
     if (!figures.has(file)) {
         return false;
     }
@@ -347,15 +350,15 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         }
         html << ".</p>\n";
     }
-    if (openFigure(html, figures, "fig7_", name, "stages", "Learning progress (cf. Fig. 7).",
-                   "strokes")) {
+    if (openFigure(html, figures, ClassFigure::Stages, name, "stages",
+                   "Learning progress (cf. Fig. 7).", "strokes")) {
         html << "One stroke written by the best model found so far, at 15 moments spread evenly "
                 "over the run, from left (the first generations) to right (the end)."
              << kFigureEnd << "\n";
     }
     html << "<div class=\"row\">";
-    if (openFigure(html, figures, "fig10_", name, "gallery", "Final gallery (cf. Fig. 10).",
-                   "strokes")) {
+    if (openFigure(html, figures, ClassFigure::Gallery, name, "gallery",
+                   "Final gallery (cf. Fig. 10).", "strokes")) {
         html << r.gallery.size()
              << " strokes drawn from the final model and written by the robot, as a "
                 "calligrapher repeats a stroke. Mean score "
@@ -364,7 +367,8 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << fixed(r.quality.galleryPairwiseDifference, 3) << " (real strokes "
              << fixed(r.quality.realPairwiseDifference, 3) << ")." << kFigureEnd;
     }
-    if (openFigure(html, figures, "path_", name, "mean path", "How the arm writes it.")) {
+    if (openFigure(html, figures, ClassFigure::MeanPath, name, "mean path",
+                   "How the arm writes it.")) {
         html << "The best model's mean path: points numbered in writing order, from green to "
                 "vermilion, arrows along the way, pale "
                 "width growing with pressure. In the class's direction for "
@@ -372,8 +376,9 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << " % of real strokes; path / ink centre line " << fixed(r.quality.meanPathRetrace, 2)
              << " (1 = the ink laid once, no scrubbing)." << kFigureEnd;
     }
-    if (figures.has("fig11_" + name + ".png")) {
-        html << "<figure>" << figures.img("fig11_" + name + ".png", name + " styles", "strokes");
+    if (figures.has(figureName(ClassFigure::Styles, name))) {
+        html << "<figure>"
+             << figures.img(figureName(ClassFigure::Styles, name), name + " styles", "strokes");
         if (const std::size_t shown = learnedStylesShown(results, r); shown > 0) {
             html << "<figcaption><b>Style variants (cf. Fig. 11).</b> One row per style, each "
                     "its own trajectory model: the learnt model, then the variants the learner "
@@ -403,7 +408,7 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         }
     }
     html << "</div>\n<div class=\"row\">";
-    if (openFigure(html, figures, "width_", name, "width profile",
+    if (openFigure(html, figures, ClassFigure::WidthProfile, name, "width profile",
                    "Brushwork: the width along the stroke.")) {
         html << "The brush's width at sixteen places from the stroke's start to its end, the "
                 "gallery's median "
@@ -416,7 +421,7 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << " against the round pen's " << fixed(r.quality.roundPenFidelity, 2) << "; "
              << r.quality.blobSamples << " blob(s) in the gallery." << kFigureEnd;
     }
-    if (openFigure(html, figures, "fig8_", name, "fitness",
+    if (openFigure(html, figures, ClassFigure::Fitness, name, "fitness",
                    "Fitness per generation (cf. Fig. 8).")) {
         html << "How well the population's strokes score: the band spans the worst to the best "
                 "model of each generation, the blue line is their mean, the red one the best "
@@ -427,7 +432,7 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
         html << "<p class=\"note\">This stroke failed in " << escape(r.failure)
              << "; the other strokes went on.</p>\n";
     }
-    if (openFigure(html, figures, "fig6_", name, "verification",
+    if (openFigure(html, figures, ClassFigure::Verification, name, "verification",
                    "The judge of this stroke (cf. Fig. 6).")) {
         html << "Scores its evaluator gives to graded test strokes it never trained on; good "
                 "strokes should score high, poor "
@@ -439,9 +444,9 @@ std::string classSection(const RunResults& results, const ClassRunResult& r,
              << "." << kFigureEnd;
     }
     html << "</div>\n";
-    if (figures.has("render_" + name + ".png")) {
+    if (figures.has(figureName(ClassFigure::Render, name))) {
         html << "<figure class=\"render\">"
-             << figures.img("render_" + name + ".png", name + " render")
+             << figures.img(figureName(ClassFigure::Render, name), name + " render")
              << "<figcaption><b>The arm writing.</b> The simulated arm "
              << fixed(results.config.render.moment * 100, 0)
              << " % of the way through the best stroke, the ink so far on the board."
@@ -507,8 +512,9 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
              << failures << "</ul>\n";
     }
     html << "<h2>The judges: evaluators on graded strokes</h2>\n<figure>"
-         << (figures.has("fig6_verification.png")
-                 ? figures.img("fig6_verification.png", "Box plots of scores by grade")
+         << (figures.has(figureName(OverviewFigure::Verification))
+                 ? figures.img(figureName(OverviewFigure::Verification),
+                               "Box plots of scores by grade")
                  : std::string())
          << "<figcaption><b>Cf. the paper's Fig. 6.</b> For each stroke, the scores its "
             "evaluator gives to test strokes graded poor (distorted, broken, blobs, other "
@@ -516,14 +522,16 @@ std::string reportHtml(const RunResults& results, const Figures& figures) {
             "of characters it never saw). Boxes span the middle half, the bar is the median; a "
             "good judge puts the three boxes in rising order.</figcaption></figure>\n";
 
-    if (figures.has("fig8_fitness.png")) {
-        html << "<h2>Learning</h2>\n<figure>" << figures.img("fig8_fitness.png", "Fitness curves")
+    if (figures.has(figureName(OverviewFigure::Fitness))) {
+        html << "<h2>Learning</h2>\n<figure>"
+             << figures.img(figureName(OverviewFigure::Fitness), "Fitness curves")
              << "<figcaption><b>Cf. the paper's Fig. 8.</b> Fitness per generation for every "
                 "stroke: the band spans the population from worst to best, the blue line is "
                 "its mean and the red line the best model found so far.</figcaption></figure>\n";
     }
-    if (figures.has("fig7_stages.png")) {
-        html << "<figure>" << figures.img("fig7_stages.png", "Learning stages", "strokes")
+    if (figures.has(figureName(OverviewFigure::Stages))) {
+        html << "<figure>"
+             << figures.img(figureName(OverviewFigure::Stages), "Learning stages", "strokes")
              << "<figcaption><b>Cf. the paper's Fig. 7.</b> One row per stroke (in the order of "
                 "the table): the best model's stroke at 15 moments of learning, left to right."
                 "</figcaption></figure>\n";
@@ -666,11 +674,12 @@ std::string runSummaryJson(const RunResults& results) {
 }
 
 void writeRunReport(const RunResults& results, const fs::path& out) {
-    Figures figures(out / "figures");
+    const RunFolderLayout layout(out);
+    Figures figures(layout.figures());
     makeFigures(results, figures);
     report::addCharacterFigures(results, figures);
-    writeFileAtomically(out / "summary.json", runSummaryJson(results));
-    writeFileAtomically(out / "report.html", reportHtml(results, figures));
+    writeFileAtomically(layout.summary(), runSummaryJson(results));
+    writeFileAtomically(layout.report(), reportHtml(results, figures));
 }
 
 }  // namespace calligraphy

@@ -19,3 +19,4 @@ calligraphy_add_test(NAME byte_stream_test LABELS unit SOURCES byte_stream_test.
 calligraphy_add_test(NAME file_bundle_test LABELS unit SOURCES file_bundle_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME process_scratch_test LABELS unit SOURCES process_scratch_test.cpp LIBS calligraphy_engine)
 calligraphy_add_test(NAME json_section_reader_test LABELS unit SOURCES json_section_reader_test.cpp LIBS calligraphy_engine nlohmann_json::nlohmann_json)
+calligraphy_add_test(NAME run_folder_layout_test LABELS unit SOURCES run_folder_layout_test.cpp LIBS calligraphy_engine)
