@@ -4,7 +4,7 @@
 <context>
     <name>GradeWords</name>
     <message>
-        <location filename="../ui/practice/grade_words.cpp" line="+16"/>
+        <location filename="../ui/practice/grade_words.cpp" line="+17"/>
         <source>further to the left</source>
         <translation>再靠左一些</translation>
     </message>
@@ -160,7 +160,7 @@
     </message>
     <message>
         <location line="+6"/>
-        <location line="+2"/>
+        <location line="+3"/>
         <location line="+2"/>
         <source>reads as %1</source>
         <translation>看起来是%1</translation>
@@ -197,13 +197,13 @@
         <translation>评分 %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source> (better than %1 % of real %2 strokes)</source>
-        <extracomment>%1 the percentile (0–100) of the score among real strokes of type %2.</extracomment>
+        <extracomment>%1 the percentile (0–100) of the score among real strokes of type %2 (their medians written with the robot&apos;s brush, as the student&apos;s stroke is).</extracomment>
         <translation>（优于 %1% 的真实%2笔画）</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
         <source> (%1 %)</source>
         <translation>（%1%）</translation>
     </message>
@@ -1723,7 +1723,7 @@
         <translation>在干净的纸上从第一笔起重写这个字</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+47"/>
         <source>Choose a character or a stroke type, then write on the sheet.</source>
         <translation>选择一个字或一种笔画，然后在纸上书写。</translation>
     </message>
@@ -1765,19 +1765,25 @@
         <translation>评分中…</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+51"/>
         <source>The robot shows the stroke in red: now write it.</source>
-        <extracomment>After the robot writes the stroke as a hint.</extracomment>
         <translation>机器人用红色示范了这一笔：现在请你来写。</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
+        <location line="+6"/>
+        <source>%1 %2</source>
+        <extracomment>A hint, then what the quiz does next (Chinese joins sentences without a space).</extracomment>
+        <translation>%1%2</translation>
+    </message>
+    <message>
+        <location line="-3"/>
         <source>(missed %1 of %2 before the robot shows it)</source>
         <extracomment>%1 misses so far of %2 before the robot shows the stroke.</extracomment>
         <translation>（已错 %1 次，错满 %2 次机器人示范）</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+53"/>
         <source>✓</source>
         <translation>✓</translation>
     </message>
@@ -1847,7 +1853,7 @@
         <translation>这种笔画还没有评过分的书写。</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>attempts, oldest first (score, Eq. 10)</source>
         <translation>历次书写，从早到晚（评分，式 10）</translation>
     </message>
@@ -1935,12 +1941,12 @@
         <translation>学生</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Practise</source>
         <translation>练习</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>Mouse pressure</source>
         <translation>鼠标压力</translation>
     </message>
@@ -1955,7 +1961,7 @@
         <translation>示范前可错次数</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>History of</source>
         <translation>历史记录：</translation>
     </message>

@@ -36,6 +36,7 @@ json attemptJson(const PracticeAttempt& attempt) {
             {"reads_as", attempt.readsAs},
             {"score", optionalNumber(attempt.score)},
             {"percentile", optionalNumber(attempt.percentile)},
+            {"brush_percentile", optionalNumber(attempt.brushPercentile)},
             {"robot_score", optionalNumber(attempt.robotScore)},
             {"hinted", attempt.hinted},
             {"start_seconds", attempt.startSeconds},
@@ -146,6 +147,7 @@ PracticeAttempt attemptFrom(const Fields& fields) {
     attempt.readsAs = fields.string("reads_as");
     attempt.score = fields.optionalNumber("score");
     attempt.percentile = fields.optionalNumber("percentile");
+    attempt.brushPercentile = fields.optionalNumber("brush_percentile");
     attempt.robotScore = fields.optionalNumber("robot_score");
     attempt.hinted = fields.boolean("hinted");
     attempt.startSeconds = fields.time("start_seconds");
@@ -230,7 +232,7 @@ std::vector<PracticeSession> parsePracticeLogJson(const std::string& text,
 std::string practiceCsv(const std::vector<PracticeSession>& sessions) {
     std::string csv =
         "student,date,attempt,character,stroke,type,accepted,problem,reads_as,score,percentile,"
-        "robot_score,hinted,start_seconds,seconds,points\r\n";
+        "brush_percentile,robot_score,hinted,start_seconds,seconds,points\r\n";
     for (const PracticeSession& session : sessions) {
         for (std::size_t i = 0; i < session.attempts.size(); ++i) {
             const PracticeAttempt& a = session.attempts[i];
@@ -245,6 +247,7 @@ std::string practiceCsv(const std::vector<PracticeSession>& sessions) {
                                                  cell(a.readsAs),
                                                  number(a.score),
                                                  number(a.percentile),
+                                                 number(a.brushPercentile),
                                                  number(a.robotScore),
                                                  a.hinted ? "true" : "false",
                                                  number(a.startSeconds),

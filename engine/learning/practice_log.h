@@ -28,7 +28,9 @@ struct PracticeAttempt {
     std::string problem;  ///< the grade's problem id ("none", "backwards", "low-score", …)
     std::string readsAs;  ///< the classifier's reading label ("" without a classifier)
     std::optional<double> score;       ///< Eq. 10, when an evaluator of the type was there
-    std::optional<double> percentile;  ///< among the type's real test strokes
+    std::optional<double> percentile;  ///< among the type's real test strokes (font outlines)
+    /// Among the same strokes' medians written with the robot's brush (the verdict's yardstick).
+    std::optional<double> brushPercentile;
     std::optional<double> robotScore;  ///< the robot's own stroke of the type, beside it
     bool hinted = false;               ///< written after the robot showed the stroke
     double startSeconds = 0;           ///< pen down, seconds since the session began
@@ -51,7 +53,8 @@ inline constexpr std::size_t kMaxPracticePoints = 100000;
 
 /// practice.json's text: {"format": "calligraphy-practice", "version": 1, "sessions": [{
 /// "student", "date", "attempts": [{"character", "stroke" (1-based), "type", "accepted",
-/// "problem", "reads_as", "score", "percentile", "robot_score" (null when absent), "hinted",
+/// "problem", "reads_as", "score", "percentile", "brush_percentile", "robot_score" (null when
+/// absent), "hinted",
 /// "start_seconds", "seconds", "points": [[x, y, pressure, time]…]}]}]}.
 std::string practiceLogJson(const std::vector<PracticeSession>& sessions);
 
@@ -64,7 +67,8 @@ std::vector<PracticeSession> parsePracticeLogJson(const std::string& text,
 
 /// Every attempt as one CSV row (RFC 4180, a header first): student, date, attempt (1-based
 /// within its session), character, stroke (1-based), type, accepted, problem, reads_as, score,
-/// percentile, robot_score, hinted, start_seconds, seconds, points (the count); absent
+/// percentile, brush_percentile, robot_score, hinted, start_seconds, seconds, points (the
+/// count); absent
 /// figures are empty cells.
 std::string practiceCsv(const std::vector<PracticeSession>& sessions);
 

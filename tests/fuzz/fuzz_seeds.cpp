@@ -118,19 +118,20 @@ int main(int argc, char** argv) {
     }
 
     // A practice log as the studio keeps it: one session, an accepted and a rejected stroke.
-    PracticeAttempt attempt{"永",
-                            1,
-                            "heng",
-                            true,
-                            "none",
-                            "heng",
-                            0.8,
-                            40.0,
-                            0.9,
-                            false,
-                            1.0,
-                            0.5,
-                            {{100, 600, 0.5, 1.0}, {500, 610, 0.6, 1.5}}};
+    PracticeAttempt attempt;
+    attempt.character = "永";
+    attempt.stroke = 1;
+    attempt.type = "heng";
+    attempt.accepted = true;
+    attempt.problem = "none";
+    attempt.readsAs = "heng";
+    attempt.score = 0.8;
+    attempt.percentile = 40.0;
+    attempt.brushPercentile = 55.0;
+    attempt.robotScore = 0.9;
+    attempt.startSeconds = 1.0;
+    attempt.seconds = 0.5;
+    attempt.points = {{100, 600, 0.5, 1.0}, {500, 610, 0.6, 1.5}};
     PracticeAttempt missed = attempt;
     missed.accepted = false;
     missed.problem = "backwards";

@@ -30,6 +30,7 @@ std::vector<PracticeSession> someSessions() {
     first.readsAs = "heng";
     first.score = 0.8125;
     first.percentile = 42.5;
+    first.brushPercentile = 61;
     first.startSeconds = 1.5;
     first.seconds = 0.75;
     first.points = {{100, 600, 0.25, 1.5}, {500, 610, 0.75, 2.25}};
@@ -61,6 +62,7 @@ TEST(PracticeLog, ReadsBackWhatItPrints) {
     EXPECT_EQ(a.problem, "backwards");
     EXPECT_EQ(a.score, 0.8125);
     EXPECT_EQ(a.percentile, 42.5);
+    EXPECT_EQ(a.brushPercentile, 61);
     EXPECT_FALSE(a.robotScore.has_value());
     ASSERT_EQ(a.points.size(), 2u);
     EXPECT_EQ(a.points[1].pressure, 0.75);
@@ -76,8 +78,8 @@ TEST(PracticeLog, ExportsOneCsvRowPerAttempt) {
     EXPECT_EQ(csv.rfind("student,date,attempt,character,stroke,type,accepted,problem,", 0), 0u);
     EXPECT_TRUE(contains(csv,
                          "\"Li, \"\"Ming\"\"\",2026-12-22T09:30:00+08:00,1,永,2,heng,false,"
-                         "backwards,heng,0.8125,42.5,,false,1.5,0.75,2\r\n"));
-    EXPECT_TRUE(contains(csv, ",2,永,2,heng,true,none,heng,,42.5,0.9,true,"));
+                         "backwards,heng,0.8125,42.5,61,,false,1.5,0.75,2\r\n"));
+    EXPECT_TRUE(contains(csv, ",2,永,2,heng,true,none,heng,,42.5,61,0.9,true,"));
     std::size_t rows = 0;
     for (std::size_t at = csv.find("\r\n"); at != std::string::npos;
          at = csv.find("\r\n", at + 1)) {

@@ -3,6 +3,7 @@
 
 #include "dataset/display_names.h"
 #include "evaluation/stroke_type_classifier.h"
+#include "practice/practice_quiz.h"
 
 namespace calligraphy::ui {
 
@@ -145,7 +146,8 @@ QString GradeWords::reading(const grading::StrokeGrade& grade, const CharacterRe
     QString reads;
     if (grade.problem == "wrong-order" && grade.quiz.matchesStroke >= 0) {
         reads = tr("reads as %1").arg(strokeName(character, grade.quiz.matchesStroke));
-    } else if (grade.brushwork.reading && !grade.brushwork.readingLabel.empty()) {
+    } else if (grade.brushwork.reading && grade.brushwork.reading->accepted &&
+               !grade.brushwork.readingLabel.empty()) {
         reads = tr("reads as %1").arg(labelName(grade.brushwork.readingLabel));
     } else if (grade.quiz.accepted) {
         reads = tr("reads as %1").arg(strokeName(character, grade.strokeIndex));
@@ -164,13 +166,12 @@ QString GradeWords::figures(const PracticeGrade& result) {
     }
     const QString type = typeName(result.grade.targetType);
     QString text = tr("score %1").arg(*brush.score, 0, 'f', 2);
-    if (brush.percentile) {
-        //: %1 the percentile (0–100) of the score among real strokes of type %2.
-        text += tr(" (better than %1 % of real %2 strokes)")
-                    .arg(*brush.percentile, 0, 'f', 0)
-                    .arg(type);
+    if (const std::optional<double> percentile = studentPercentile(brush)) {
+        //: %1 the percentile (0–100) of the score among real strokes of type %2 (their
+        //: medians written with the robot's brush, as the student's stroke is).
+        text += tr(" (better than %1 % of real %2 strokes)").arg(*percentile, 0, 'f', 0).arg(type);
     }
-    if (result.robotScore) {
+    if (result.robotScore) {  // its percentile: among the same strokes, as the student's
         text += tr(" · the robot %1").arg(*result.robotScore, 0, 'f', 2);
         if (result.robotPercentile) {
             text += tr(" (%1 %)").arg(*result.robotPercentile, 0, 'f', 0);

@@ -82,7 +82,14 @@ PracticeBoard::PracticeBoard(StudioSession& session, bool large, QWidget* parent
     buttons->addWidget(skip_);
     buttons->addWidget(again_);
     buttons->addStretch();
-    auto* side = new QVBoxLayout;
+    // The sheet takes the room; the verdict column keeps to a reading width, so a long hint or
+    // the result card wraps instead of widening the window.
+    auto* sideWidget = new QWidget;
+    sideWidget->setMaximumWidth(large ? 620 : 420);
+    sideWidget->setMinimumWidth(large ? 420 : 300);
+    canvas_->setMinimumSize(large ? 480 : 360, large ? 480 : 360);
+    auto* side = new QVBoxLayout(sideWidget);
+    side->setContentsMargins(0, 0, 0, 0);
     side->addWidget(prompt_);
     side->addSpacing(8);
     side->addWidget(headline_);
@@ -94,8 +101,8 @@ PracticeBoard::PracticeBoard(StudioSession& session, bool large, QWidget* parent
     side->addStretch();
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(canvas_, 3);
-    layout->addLayout(side, 2);
+    layout->addWidget(canvas_, 1);
+    layout->addWidget(sideWidget);
 
     connect(canvas_, &PracticeCanvas::strokeWritten, this, &PracticeBoard::strokeWritten);
     connect(&session_, &StudioSession::practiceGraded, this, &PracticeBoard::takeGrade);
@@ -253,6 +260,7 @@ void PracticeBoard::takeGrade(const PracticeGrade& result) {
     attempt.readsAs = grade.brushwork.readingLabel;
     attempt.score = grade.brushwork.score;
     attempt.percentile = grade.brushwork.percentile;
+    attempt.brushPercentile = grade.brushwork.brushPercentile;
     attempt.robotScore = result.robotScore;
     attempt.hinted = hinted;
     attempt.startSeconds = pendingStart_;
@@ -274,14 +282,16 @@ void PracticeBoard::takeGrade(const PracticeGrade& result) {
         canvas_->keepLastStroke();
         canvas_->clearHint();
     } else if (outcome == PracticeQuiz::Outcome::HintDue) {
+        canvas_->dropLastStroke();  // the robot's stroke, unhidden
         showRobotHint();
-        //: After the robot writes the stroke as a hint.
-        hint += QLatin1Char(' ') + tr("The robot shows the stroke in red: now write it.");
+        //: A hint, then what the quiz does next (Chinese joins sentences without a space).
+        hint = tr("%1 %2").arg(hint, tr("The robot shows the stroke in red: now write it."));
     } else if (quiz_.misses() > 0 && !quiz_.currentHinted()) {
         //: %1 misses so far of %2 before the robot shows the stroke.
-        hint += QLatin1Char(' ') + tr("(missed %1 of %2 before the robot shows it)")
-                                       .arg(quiz_.misses())
-                                       .arg(quiz_.missesBeforeHint());
+        const QString misses = tr("(missed %1 of %2 before the robot shows it)")
+                                   .arg(quiz_.misses())
+                                   .arg(quiz_.missesBeforeHint());
+        hint = tr("%1 %2").arg(hint, misses);
     }
     hint_->setText(hint);
     emit graded(result);
@@ -330,7 +340,7 @@ void PracticeBoard::showResultCard() {
         const std::optional<double> score =
             result.grade ? result.grade->brushwork.score : std::nullopt;
         const std::optional<double> percentile =
-            result.grade ? result.grade->brushwork.percentile : std::nullopt;
+            result.grade ? studentPercentile(result.grade->brushwork) : std::nullopt;
         const QString outcome = result.accepted  ? tr("✓")
                                 : result.skipped ? tr("skipped")
                                                  : tr("✗");

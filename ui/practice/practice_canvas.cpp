@@ -258,7 +258,7 @@ void PracticeCanvas::paintEvent(QPaintEvent*) {
         painter.setPen(Qt::NoPen);
         for (std::size_t i = 0; i < guide_.size(); ++i) {
             const bool lit = static_cast<int>(i) == guideHighlighted_;
-            painter.setBrush(lit ? QColor(120, 120, 120, 90) : QColor(120, 120, 120, 45));
+            painter.setBrush(lit ? QColor(110, 110, 110, 110) : QColor(110, 110, 110, 60));
             painter.drawPath(guide_[i]);
         }
         painter.restore();

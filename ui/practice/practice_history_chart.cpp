@@ -33,7 +33,7 @@ void PracticeHistoryChart::showType(const std::vector<PracticeSession>& sessions
 void PracticeHistoryChart::paintEvent(QPaintEvent*) {
     QPainter painter(this);
     painter.setRenderHint(QPainter::Antialiasing);
-    const QRectF frame = QRectF(rect()).adjusted(44, 10, -12, -28);
+    const QRectF frame = QRectF(rect()).adjusted(44, 16, -12, -28);
     painter.fillRect(rect(), palette().base());
     painter.setPen(palette().text().color());
     if (points_.empty()) {
@@ -63,18 +63,19 @@ void PracticeHistoryChart::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(palette().mid().color(), 1));
     painter.drawRect(frame);
     painter.setPen(palette().text().color());
-    painter.drawText(QRectF(0, frame.top() - 6, 40, 14), Qt::AlignRight,
-                     QString::number(high, 'f', 2));
-    painter.drawText(QRectF(0, frame.bottom() - 8, 40, 14), Qt::AlignRight,
-                     QString::number(low, 'f', 2));
+    const int line = fontMetrics().height();
+    painter.drawText(QRectF(0, frame.top() - line / 2.0, 40, line),
+                     Qt::AlignRight | Qt::AlignVCenter, QString::number(high, 'f', 2));
+    painter.drawText(QRectF(0, frame.bottom() - line / 2.0, 40, line),
+                     Qt::AlignRight | Qt::AlignVCenter, QString::number(low, 'f', 2));
     painter.drawText(QRectF(frame.left(), frame.bottom() + 4, frame.width(), 20), Qt::AlignCenter,
                      tr("attempts, oldest first (score, Eq. 10)"));
     if (robot_) {
         painter.setPen(QPen(QColor(205, 60, 45), 1.5, Qt::DashLine));
         const double y = at(0, *robot_).y();
         painter.drawLine(QPointF(frame.left(), y), QPointF(frame.right(), y));
-        painter.drawText(QRectF(frame.left() + 4, y - 16, frame.width() - 8, 14), Qt::AlignRight,
-                         tr("the robot"));
+        painter.drawText(QRectF(frame.left() + 4, y - line - 1, frame.width() - 8, line),
+                         Qt::AlignRight | Qt::AlignBottom, tr("the robot"));
     }
     painter.setPen(QPen(QColor(30, 80, 160), 1.5));
     for (int i = 1; i < count; ++i) {

@@ -129,11 +129,11 @@ PracticePanel::PracticePanel(StudioSession& session, QWidget* parent)
 
     auto* form = new QFormLayout;
     form->addRow(tr("Student"), student_);
+    form->addRow(tr("Practise"), mode_);
     auto* what = new QHBoxLayout;
-    what->addWidget(mode_);
     what->addWidget(choice, 1);
     what->addWidget(start);
-    form->addRow(tr("Practise"), what);
+    form->addRow(QString(), what);
     auto* pressureRow = new QHBoxLayout;
     pressureRow->addWidget(pressure_, 1);
     pressureRow->addWidget(pressureLabel_);
@@ -141,7 +141,11 @@ PracticePanel::PracticePanel(StudioSession& session, QWidget* parent)
     form->addRow(tr("Sheet"), grid_);
     form->addRow(QString(), trace_);
     form->addRow(tr("Misses before a hint"), misses_);
-    auto* left = new QVBoxLayout;
+    // The controls keep to a column; the board gets the rest.
+    auto* leftWidget = new QWidget;
+    leftWidget->setMaximumWidth(420);
+    auto* left = new QVBoxLayout(leftWidget);
+    left->setContentsMargins(0, 0, 0, 0);
     left->addLayout(form);
     left->addWidget(new QLabel(tr("History of")));
     left->addWidget(historyType_);
@@ -149,8 +153,8 @@ PracticePanel::PracticePanel(StudioSession& session, QWidget* parent)
     left->addWidget(exportButton);
     left->addWidget(status_);
     auto* layout = new QHBoxLayout(this);
-    layout->addLayout(left, 1);
-    layout->addWidget(board_, 3);
+    layout->addWidget(leftWidget);
+    layout->addWidget(board_, 1);
     refreshHistory();
 }
 

@@ -5,6 +5,10 @@
 
 namespace calligraphy::ui {
 
+std::optional<double> studentPercentile(const grading::BrushworkGrade& brushwork) {
+    return brushwork.brushPercentile ? brushwork.brushPercentile : brushwork.percentile;
+}
+
 void PracticeQuiz::start(int strokeCount, std::optional<int> only, int missesBeforeHint) {
     strokes_.clear();
     const auto ask = [this](int stroke) {
@@ -82,8 +86,10 @@ PracticeQuiz::Summary PracticeQuiz::summary() const {
             scores += *result.grade->brushwork.score;
             ++scored;
         }
-        if (result.grade && result.grade->brushwork.percentile) {
-            percentiles += *result.grade->brushwork.percentile;
+        const std::optional<double> percentile =
+            result.grade ? studentPercentile(result.grade->brushwork) : std::nullopt;
+        if (percentile) {
+            percentiles += *percentile;
             ++ranked;
         }
     }

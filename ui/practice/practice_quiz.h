@@ -8,6 +8,11 @@
 
 namespace calligraphy::ui {
 
+/// The percentile the studio shows and totals: the score's among the type's real strokes'
+/// medians written with the same brush (what the verdict judges by: a brush stroke against brush
+/// strokes), or, where the models have none, among the real strokes' font outlines.
+std::optional<double> studentPercentile(const grading::BrushworkGrade& brushwork);
+
 /// The character quiz's bookkeeping, apart from any widget: which stroke is asked for, how
 /// often it was missed, when the robot is to show it, and the result at the end. A quiz asks
 /// for a character's strokes in order (or for one stroke of it: a stroke type practised on its

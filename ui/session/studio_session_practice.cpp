@@ -78,7 +78,8 @@ void StudioSession::gradePractice(const PracticeRequest& request) {
                 const grading::BrushworkGrade robotGrade = grading::gradeBrushwork(
                     robot, target, &*models->models, defaultWritingSetup(), rules);
                 result->robotScore = robotGrade.score;
-                result->robotPercentile = robotGrade.percentile;
+                result->robotPercentile =
+                    robotGrade.brushPercentile ? robotGrade.brushPercentile : robotGrade.percentile;
             }
             post(this, [this, result] { emit practiceGraded(*result); });
         } catch (const std::exception& error) {
