@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// calligraphy-screenshot-tour OUTDIR [--lang zh_CN] [--character-models RUN]: opens the studio,
+// calligraphy-screenshot-tour OUTDIR [--lang zh_CN] [--character-models RUN]
+// [--practice-models MODELS]: opens the studio,
 // fills every panel with real data — an evaluator of 横 trained for a few epochs on 100 images, its
 // reconstructions, its Fig. 6 verification, a dropped picture scored, a learning run of 40
 // generations (Np = 20, l = 4), its gallery and the arm writing it, whole characters — and saves
@@ -14,20 +15,28 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QTabletEvent>
 #include <QTest>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "arm/arm_panel.h"
 #include "arm/arm_view.h"
 #include "character_writing/characters_panel.h"
+#include "evaluation/model_file.h"
 #include "evaluator/evaluator_panel.h"
 #include "evolution/evolution_panel.h"
 #include "evolution/fitness_chart.h"
 #include "gallery/gallery_panel.h"
+#include "grading/path_measures.h"
 #include "io/image_file.h"
 #include "language.h"
 #include "main_window.h"
 #include "nn/gemm.h"
+#include "practice/practice_board.h"
+#include "practice/practice_canvas.h"
+#include "practice/practice_panel.h"
 #include "session/studio_session.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
@@ -53,6 +62,69 @@ void shoot(MainWindow& window, const QString& dock, const QString& file) {
     std::printf("wrote %s\n", qPrintable(file));
 }
 
+QString argumentAfter(const QString& option) {
+    const QStringList arguments = QApplication::arguments();
+    const int at = arguments.indexOf(option);
+    return at > 0 && at + 1 < arguments.size() ? arguments.at(at + 1) : QString();
+}
+
+// Stroke `index` of a character as a hand writes it with a pen tablet: along its median, a
+// little off and wavering, pressing into the middle of it (`reversed`: from the wrong end).
+void writeByHand(PracticeCanvas& canvas, const CharacterRecord& character, int index,
+                 bool reversed) {
+    grading::Path points = grading::resampleEvenly(
+        grading::toPath(character.strokes.at(static_cast<std::size_t>(index)).median), 40);
+    if (reversed) {
+        std::reverse(points.begin(), points.end());
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double t = static_cast<double>(i) / static_cast<double>(points.size() - 1);
+        const double pressure = 0.35 + 0.3 * std::sin(t * 3.14159) - 0.1 * t;
+        const QPointF local =
+            canvas.toWidget(points[i].x + 8, points[i].y - 10 + 6 * std::sin(t * 6));
+        const QEvent::Type type = i == 0 ? QEvent::TabletPress : QEvent::TabletMove;
+        QTabletEvent event(
+            type, local, QPointF(canvas.mapToGlobal(local.toPoint())), QTabletEvent::Stylus,
+            QTabletEvent::Pen, pressure, 0, 0, 0, 0, 0, Qt::NoModifier, 1,
+            type == QEvent::TabletPress ? Qt::LeftButton : Qt::NoButton, Qt::LeftButton);
+        QCoreApplication::sendEvent(&canvas, &event);
+        QTest::qWait(4);
+    }
+    QTabletEvent release(QEvent::TabletRelease, canvas.toWidget(points.back().x, points.back().y),
+                         QPointF(), QTabletEvent::Stylus, QTabletEvent::Pen, 0.2, 0, 0, 0, 0, 0,
+                         Qt::NoModifier, 1, Qt::LeftButton, Qt::NoButton);
+    QCoreApplication::sendEvent(&canvas, &release);
+}
+
+bool graded(PracticeBoard& board) {
+    return waitFor([&] { return !board.isGrading(); }, 120000);
+}
+
+// The Practice panel: 二, its first stroke well written, the second twice from the wrong end
+// (the robot then writes it), then right: the verdicts and the result card.
+void shootPractice(MainWindow& window, const QString& out) {
+    PracticePanel& panel = *window.practicePanel();
+    window.findChild<QDockWidget*>(QStringLiteral("practiceDock"))->raise();
+    panel.studentEdit()->setText(QStringLiteral("Li Ming"));
+    window.session().setPracticeStudent(QStringLiteral("Li Ming"));
+    panel.board()->setMissesBeforeHint(2);
+    panel.practiseCharacter(QStringLiteral("二"));
+    PracticeBoard& board = *panel.board();
+    const CharacterRecord character = *board.character();
+    QTest::qWait(300);
+    writeByHand(*board.canvas(), character, 0, false);
+    graded(board);
+    writeByHand(*board.canvas(), character, 1, true);
+    graded(board);
+    writeByHand(*board.canvas(), character, 1, true);
+    graded(board);
+    waitFor([&] { return !board.canvas()->hintPlaying(); }, 10000);
+    shoot(window, QStringLiteral("practiceDock"), out + QStringLiteral("/practice.png"));
+    writeByHand(*board.canvas(), character, 1, false);
+    graded(board);
+    shoot(window, QStringLiteral("practiceDock"), out + QStringLiteral("/practice-result.png"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,6 +144,21 @@ int main(int argc, char** argv) {
     if (!QTest::qWaitForWindowExposed(&window)) {
         std::fprintf(stderr, "the window never appeared\n");
         return 1;
+    }
+    const QString practiceModels = argumentAfter(QStringLiteral("--practice-models"));
+    if (!practiceModels.isEmpty()) {
+        window.session().setClassifierFolder(practiceModels.toStdString());
+        for (const StrokeClassInfo& info : strokeClassTable()) {
+            const std::filesystem::path file =
+                evaluatorPath(practiceModels.toStdString(), info.stroke);
+            if (std::filesystem::exists(file)) {
+                StrokeEvaluator evaluator = loadEvaluatorFor(file, info.stroke);
+                window.session().addEvaluator(evaluator);
+            }
+        }
+        shootPractice(window, out);
+        window.session().shutDown();
+        return 0;
     }
     shoot(window, QStringLiteral("datasetBrowserDock"), out + QStringLiteral("/dataset.png"));
     // A first start: the panels with nothing yet say what to do next.
@@ -181,6 +268,16 @@ int main(int argc, char** argv) {
     QTest::qWait(300);
     teaching.grab().save(out + QStringLiteral("/teaching.png"));
     std::printf("wrote %s/teaching.png\n", qPrintable(out));
+    // "Your turn": a student writes the stroke in teaching mode and it is graded.
+    teaching.yourTurnAction()->trigger();
+    PracticeBoard& turn = *teaching.practiceBoard();
+    QTest::qWait(300);
+    writeByHand(*turn.canvas(), *turn.character(), turn.quiz().currentStroke(), false);
+    graded(turn);
+    QTest::qWait(300);
+    teaching.grab().save(out + QStringLiteral("/teaching-your-turn.png"));
+    std::printf("wrote %s/teaching-your-turn.png\n", qPrintable(out));
+    shootPractice(window, out);
     if (waitFor([&] { return videoDone; }, 300000)) {
         std::printf("wrote the writing video under %s\n", qPrintable(out));
     } else {
