@@ -19,7 +19,7 @@ namespace calligraphy {
 /// The main job's configuration (`--batch run --config FILE`), a JSON object. Every key is
 /// optional and takes the default below; an unknown key, a value of the wrong type or out of
 /// range is an InputError naming the key, e.g.
-///   config quick.json: "learning.population" must be an integer ≥ 4, got 2
+///   config quick.json: "learning.population" must be an integer in 4 … 100000, got 2
 ///
 /// key                          type            range                   default
 /// format                       string          "calligraphy-run-config"

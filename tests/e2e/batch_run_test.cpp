@@ -226,7 +226,8 @@ TEST(BatchRun, BadConfigurationExitsTwoNamingTheKey) {
     const fs::path out = workFolder() / "bad-out";
     auto result = runStudio("--batch run --config " + quoted(bad) + " --out " + quoted(out));
     EXPECT_EQ(result.status, 2);
-    EXPECT_TRUE(contains(result.err, "\"learning.population\" must be an integer ≥ 4, got 2"))
+    EXPECT_TRUE(
+        contains(result.err, "\"learning.population\" must be an integer in 4 … 100000, got 2"))
         << result.err;
     EXPECT_FALSE(fs::exists(out / "report.html"));
 

@@ -207,56 +207,68 @@ TEST(StudioProject, ReadsTheProjectJsonQtWrote) {
 }
 
 TEST(StudioProject, BadProjectJsonNamesTheKeyAndTheReason) {
+    const std::string seedRange = "must be an integer in 0 … 4611686018427387904";
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"{", "not valid JSON"},
         {"[1]", "not a calligraphy studio project"},
         {R"({"format": 1})", "not a calligraphy studio project"},
-        {R"({"format": "calligraphy-studio-project"})", "missing \"version\""},
-        {edited("\"version\": 1", "\"version\": 2"), "project version 2"},
-        {edited("\"version\": 1", "\"version\": \"1\""), "\"version\" must be a whole number"},
-        {edited("\"embedded\"", "\"mine\""), "\"dataset\" must be \"embedded\""},
-        {edited("\"learn\": {", "\"learn\": 1, \"x\": {"), "\"learn\": must be an object"},
-        {edited("\"generations\": 150", "\"generations\": 0"), "\"generations\" is 0, not in [1,"},
+        {R"({"format": "calligraphy-studio-project"})", "\"version\" is missing"},
+        {edited("\"version\": 1", "\"version\": 2"),
+         "\"version\" must be an integer in 1 … 1, got 2"},
+        {edited("\"version\": 1", "\"version\": \"1\""), "\"version\" must be an integer"},
+        {edited("\"embedded\"", "\"mine\""), "\"dataset\" must be \"embedded\", got \"mine\""},
+        {edited("\"learn\": {", "\"learn\": 1, \"x\": {"), "\"learn\" must be an object, got 1"},
+        {edited("\"generations\": 150", "\"generations\": 0"),
+         "\"learn.generations\" must be an integer in 1 … 100000000, got 0"},
         {edited("\"generations\": 150", "\"generations\": 1e999"), "not valid JSON"},
-        {edited("\"generations\": 150", "\"generations\": 1.5"), "\"generations\" must be a whole"},
+        {edited("\"generations\": 150", "\"generations\": 1.5"),
+         "\"learn.generations\" must be an integer"},
         {edited("\"generations\": 150", "\"generations\": 99999999999999999999"),
-         "\"generations\" is"},
-        {edited("\"population\": 30", "\"population\": -4"), "\"population\" is -4"},
-        {edited("\"samples\": 4", "\"samples\": \"4\""), "\"samples\" must be a whole number"},
-        {edited("\"points\": 7", "\"points\": 1001"), "\"points\" is 1001"},
-        {edited("\"F\": 0.85", "\"F\": 3"), "F"},
-        {edited("\"Cr\": 0.3", "\"Cr\": null"), "\"Cr\" must be a number"},
-        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": 5"), "\"seed\" must be a string"},
+         "\"learn.generations\" must be an integer in 1 … 100000000"},
+        {edited("\"population\": 30", "\"population\": -4"),
+         "\"learn.population\" must be an integer in 4 … 100000, got -4"},
+        {edited("\"samples\": 4", "\"samples\": \"4\""), "\"learn.samples\" must be an integer"},
+        {edited("\"points\": 7", "\"points\": 1001"),
+         "\"learn.points\" must be an integer in 2 … 32, got 1001"},
+        {edited("\"F\": 0.85", "\"F\": 3"), "\"learn.F\" must be a number in (0, 2], got 3"},
+        {edited("\"Cr\": 0.3", "\"Cr\": null"),
+         "\"learn.Cr\" must be a number in [0, 1], got null"},
         {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"18446744073709551616\""),
-         "\"seed\" must be a whole number"},
+         "\"learn.seed\" " + seedRange},
         {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"-1\""),
-         "\"seed\" must be a whole number"},
+         "\"learn.seed\" " + seedRange},
         {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"\""),
-         "\"seed\" must be a whole number"},
-        {edited("\"sorted-xy\"", "\"random\""), "\"order\": unknown point order 'random'"},
-        {edited("\"simulated\"", "\"laser\""), "\"writer\": unknown writer 'laser'"},
-        {edited("\"fitness\": \"class\"", "\"fitness\": \"best\""), "\"fitness\": unknown fitness"},
-        {edited("\"fitness\": \"class\"", "\"fitness\": 1"), "\"fitness\" must be a string"},
+         "\"learn.seed\" " + seedRange},
+        {edited("\"seed\": \"4611686018427387904\"", "\"seed\": true"),
+         "\"learn.seed\" " + seedRange},
+        {edited("\"sorted-xy\"", "\"random\""),
+         "\"learn.order\" must be \"as-given\" or \"sorted-xy\", got \"random\""},
+        {edited("\"simulated\"", "\"laser\""),
+         "\"learn.writer\" must be \"kinematic\" or \"simulated\", got \"laser\""},
+        {edited("\"fitness\": \"class\"", "\"fitness\": \"best\""),
+         "\"learn.fitness\" must be \"class\" or \"paper\", got \"best\""},
+        {edited("\"fitness\": \"class\"", "\"fitness\": 1"), "\"learn.fitness\" must be"},
         {edited("\"seed\": \"4611686018427387904\"", "\"seed\": \"4611686018427387905\""),
-         "\"learn\": \"seed\" must be a whole number from 0 to 4611686018427387904"},
+         "\"learn.seed\" " + seedRange},
         {edited("\"seed\": \"9\"", "\"seed\": \"18446744073709551615\""),
-         "\"training\": \"seed\" must be a whole number from 0 to 4611686018427387904"},
+         "\"training.seed\" " + seedRange},
         {edited("\"class\": \"hengzhegou\"", "\"class\": \"bogus\""),
-         "\"learn\": unknown stroke class \"bogus\""},
-        {edited("\"maxEpochs\": 12", "\"maxEpochs\": 0"), "\"training\": \"maxEpochs\" is 0"},
-        {edited("\"patience\": 3", "\"patience\": true"), "\"patience\" must be a whole number"},
-        {edited("\"seed\": \"9\"", "\"seed\": \"9x\""), "\"training\": \"seed\" must be"},
+         "\"learn.class\" must be \"heng\" or"},
+        {edited("\"maxEpochs\": 12", "\"maxEpochs\": 0"),
+         "\"training.maxEpochs\" must be an integer in 1 … 100000, got 0"},
+        {edited("\"patience\": 3", "\"patience\": true"),
+         "\"training.patience\" must be an integer"},
+        {edited("\"seed\": \"9\"", "\"seed\": \"9x\""), "\"training.seed\" must be"},
         {edited("\"evaluators\": [", "\"evaluators\": {}, \"x\": ["),
-         "\"evaluators\" must be an array"},
+         "\"evaluators\" must be an array of objects"},
         {edited("\"models/na.cae\"", "\"/etc/passwd\""),
-         "evaluators\" entry 1: \"file\" is an "
-         "absolute path"},
+         "\"evaluators[1].file\" is an absolute path"},
         {edited("\"models/na.cae\"", "\"../other/na.cae\""), "climbs out of the project folder"},
-        {edited("\"models/na.cae\"", "\"\""), "\"file\" is empty"},
+        {edited("\"models/na.cae\"", "\"\""), "\"evaluators[1].file\" is empty"},
         {edited("\"models/na.cae\"", "\"models/na\\u0000.cae\""), "contains a NUL character"},
-        {edited("\"runs/01-na.checkpoint\"", "3"), "\"runs\" entry 1: \"file\" must be a string"},
+        {edited("\"runs/01-na.checkpoint\"", "3"), "\"runs[1].file\" must be a string, got 3"},
         {edited("\"class\": \"na\",\n      \"file\": \"runs", "\"file\": \"runs"),
-         "\"runs\" entry 1: missing \"class\""},
+         "\"runs[1].class\" is missing"},
         {edited("\"models/na.cae\"\n    }",
                 "\"models/na.cae\"\n    }, {\"class\": \"na\", "
                 "\"file\": \"models/b.cae\"}"),
@@ -316,4 +328,43 @@ TEST(StudioProject, AFolderWithoutProjectJsonOrWithBrokenFilesIsNamed) {
     writeFileAtomically(folder / "runs" / "01-na.checkpoint", std::string("not a checkpoint"));
     EXPECT_TRUE(
         contains(errorMessage<InputError>([&] { readStudioProject(folder); }), "01-na.checkpoint"));
+}
+
+// The rules project.json once held alone, or not at all, before it shared the run
+// configuration's reader (core/json_section_reader.h): each refused or accepted as run.json does.
+TEST(StudioProject, KeysFollowTheRunConfigurationsRules) {
+    // An unknown key is refused, not ignored: a misspelt key must not fall back to its default.
+    EXPECT_TRUE(contains(
+        refusal(edited("\"generations\": 150", "\"generations\": 150, \"generatons\": 150")),
+        "P/project.json: \"learn.generatons\" is not a known key (learn keys:"));
+    EXPECT_TRUE(contains(refusal(edited("\"patience\": 3", "\"patience\": 3, \"batch\": 8")),
+                         "\"training.batch\" is not a known key"));
+    EXPECT_TRUE(contains(refusal(edited("\"version\": 1", "\"version\": 1, \"extra\": 1")),
+                         "\"extra\" is not a known key (top level"));
+    EXPECT_TRUE(contains(
+        refusal(edited("\"file\": \"models/na.cae\"", "\"file\": \"models/na.cae\", \"size\": 3")),
+        "\"evaluators[1].size\" is not a known key"));
+    // An integral double is not an integer (it was read as one).
+    EXPECT_TRUE(contains(refusal(edited("\"generations\": 150", "\"generations\": 150.0")),
+                         "\"learn.generations\" must be an integer in 1 … 100000000, got 150.0"));
+    // A number is held to its row's range by the reader, naming the key and the range (the
+    // learner's own check named neither the file's key nor "(0, 2]").
+    EXPECT_TRUE(contains(refusal(edited("\"Cr\": 0.3", "\"Cr\": 1.5")),
+                         "P/project.json: \"learn.Cr\" must be a number in [0, 1], got 1.5"));
+    // A seed may be a JSON integer as well as its decimal text (it had to be text).
+    const StudioProjectManifest manifest = parseStudioProjectJson(
+        edited("\"seed\": \"4611686018427387904\"", "\"seed\": 4611686018427387904"), "p");
+    EXPECT_EQ(manifest.learnSettings.seed, std::uint64_t{1} << 62);
+    // The practice section is read by the same rules.
+    StudioProjectManifest withPractice = someManifest();
+    withPractice.practiceFile = "practice.json";
+    std::string practice = studioProjectJson(withPractice);
+    EXPECT_EQ(parseStudioProjectJson(practice, "p").practiceFile, "practice.json");
+    practice.replace(practice.find("\"file\": \"practice.json\""), 23,
+                     "\"file\": \"practice.json\", \"kept\": 1");
+    EXPECT_TRUE(contains(errorMessage<InputError>([&] { parseStudioProjectJson(practice, "P"); }),
+                         "P: \"practice.kept\" is not a known key"));
+    // A migration interval saved without islands is known (and ignored, as before).
+    std::string noIslands = edited("\"islands\": 3,", "");
+    EXPECT_EQ(parseStudioProjectJson(noIslands, "p").learnSettings.islands, 1);
 }

@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "core/errors.h"
+#include "core/settings_table.h"
 #include "pipeline/run_config.h"
 #include "strokes/dataset_file.h"
 #include "strokes/training_sets.h"
@@ -92,7 +95,7 @@ TEST(RunConfig, ClassesKeepThePapersOrderAndPathsResolveAgainstTheConfigFolder) 
 TEST(RunConfig, EachBadValueNamesItsKey) {
     // The manual's example, word for word.
     EXPECT_EQ(errorFor(R"({"learning": {"population": 2}})"),
-              "config bad.json: \"learning.population\" must be an integer ≥ 4, got 2");
+              "config bad.json: \"learning.population\" must be an integer in 4 … 100000, got 2");
     const std::pair<const char*, const char*> cases[] = {
         {R"({"learning": {"population": 60.5}})", "\"learning.population\" must be an integer"},
         {R"({"learning": {"population": "60"}})", "\"learning.population\""},
@@ -158,4 +161,37 @@ TEST(RunConfig, TheCanonicalTextRoundTripsAndDifferencesAreNamed) {
     other = quick;
     other.classes.pop_back();
     EXPECT_EQ(firstConfigDifference(quick, other), "classes");
+}
+
+// The rules the run configuration once held alone, or not at all, before it shared the studio
+// project's reader (core/json_section_reader.h).
+TEST(RunConfig, KeysFollowTheStudioProjectsRules) {
+    // A seed may be its decimal text, as project.json writes it (it had to be a JSON integer).
+    EXPECT_EQ(parseRunConfig(R"({"seed": "4611686018427387904"})", "c", ".").seed,
+              std::uint64_t{1} << 62);
+    EXPECT_EQ(parseRunConfig(R"({"verification": {"seed": "7"}})", "c", ".").verification.seed, 7u);
+    EXPECT_TRUE(contains(errorFor(R"({"seed": "7x"})"),
+                         "\"seed\" must be an integer in 0 … 4611686018427387904"));
+    // An integral double is not an integer here either.
+    EXPECT_EQ(
+        errorFor(R"({"learning": {"population": 60.0}})"),
+        "config bad.json: \"learning.population\" must be an integer in 4 … 100000, got 60.0");
+    // A refusal names the whole range, not only the bound that was crossed.
+    EXPECT_EQ(errorFor(R"({"learning": {"points": 40}})"),
+              "config bad.json: \"learning.points\" must be an integer in 2 … 32, got 40");
+}
+
+// config.json is one loop over the bound fields: every row of the table is a key of it, once,
+// under its section, and reads back as itself.
+TEST(RunConfig, EveryRowOfTheTableIsAKeyOfConfigJson) {
+    const nlohmann::json written = nlohmann::json::parse(runConfigJson(RunConfig()));
+    for (const Setting* setting : settings::allSettings()) {
+        const std::string key(setting->key);
+        const auto dot = key.find('.');
+        const nlohmann::json& section =
+            dot == std::string::npos ? written : written.at(key.substr(0, dot));
+        EXPECT_TRUE(section.contains(std::string(setting->name()))) << key;
+    }
+    const RunConfig back = parseRunConfig(runConfigJson(RunConfig()), "c", ".");
+    EXPECT_EQ(firstConfigDifference(back, RunConfig()), "");
 }

@@ -81,7 +81,13 @@ TEST(SettingsTable, TheConfigurationAcceptsExactlyEachRowsRange) {
                 expectAccepted(*s, s->integerDefault);
                 expectRefused(*s, s->integerMinimum - 1);
                 expectRefused(*s, s->integerMaximum + 1);
-                expectRefused(*s, "1");
+                if (s == &settings::kSeed || s == &settings::kVerificationSeed) {
+                    // A seed may be written as its decimal text (core/json_section_reader.h).
+                    EXPECT_EQ(readBack(*s, "1"), 1) << s->key;
+                    expectRefused(*s, "1x");
+                } else {
+                    expectRefused(*s, "1");
+                }
                 break;
             case SettingType::Number:
                 if (s->minimumExcluded) {
