@@ -149,7 +149,10 @@ int calibrationMeasureCommand(const std::vector<std::string>& arguments) {
         throw InputError("calibration photo " + photoPath.string() + " is " +
                          std::to_string(photo.width) + "x" + std::to_string(photo.height) +
                          ", the board camera's are " + std::to_string(camera.width) + "x" +
-                         std::to_string(camera.height));
+                         std::to_string(camera.height) +
+                         (photo.width == camera.height && photo.height == camera.width
+                              ? " (it looks turned by 90°: turn it back)"
+                              : ""));
     }
     BrushProfileRecord record;
     record.measurements = measureLineWidths(camera, setup.board, photo, sheet);

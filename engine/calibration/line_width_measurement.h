@@ -24,8 +24,11 @@ struct LineWidth {
 /// pitch) and over the middle 40 % of its length (clear of the press and the lift), the width
 /// is the integral of ink coverage, (paper − brightness)/(paper − ink), over the band: blur
 /// and the camera's resampling move ink around but keep its integral, so no threshold biases
-/// the width. InputError when a line is missing (narrower than 0.2 mm) or the photo shows no
-/// contrast.
+/// the width. InputError when the photo shows no contrast; when it looks upside down (its
+/// lines are not where the sheet puts them, and are once it is turned by 180°); when it shows
+/// another number of lines than the sheet's depths (both counts named); when a line is
+/// missing (narrower than 0.2 mm), away from its place or reaching into its neighbour's band;
+/// and when the lines grow thinner with every deeper depth (a sheet turned round on the board).
 std::vector<LineWidth> measureLineWidths(const Camera& camera, const Board& board,
                                          const GrayImage& photo, const CalibrationSheet& sheet);
 

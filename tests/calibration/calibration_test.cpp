@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "calibration/brush_matching.h"
@@ -157,4 +158,48 @@ TEST(BrushMatching, TheRealBrushWritesTheSimulatedWidths) {
         }
     }
     EXPECT_GT(matched.points[0].pressure, trajectory.points[0].pressure);  // a thinner brush
+}
+
+// What a hostile probe found: an upside-down photo was told "fewer or shallower --depths", and
+// a photo of ten lines was measured as the two depths asked for.
+TEST(Calibration, AnUpsideDownPhotoOrAnotherNumberOfLinesIsNamed) {
+    const WritingSetup setup = defaultWritingSetup();
+    const Camera camera = defaultCamera(setup.board);
+    const CalibrationSheet sheet = calibrationSheet(setup.board, defaultCalibrationDepths());
+    const GrayImage photo =
+        capturePhoto(camera, setup.board, calibrationSheetInk(setup, sheet, 4), 4, 1);
+    GrayImage turned = photo;
+    std::reverse(turned.pixels.begin(), turned.pixels.end());  // 180°
+    const std::string upsideDown =
+        errorMessage<InputError>([&] { measureLineWidths(camera, setup.board, turned, sheet); });
+    EXPECT_TRUE(contains(upsideDown, "looks upside down")) << upsideDown;
+    EXPECT_FALSE(contains(upsideDown, "fewer or shallower")) << upsideDown;
+
+    // Ten lines thin enough to stay apart at their 10 mm pitch.
+    const CalibrationSheet ten =
+        calibrationSheet(setup.board, {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2});
+    const GrayImage tenLines =
+        capturePhoto(camera, setup.board, calibrationSheetInk(setup, ten, 4), 4, 1);
+    for (const std::vector<double>& asked :
+         {std::vector<double>{0.5, 1}, std::vector<double>{0.5, 1, 2, 3, 4, 5}}) {
+        const std::string message = errorMessage<InputError>([&] {
+            measureLineWidths(camera, setup.board, tenLines, calibrationSheet(setup.board, asked));
+        });
+        EXPECT_TRUE(contains(message, "10 ink line(s) found across the sheet, but --depths names " +
+                                          std::to_string(asked.size())))
+            << message;
+    }
+
+    // The sheet written deepest first, measured as written shallowest first: thinner as deeper.
+    const CalibrationSheet reversed = calibrationSheet(setup.board, {5, 3, 1});
+    const GrayImage turnedRound =
+        capturePhoto(camera, setup.board, calibrationSheetInk(setup, reversed, 4), 4, 1);
+    const std::string round = errorMessage<InputError>([&] {
+        measureLineWidths(camera, setup.board, turnedRound,
+                          calibrationSheet(setup.board, {1, 3, 5}));
+    });
+    EXPECT_TRUE(contains(round, "grow thinner as --depths deepen")) << round;
+    EXPECT_TRUE(contains(upsideDown, "grow thinner as --depths deepen")) << upsideDown;
+    // The photo as taken still measures.
+    EXPECT_EQ(measureLineWidths(camera, setup.board, photo, sheet).size(), 6u);
 }
