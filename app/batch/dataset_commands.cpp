@@ -2,6 +2,7 @@
 // `--batch dataset info | export | build`: the shipped stroke dataset, headless.
 
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -152,6 +153,29 @@ std::string numbered(std::size_t index) {
     return name.str();
 }
 
+const std::string kExportIndexHeader =
+    "class,split,file,character,stroke,augmented,rotation_deg,scale_x,scale_y,shear,"
+    "thickness\n";
+
+// `dataset export --out DIR` writes and replaces files throughout DIR: it takes a new or empty
+// folder, or one an earlier export wrote (its index.csv begins with the export's header), and
+// a place that can take files — before any image is rendered.
+void checkExportFolder(const std::filesystem::path& out) {
+    checkWritableFolder(out, "dataset export --out");
+    std::error_code error;
+    if (!std::filesystem::is_directory(out, error) || std::filesystem::is_empty(out, error)) {
+        return;
+    }
+    std::string first(kExportIndexHeader.size(), '\0');
+    std::ifstream(out / "index.csv", std::ios::binary).read(first.data(), first.size());
+    if (first != kExportIndexHeader) {
+        throw InputError("dataset export --out " + out.string() +
+                         ": is a folder that is not empty and not an earlier export (it has no "
+                         "index.csv written by `dataset export`); give a new or empty folder, "
+                         "nothing there is touched");
+    }
+}
+
 int datasetExport(const std::vector<std::string>& arguments) {
     const std::vector<OptionSpec> specs{
         {"--out", "DIR", "folder to write DIR/<class>/<split>/NNNN.png and DIR/index.csv into"},
@@ -169,14 +193,14 @@ int datasetExport(const std::vector<std::string>& arguments) {
     }
     const ParsedOptions& options = *parsed;
     const std::filesystem::path out = options.required("--out");
+    checkExportFolder(out);
     const std::vector<StrokeClass> classes = chooseClasses(options);
     StrokeDataset storage;
     const StrokeDataset& dataset = chooseDataset(options, storage);
     requireClassStrokes(dataset, classes, options.value("--dataset", "embedded"));
 
     std::ostringstream index;
-    index << "class,split,file,character,stroke,augmented,rotation_deg,scale_x,scale_y,shear,"
-             "thickness\n";
+    index << kExportIndexHeader;
     std::size_t written = 0;
     for (const StrokeClass stroke : classes) {
         const StrokeClassInfo& info = strokeClassInfo(stroke);
@@ -228,6 +252,8 @@ int datasetBuild(const std::vector<std::string>& arguments) {
         return kExitSuccess;
     }
     const ParsedOptions& options = *parsed;
+    // The output place first: a user's file or a place that cannot take it, before any work.
+    checkDatasetOutput(options.required("--out"), "dataset build --out");
     const StrokeDataset dataset =
         buildDataset(options.required("--hanzi-writer-data"), options.required("--stroke-names"));
     saveDatasetFile(dataset, options.required("--out"));

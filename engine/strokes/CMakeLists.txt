@@ -4,6 +4,7 @@ calligraphy_engine_module(SOURCES
   dataset_builder.cpp
   dataset_checks.cpp
   dataset_file.cpp
+  dataset_limits.cpp
   embedded_dataset.cpp
   image_import.cpp
   normalization.cpp

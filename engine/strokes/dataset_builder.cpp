@@ -11,6 +11,7 @@
 #include "core/json_reading.h"
 #include "core/random.h"
 #include "strokes/dataset_file.h"
+#include "strokes/dataset_limits.h"
 
 namespace calligraphy {
 
@@ -27,17 +28,14 @@ json parseJsonFile(const fs::path& path) {
     return readOutsideJson(path, path.string());
 }
 
-// The dataset file stores coordinates up to this magnitude (dataset_file.cpp); the builder
-// refuses what its own reader would (hanzi-writer-data's lie in 0…1024).
-constexpr double kMaxCoordinate = 1e5;
-
 // "FILE (一, stroke 3)": where a reason points.
 std::string strokeWhere(const fs::path& file, const std::string& character, std::size_t stroke) {
     return file.string() + " (" + character + ", stroke " + std::to_string(stroke + 1) + ")";
 }
 
+// Checked as a double, before it is narrowed to the float the dataset keeps.
 bool coordinateInRange(const json& value) {
-    return value.is_number() && std::abs(value.get<double>()) <= kMaxCoordinate;
+    return value.is_number() && std::abs(value.get<double>()) <= kMaxDatasetCoordinate;
 }
 
 Polyline parseMedian(const json& points, const fs::path& file) {
@@ -92,13 +90,6 @@ OutlinePath strokeOutline(const json& path, const fs::path& file, const std::str
         outline = parseSvgPath(path.get<std::string>());
     } catch (const InputError& problem) {
         throw InputError(strokeWhere(file, character, stroke) + ": " + problem.what());
-    }
-    for (const Point2& point : outline.points) {
-        if (!std::isfinite(point.x) || !std::isfinite(point.y) ||
-            std::abs(point.x) > kMaxCoordinate || std::abs(point.y) > kMaxCoordinate) {
-            throw InputError(strokeWhere(file, character, stroke) +
-                             ": an outline point is out of range (±1e5 font units)");
-        }
     }
     return outline;
 }
@@ -162,6 +153,11 @@ StrokeDataset buildDatasetFrom(const fs::path& hanziWriterDataDir,
         if (entry.names.size() != data["strokes"].size()) {
             continue;  // names and strokes pair up only when there are as many of each
         }
+        if (entry.names.size() > kMaxCharacterStrokes) {
+            throw InputError(file.string() + " (" + entry.utf8 + "): has " +
+                             std::to_string(entry.names.size()) + " strokes, more than the " +
+                             std::to_string(kMaxCharacterStrokes) + " a dataset holds");
+        }
         CharacterRecord character;
         character.codepoint = entry.codepoint;
         character.split = splitOfCharacter(entry.codepoint);
@@ -173,6 +169,13 @@ StrokeDataset buildDatasetFrom(const fs::path& hanziWriterDataDir,
             stroke.outline = strokeOutline(data["strokes"][s], file, entry.utf8, s);
             stroke.median = parseMedian(data["medians"][s], strokeWhere(file, entry.utf8, s));
             stroke.stroke = classifyStroke(entry.names[s], stroke.median);
+            // What the dataset's reader would refuse, refused here with the npm file's names.
+            if (const auto problem = strokeRecordProblem(stroke)) {
+                throw InputError(
+                    strokeWhere(file, entry.utf8, s) + ": its " + problem->field + " (\"" +
+                    (problem->field == std::string("outline") ? "strokes" : "medians") +
+                    "\" entry) " + problem->reason);
+            }
             character.strokes.push_back(std::move(stroke));
         }
         characters.push_back(std::move(character));
@@ -190,6 +193,14 @@ StrokeDataset buildDatasetFrom(const fs::path& hanziWriterDataDir,
     }
     std::sort(nameTable.begin(), nameTable.end());
     nameTable.erase(std::unique(nameTable.begin(), nameTable.end()), nameTable.end());
+    if (nameTable.size() > kMaxDatasetStrokeNames) {
+        throw InputError(strokeNamesJson.string() + ": the characters kept use " +
+                         std::to_string(nameTable.size()) +
+                         " different stroke names, more "
+                         "than the " +
+                         std::to_string(kMaxDatasetStrokeNames) +
+                         " a dataset holds (cnchar has about 30)");
+    }
     for (std::size_t c = 0; c < characters.size(); ++c) {
         for (std::size_t s = 0; s < characters[c].strokes.size(); ++s) {
             characters[c].strokes[s].nameIndex = static_cast<std::uint16_t>(

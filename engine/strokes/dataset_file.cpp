@@ -3,12 +3,14 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 
 #include "core/atomic_file.h"
 #include "core/byte_stream.h"
 #include "core/errors.h"
 #include "core/sealed_file.h"
+#include "strokes/dataset_limits.h"
 #include "strokes/embedded_dataset.h"
 
 namespace calligraphy {
@@ -18,7 +20,6 @@ namespace {
 const SealedFormat kDatasetFormat{
     {'C', 'S', 'D', 'S', 'E', 'T', '\r', '\n'}, kDatasetFormatVersion, "dataset file", "dataset"};
 constexpr std::uint8_t kNoClass = 255;
-constexpr std::uint64_t kMaxPoints = 1u << 16;  // far above any real stroke, guards allocations
 
 // Coordinates are stored in quarter font units: hanzi-writer-data's are integers except a
 // few dozen halves and quarters, which this keeps exact (a handful of repeating decimals in
@@ -26,7 +27,7 @@ constexpr std::uint64_t kMaxPoints = 1u << 16;  // far above any real stroke, gu
 constexpr float kUnitsPerFontUnit = 4;
 
 std::int64_t toStoredUnit(float value) {
-    if (!std::isfinite(value) || std::abs(value) > 1e5f) {
+    if (!std::isfinite(value) || std::abs(value) > kMaxDatasetCoordinate) {
         throw InputError("dataset: coordinate " + std::to_string(value) + " is out of range");
     }
     return static_cast<std::int64_t>(std::lround(value * kUnitsPerFontUnit));
@@ -105,7 +106,7 @@ StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::s
         std::string key = in.string();
         provenance[key] = in.string();
     }
-    std::vector<std::string> names(in.bounded(1000, "stroke name count"));
+    std::vector<std::string> names(in.bounded(kMaxDatasetStrokeNames, "stroke name count"));
     for (std::string& name : names) {
         name = in.string();
     }
@@ -121,7 +122,7 @@ StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::s
             in.fail("has an unknown split " + std::to_string(split));
         }
         character.split = static_cast<Split>(split);
-        character.strokes.resize(in.bounded(200, "stroke count"));
+        character.strokes.resize(in.bounded(kMaxCharacterStrokes, "stroke count"));
         for (StrokeRecord& stroke : character.strokes) {
             stroke.nameIndex = static_cast<std::uint16_t>(
                 in.bounded(names.empty() ? 0 : names.size() - 1, "stroke name index"));
@@ -132,7 +133,7 @@ StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::s
                 }
                 stroke.stroke = static_cast<StrokeClass>(strokeClass);
             }
-            stroke.outline.verbs.resize(in.bounded(kMaxPoints, "outline length"));
+            stroke.outline.verbs.resize(in.bounded(kMaxStrokePathLength, "outline length"));
             std::size_t pointCount = 0;
             for (PathVerb& verb : stroke.outline.verbs) {
                 const std::uint8_t raw = in.u8();
@@ -142,13 +143,15 @@ StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::s
                 verb = static_cast<PathVerb>(raw);
                 pointCount += static_cast<std::size_t>(pointsPerVerb(verb));
             }
-            if (stroke.outline.verbs.empty() || stroke.outline.verbs.front() != PathVerb::MoveTo) {
-                in.fail("has an outline that does not start with a move");
-            }
             stroke.outline.points = readPoints(in, pointCount);
-            stroke.median = readPoints(in, in.bounded(kMaxPoints, "median length"));
-            if (stroke.median.size() < 2) {
-                in.fail("has a stroke median with fewer than two points");
+            stroke.median = readPoints(in, in.bounded(kMaxStrokePathLength, "median length"));
+        }
+        // The rules `dataset build` holds the npm data to (strokes/dataset_limits.h).
+        for (std::size_t s = 0; s < character.strokes.size(); ++s) {
+            if (const auto problem = strokeRecordProblem(character.strokes[s])) {
+                in.fail("has a stroke (" + encodeUtf8(character.codepoint) + ", stroke " +
+                        std::to_string(s + 1) + ") whose " + problem->field + " " +
+                        problem->reason);
             }
         }
     }
@@ -164,6 +167,22 @@ StrokeDataset loadDatasetFile(const std::filesystem::path& path) {
 
 void saveDatasetFile(const StrokeDataset& dataset, const std::filesystem::path& path) {
     writeFileAtomically(path, encodeDataset(dataset));
+}
+
+void checkDatasetOutput(const std::filesystem::path& path, const std::string& what) {
+    checkWritableFile(path, what);
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error) ||
+        std::filesystem::file_size(path, error) == 0) {
+        return;  // new, empty (mktemp's), or a device written straight through
+    }
+    char magic[sizeof kDatasetFormat.magic] = {};
+    std::ifstream(path, std::ios::binary).read(magic, sizeof magic);
+    if (std::memcmp(magic, kDatasetFormat.magic, sizeof magic) != 0) {
+        throw InputError(what + " " + path.string() +
+                         ": exists and is not a dataset file (it does not begin with the "
+                         "dataset's magic); it is not replaced: name a new file");
+    }
 }
 
 const StrokeDataset& defaultDataset() {

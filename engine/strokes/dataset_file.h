@@ -41,6 +41,12 @@ StrokeDataset decodeDataset(const std::vector<std::uint8_t>& bytes, const std::s
 StrokeDataset loadDatasetFile(const std::filesystem::path& path);
 void saveDatasetFile(const StrokeDataset& dataset, const std::filesystem::path& path);
 
+/// Before building a dataset for `path`: InputError "<what> PATH: …" when it cannot be written
+/// (checkWritableFile: a folder, a read-only or full place) or when a file there is not a
+/// dataset file (it does not begin with the dataset's magic): nothing is replaced that the
+/// project did not write. An earlier dataset file, or an empty file, there is replaced.
+void checkDatasetOutput(const std::filesystem::path& path, const std::string& what);
+
 /// The dataset shipped with the studio (resources/dataset/strokes.csds, embedded in the
 /// engine at build time), decoded once and shared.
 const StrokeDataset& defaultDataset();

@@ -490,3 +490,135 @@ TEST(WeakSpots, AVideoStoppedBySigtermLeavesNoHalfFile) {
 }
 
 }  // namespace
+
+// ------------------------------------------------------------------------------------------
+// `dataset build` writes only what its own reader takes (the same rules, strokes/
+// dataset_limits.h), and takes no place that is not its to write.
+
+namespace {
+
+// npm data for `dataset build`: one names file and a character file per entry.
+struct NpmData {
+    fs::path folder;
+    std::string names;  // the "names" object's members
+
+    void character(const std::string& hanzi, const std::vector<std::string>& strokeNames,
+                   const std::string& strokes, const std::string& medians) {
+        std::string list;
+        for (const std::string& name : strokeNames) {
+            list += (list.empty() ? "\"" : ", \"") + name + "\"";
+        }
+        names += (names.empty() ? "\"" : ", \"") + hanzi + "\": [" + list + "]";
+        put(folder / "data" / (hanzi + ".json"),
+            R"({"strokes": )" + strokes + R"(, "medians": )" + medians + "}");
+    }
+    ct::ProcessResult build(const fs::path& out) const {
+        put(folder / "names.json", R"({"names": {)" + names + "}}");
+        return runStudio("--batch dataset build --hanzi-writer-data " + quoted(folder / "data") +
+                         " --stroke-names " + quoted(folder / "names.json") + " --out " +
+                         quoted(out));
+    }
+};
+
+const std::string kMedian = R"([[[100, 500], [900, 500]]])";
+
+ct::ProcessResult buildOneStroke(const fs::path& folder, const std::string& outline,
+                                 const std::string& median = kMedian) {
+    NpmData data{folder, ""};
+    data.character("一", {"横"}, "[\"" + outline + "\"]", median);
+    return data.build(folder / "out.csds");
+}
+
+}  // namespace
+
+TEST(DatasetBuild, RefusesWhatItsReaderWouldRefuseNamingFileCharacterAndField) {
+    const fs::path f = freshFolder("reliability-dataset-rules");
+    expectRefused(buildOneStroke(f / "empty", ""),
+                  {"一.json (一, stroke 1)", "outline (\"strokes\" entry) is an empty path"},
+                  "an empty SVG path");
+    expectRefused(buildOneStroke(f / "line", "M 100 500 L 900 500 Z"),
+                  {"一.json (一, stroke 1)", "\"strokes\" entry", "encloses no area"},
+                  "a zero-area outline");
+    expectRefused(buildOneStroke(f / "far", "M 100 480 L 2e5 480 L 900 520 Z"),
+                  {"一.json (一, stroke 1)", "\"strokes\" entry", "out of range"},
+                  "an outline point out of range");
+    for (const char* name : {"empty", "line", "far"}) {
+        EXPECT_FALSE(fs::exists(f / name / "out.csds")) << name;
+    }
+
+    // 1,001 different stroke names over six characters of 200 strokes each (the reader holds
+    // at most 1,000 names).
+    NpmData many{f / "many", ""};
+    const std::string hanzi[] = {"一", "二", "三", "四", "五", "六"};
+    std::string strokes = "[", medians = "[";
+    for (int s = 0; s < 200; ++s) {
+        strokes += std::string(s ? ", " : "") + "\"M 100 480 L 900 480 L 900 520 L 100 520 Z\"";
+        medians += std::string(s ? ", " : "") + "[[100, 500], [900, 500]]";
+    }
+    strokes += "]";
+    medians += "]";
+    for (int c = 0; c < 6; ++c) {
+        std::vector<std::string> names;
+        for (int s = 0; s < 200 && c * 200 + s < 1001; ++s) {
+            names.push_back("name" + std::to_string(c * 200 + s));
+        }
+        while (names.size() < 200) {
+            names.push_back("name0");
+        }
+        many.character(hanzi[c], names, strokes, medians);
+    }
+    expectRefused(many.build(f / "many" / "out.csds"),
+                  {"names.json", "1001 different stroke names", "1000"}, "1,001 stroke names");
+
+    // A good one is written, and its reader takes it.
+    const auto good = buildOneStroke(f / "good", "M 100 480 L 900 480 L 900 520 L 100 520 Z");
+    ASSERT_EQ(good.status, 0) << good.err;
+    const auto info =
+        runStudio("--batch dataset info --dataset " + quoted(f / "good" / "out.csds"));
+    EXPECT_EQ(info.status, 0) << info.err;
+}
+
+TEST(DatasetBuild, RefusesAnOutputPlaceNotItsToWriteBeforeAnyWork) {
+    const fs::path f = freshFolder("reliability-dataset-out");
+    // The npm data are missing: a refusal naming --out comes before any is read.
+    const auto build = [&](const fs::path& out) {
+        return runStudio("--batch dataset build --hanzi-writer-data " + quoted(f / "no-data") +
+                         " --stroke-names " + quoted(f / "no-names.json") + " --out " +
+                         quoted(out));
+    };
+    put(f / "notes.txt", "my notes");
+    expectRefused(build(f / "notes.txt"),
+                  {"dataset build --out", "notes.txt", "not a dataset file", "not replaced"},
+                  "a user's file");
+    EXPECT_EQ(bytesOf(f / "notes.txt"), "my notes");
+    put(f / "mine" / "a.txt", "mine");
+    expectRefused(build(f / "mine"), {"dataset build --out", "mine"}, "a folder with content");
+    EXPECT_EQ(bytesOf(f / "mine" / "a.txt"), "mine");
+    expectRefused(build("/proc/x.csds"), {"dataset build --out", "/proc"}, "a place with no room");
+    // An earlier dataset there is the project's: past the check, to the missing data.
+    const auto earlier = runStudio(
+        "--batch dataset build --hanzi-writer-data " + quoted(f / "no-data") + " --stroke-names " +
+        quoted(f / "no-names.json") + " --out " + quoted(f / "earlier.csds"));
+    EXPECT_TRUE(contains(earlier.err, "no-names.json")) << earlier.err;
+
+    // `dataset export` writes throughout its folder: a user's folder is refused before any
+    // image is rendered.
+    expectRefused(runStudio("--batch dataset export --class heng --out " + quoted(f / "mine")),
+                  {"dataset export --out", "mine", "not an earlier export", "nothing there"},
+                  "export into a user's folder");
+    EXPECT_EQ(fs::directory_iterator(f / "mine")->path().filename(), "a.txt");
+}
+
+TEST(ReadOnlyPlace, DatasetBuildIsRefusedBeforeAnyWork) {
+    SmallDisk disk("reliability-read-only-dataset", "size=1m");
+    if (!disk.mounted()) {
+        GTEST_SKIP() << disk.reason();
+    }
+    ASSERT_EQ(::mount("tmpfs", disk.folder().c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, "size=1m"),
+              0)
+        << std::strerror(errno);
+    expectRefused(runStudio("--batch dataset build --hanzi-writer-data /nonexistent "
+                            "--stroke-names /nonexistent.json --out " +
+                            quoted(disk.folder() / "out.csds")),
+                  {"dataset build --out", "Read-only file system"}, "a read-only place");
+}

@@ -3,7 +3,7 @@
 // names (tools/stroke-names.js's JSON) and a hanzi-writer-data character file (一.json), given as
 // the names file's text, a NUL byte, then the character file's text. The builder may refuse
 // them only with InputError (exit status 2 naming the file), never with a JSON type error or
-// anything else.
+// anything else; and what it builds must be a dataset its own reader reads.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,6 +11,7 @@
 
 #include "fuzz_support.h"
 #include "strokes/dataset_builder.h"
+#include "strokes/dataset_file.h"
 
 namespace {
 
@@ -45,7 +46,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     write(scratch.path / "names.json", input.substr(0, split));
     write(scratch.path / "data" / "一.json",
           split == std::string::npos ? std::string() : input.substr(split + 1));
-    fuzz::refusingOnlyWithInputError(
-        [&] { (void)buildDataset(scratch.path / "data", scratch.path / "names.json"); });
+    fuzz::refusingOnlyWithInputError([&] {
+        const StrokeDataset built =
+            buildDataset(scratch.path / "data", scratch.path / "names.json");
+        // What the builder accepts, its own reader reads (strokes/dataset_limits.h holds both
+        // to the same rules): a refusal here is a fault, not bad input.
+        try {
+            (void)decodeDataset(encodeDataset(built), "built");
+        } catch (const std::exception&) {
+            std::abort();
+        }
+    });
     return 0;
 }
