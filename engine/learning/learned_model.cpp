@@ -55,9 +55,8 @@ void checkSpread(const std::vector<TrajectoryPoint>& spread, const std::string& 
               s.pressure >= 0 && s.pressure <= kMaxPressureSpread)) {
             throw InputError(where + ": \"spread\" entry " + std::to_string(t + 1) +
                              " is outside the model's bounds (x and y in [0, " +
-                             std::to_string(kMaxCoordinateSpread).substr(0, 4) +
-                             "], pressure in [0, " +
-                             std::to_string(kMaxPressureSpread).substr(0, 3) + "])");
+                             formatFixed(kMaxCoordinateSpread, 2) + "], pressure in [0, " +
+                             formatFixed(kMaxPressureSpread, 2) + "])");
         }
     }
 }
@@ -134,11 +133,13 @@ LearnedModel parseLearnedModelJson(const std::string& text, const std::string& w
     const auto points = static_cast<int>(values.integer("points", settings::kPoints));
     learned.model.mean = pointList(values, "mean", static_cast<std::size_t>(points));
     learned.model.spread = pointList(values, "spread", static_cast<std::size_t>(points));
-    checkSpread(learned.model.spread, where);
-    if (document.contains("encoding")) {
-        if (named(values, "encoding", trajectoryEncodingFromName) == TrajectoryEncoding::Path) {
-            learned.model = pathModel(values, points);
-        }
+    if (document.contains("encoding") &&
+        named(values, "encoding", trajectoryEncodingFromName) == TrajectoryEncoding::Path) {
+        // The spreads shown beside a path model are its samples' (which grow along the path):
+        // derived from the genome again, not bounded like free points' own.
+        learned.model = pathModel(values, points);
+    } else {
+        checkSpread(learned.model.spread, where);
     }
     learned.fitness = values.finite("fitness");
     learned.generations =
