@@ -1804,8 +1804,13 @@
     </message>
     <message>
         <location line="+4"/>
+        <source>%1 s</source>
+        <extracomment>The time a quiz took: %1 minutes, %2 seconds (under a minute: &quot;%1 s&quot; alone).</extracomment>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>%1 min %2 s</source>
-        <extracomment>The time a quiz took: %1 minutes, %2 seconds.</extracomment>
         <translation>%1 分 %2 秒</translation>
     </message>
     <message>
@@ -1840,9 +1845,9 @@
     </message>
     <message>
         <location line="+6"/>
-        <source>%1 of %2 strokes accepted in %3 attempts · mean score %4 · mean percentile %5 · %6</source>
+        <source>accepted %1/%2 · attempts %3 · mean score %4 · mean percentile %5 · time %6</source>
         <extracomment>The result card&apos;s total: %1 accepted strokes of %2, %3 attempts, %4 mean score, %5 the mean percentile, %6 the time taken.</extracomment>
-        <translation>%2 笔中通过 %1 笔，共写 %3 次 · 平均评分 %4 · 平均百分位 %5 · %6</translation>
+        <translation>通过 %1/%2 · 书写 %3 次 · 平均评分 %4 · 平均百分位 %5 · 用时 %6</translation>
     </message>
 </context>
 <context>

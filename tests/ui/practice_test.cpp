@@ -239,8 +239,7 @@ TEST(PracticeTest, ACharacterQuizRunsToItsResultCardWithTheRobotsHint) {
     ASSERT_TRUE(board->resultCard()->isVisible());
     const QString card = board->resultCard()->text();
     EXPECT_TRUE(card.contains(QStringLiteral("Result: 十")));
-    EXPECT_TRUE(card.contains(QStringLiteral("2 of 2 strokes accepted in 4 attempts")))
-        << card.toStdString();
+    EXPECT_TRUE(card.contains(QStringLiteral("accepted 2/2 · attempts 4"))) << card.toStdString();
     EXPECT_TRUE(card.contains(QStringLiteral("robot's hint")));
     EXPECT_TRUE(card.contains(QStringLiteral(" s")));  // the time taken
     const PracticeQuiz::Summary summary = board->quiz().summary();

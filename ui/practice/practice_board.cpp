@@ -354,8 +354,9 @@ void PracticeBoard::showResultCard() {
                     .arg(result.hinted ? tr("robot's hint") : QString());
     }
     const int seconds = static_cast<int>(summary.seconds + 0.5);
-    //: The time a quiz took: %1 minutes, %2 seconds.
-    const QString time = tr("%1 min %2 s").arg(seconds / 60).arg(seconds % 60);
+    //: The time a quiz took: %1 minutes, %2 seconds (under a minute: "%1 s" alone).
+    const QString time = seconds < 60 ? tr("%1 s").arg(seconds)
+                                      : tr("%1 min %2 s").arg(seconds / 60).arg(seconds % 60);
     QString card = QStringLiteral("<h3>%1</h3>")
                        .arg(tr("Result: %1").arg(QString::fromStdString(character_->utf8()))) +
                    QStringLiteral(
@@ -367,8 +368,8 @@ void PracticeBoard::showResultCard() {
     //: mean percentile, %6 the time taken.
     card +=
         QStringLiteral("<p><b>%1</b></p>")
-            .arg(tr("%1 of %2 strokes accepted in %3 attempts · mean score %4 · mean "
-                    "percentile %5 · %6")
+            .arg(tr("accepted %1/%2 · attempts %3 · mean score %4 · mean percentile %5 · "
+                    "time %6")
                      .arg(summary.accepted)
                      .arg(summary.strokes)
                      .arg(summary.attempts)
