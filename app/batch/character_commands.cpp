@@ -113,11 +113,16 @@ void printSummary(const std::string& command, const TextJob& job, const TextJobR
         << (job.refinement.enabled ? ", refined" : "") << ", " << writerKindName(job.writer)
         << " writer, " << job.boxMm << " mm box, " << job.pixels << " px em square) into "
         << job.out.string() << "\n";
+    std::size_t strokes = 0;
+    for (const CharacterMeasure& m : result.measures) {
+        strokes += m.strokes.size();
+    }
     line("written (mean)   ", result.written);
     line("round pen (mean) ", result.roundPen);
     out << "  quiz check       : " << formatFixed(result.quizStrokesAccepted * 100, 1)
         << " % of strokes, " << formatFixed(result.quizCharactersAccepted * 100, 1)
-        << " % of characters accepted\n";
+        << " % of characters accepted\n"
+        << "  blobs            : " << result.blobStrokes << " of " << strokes << " strokes\n";
     std::cout << out.str();
 }
 

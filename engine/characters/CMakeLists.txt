@@ -17,6 +17,7 @@ calligraphy_engine_module(SOURCES
   refined_character.cpp
   round_pen.cpp
   stroke_placement.cpp
+  stroke_blob_check.cpp
   stroke_refinement.cpp
   stroke_types.cpp
   text_sheet.cpp

@@ -23,6 +23,9 @@ struct StrokeMeasure {
     /// median (grading/quiz_check.h): still the stroke, in its place, its direction, its shape.
     bool quizAccepted = false;
     std::string quizProblem;  ///< quizProblemId of the first rule it fails ("none" if accepted)
+    /// A blob by the galleries' check against real strokes of its type (stroke_blob_check.h);
+    /// set by the text job (runTextJob), false where nothing checked it.
+    bool blob = false;
 };
 
 /// A written character against its glyph, with the round-pen yardstick (round_pen.h) beside it.

@@ -10,6 +10,7 @@
 
 #include "characters/character_sheet.h"
 #include "characters/character_text.h"
+#include "characters/stroke_blob_check.h"
 #include "characters/stroke_types.h"
 #include "core/atomic_file.h"
 #include "core/csv_number.h"
@@ -52,7 +53,7 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
     metrics << "character,codepoint,strokes,iou,chamfer_units,xor_pixels,round_pen_iou,"
                "round_pen_chamfer_units,round_pen_xor_pixels\n";
     strokes << "character,codepoint,stroke,type,written_by,fit_residual,iou,chamfer_units,"
-               "xor_pixels,quiz\n";
+               "xor_pixels,quiz,blob\n";
     for (const CharacterMeasure& m : result.measures) {
         const std::string name = dataset.characters()[m.character].utf8();
         const std::string code = codepointLabel(m.codepoint);
@@ -64,7 +65,7 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
                     << strokeTypeTable()[stroke.type].id << ","
                     << strokeClassInfo(stroke.writtenBy).id << ","
                     << formatCsvNumber(stroke.fitResidual) << "," << inkColumns(stroke.ink) << ","
-                    << stroke.quizProblem << "\n";
+                    << stroke.quizProblem << "," << (stroke.blob ? 1 : 0) << "\n";
         }
     }
     types << "type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels\n";
@@ -84,7 +85,8 @@ void writeCsvFiles(const StrokeDataset& dataset, const TextJob& job, const TextJ
     summary << "quiz_strokes," << strokeCount << "," << formatCsvNumber(result.quizStrokesAccepted)
             << "\n"
             << "quiz_characters," << result.measures.size() << ","
-            << formatCsvNumber(result.quizCharactersAccepted) << "\n";
+            << formatCsvNumber(result.quizCharactersAccepted) << "\n"
+            << "blob_strokes," << strokeCount << "," << result.blobStrokes << "\n";
     writeFileAtomically(job.out / "metrics.csv", metrics.str());
     writeFileAtomically(job.out / "strokes.csv", strokes.str());
     writeFileAtomically(job.out / "types.csv", types.str());
@@ -130,6 +132,7 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     std::vector<GrayImage> sheetInk(count), sheetGlyph(count);
     std::mutex progressLock;
     std::size_t done = 0;
+    StrokeBlobCheck blobs(dataset);
     parallelFor(count, [&](std::size_t i) {
         const RefinedCharacter* refined = nullptr;
         if (job.refinedElsewhere != nullptr) {
@@ -146,6 +149,11 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
         sheetInk[i] = shrink(evaluated.written.ink, factor);
         sheetGlyph[i] = shrink(evaluated.glyph, factor);
         result.measures[i] = evaluated.measure;
+        for (std::size_t s = 0; s < evaluated.measure.strokes.size(); ++s) {
+            result.measures[i].strokes[s].blob =
+                blobs.isBlob(evaluated.composed.strokes[s].placed.trajectory,
+                             evaluated.measure.strokes[s].type, setup);
+        }
         result.composed[i] = evaluated.composed;
         if (progress) {
             const std::lock_guard<std::mutex> lock(progressLock);
@@ -174,6 +182,7 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
         for (const StrokeMeasure& stroke : m.strokes) {
             ++strokes;
             strokesAccepted += stroke.quizAccepted ? 1 : 0;
+            result.blobStrokes += stroke.blob ? 1 : 0;
         }
         charactersAccepted += m.quizAccepted() ? 1 : 0;
     }

@@ -52,6 +52,8 @@ struct TextJobResult {
     /// The stroke-order quiz check (StrokeMeasure::quizAccepted): the share of strokes it
     /// accepts, and of characters all of whose strokes it accepts.
     double quizStrokesAccepted = 0, quizCharactersAccepted = 0;
+    /// Strokes the blob check (StrokeMeasure::blob) took for blobs.
+    std::size_t blobStrokes = 0;
 };
 
 /// Progress: (characters done, characters in all).
@@ -64,11 +66,13 @@ using TextProgress = std::function<void(std::size_t, std::size_t)>;
 ///   metrics.csv    character,codepoint,strokes,iou,chamfer_units,xor_pixels, then the same
 ///                  three for the round pen (round_pen.h)
 ///   strokes.csv    character,codepoint,stroke,type,written_by,fit_residual,iou,chamfer_units,
-///                  xor_pixels,quiz — each stroke against its own outline, and the quiz check's
-///                  verdict on its path ("none" when accepted, else the problem's id)
+///                  xor_pixels,quiz,blob — each stroke against its own outline, the quiz
+///                  check's verdict on its path ("none" when accepted, else the problem's id)
+///                  and whether it is a blob (1) by the galleries' check (stroke_blob_check.h)
 ///   types.csv      type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels
 ///   summary.csv    what,count,iou,chamfer_units,xor_pixels for the written text and the round pen;
-///                  then what,count,accepted for the quiz check of strokes and of characters
+///                  then what,count,accepted for the quiz check of strokes and of characters,
+///                  and blob_strokes,<strokes>,<blobs>
 /// Files are written atomically. InputError for bad models, a box the arm cannot reach, a
 /// character whose class has no model.
 TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,

@@ -255,9 +255,11 @@ double ShapeSet::nearestOverlap(const GrayImage& image) const {
     return best;
 }
 
-BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, StrokeClass stroke,
-                                             double gammaMm) {
-    BrushworkReference reference;
+namespace {
+
+// The width band and the blob limits from the same outlines, spread over the class.
+void measureOutlines(const StrokeDataset& dataset, StrokeClass stroke, double gammaMm,
+                     WidthBand* band, BlobLimits& blob) {
     const double mmPerUnit = gammaMm / kFontBox;
     std::vector<WidthProfileMm> profiles;
     std::vector<double> peaks, elongations;
@@ -267,7 +269,9 @@ BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, Strok
         if (record.median.size() < 2) {
             continue;
         }
-        profiles.push_back(realWidthProfile(record, mmPerUnit));
+        if (band != nullptr) {
+            profiles.push_back(realWidthProfile(record, mmPerUnit));
+        }
         const std::vector<Polyline> polygons = flattenOutline(record.outline);
         double peak = 0;
         for (const Point2& m : record.median) {
@@ -278,11 +282,28 @@ BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, Strok
             elongations.push_back(polylineLength(record.median) * mmPerUnit / peak);
         }
     }
-    reference.widthBand = widthBandOf(profiles);
-    if (!peaks.empty()) {
-        reference.blob.peakWidthHighMm = quantile(peaks, 0.95);
-        reference.blob.elongationLow = quantile(elongations, 0.05);
+    if (band != nullptr) {
+        *band = widthBandOf(profiles);
     }
+    if (!peaks.empty()) {
+        blob.peakWidthHighMm = quantile(peaks, 0.95);
+        blob.elongationLow = quantile(elongations, 0.05);
+    }
+}
+
+}  // namespace
+
+BlobLimits measureBlobLimits(const StrokeDataset& dataset, StrokeClass stroke, double gammaMm) {
+    BlobLimits limits;
+    measureOutlines(dataset, stroke, gammaMm, nullptr, limits);
+    return limits;
+}
+
+BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, StrokeClass stroke,
+                                             double gammaMm) {
+    BrushworkReference reference;
+    const double mmPerUnit = gammaMm / kFontBox;
+    measureOutlines(dataset, stroke, gammaMm, &reference.widthBand, reference.blob);
 
     if (!isLearnable(dataset, stroke)) {
         return reference;  // too few strokes for a test set: widths and blob limits only

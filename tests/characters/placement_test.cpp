@@ -8,10 +8,13 @@
 
 #include "characters/character_writer.h"
 #include "characters/em_square.h"
+#include "characters/outline_width.h"
 #include "characters/procrustes.h"
+#include "characters/stroke_blob_check.h"
 #include "characters/stroke_placement.h"
 #include "core/errors.h"
 #include "robot/brush.h"
+#include "strokes/dataset_file.h"
 #include "trajectory/smooth_path.h"
 
 namespace calligraphy {
@@ -210,6 +213,38 @@ TEST(Placement, PressureLaysTheOutlinesWidth) {
     for (const TrajectoryPoint& p : placed.trajectory.points) {
         EXPECT_NEAR(p.pressure, pressureForHalfWidth(45, setup), 1e-9);
     }
+}
+
+// The galleries' blob check for written characters: 永's strokes placed along their glyph are
+// strokes; the same 横 squeezed into a hard-pressed dot is a blob; a type with no real strokes
+// to measure never is.
+TEST(Placement, AStrokePlacedAlongItsGlyphIsNoBlobAndAPressedDotIs) {
+    const StrokeDataset& dataset = defaultDataset();
+    const CharacterRecord& yong = dataset.characters()[*dataset.findCharacter("永")];
+    const WritingSetup setup = characterWritingSetup();
+    StrokeBlobCheck check(dataset);
+    const PlacementSettings settings;
+    for (std::size_t s = 0; s < yong.strokes.size(); ++s) {
+        const StrokeRecord& stroke = yong.strokes[s];
+        const WidthProfile profile = strokeWidthProfile(stroke);
+        std::vector<TrajectoryPoint> alongMedian;
+        for (const PlanePoint& p : resampleByArcLength(profile.median, 8)) {
+            const PlanePoint unit = characterFrameOf(p);
+            alongMedian.push_back({unit.x, unit.y, 1.0});
+        }
+        const PlacedTrajectory placed = placeStroke(alongMedian, profile, setup, settings);
+        ASSERT_TRUE(stroke.type.has_value());
+        EXPECT_FALSE(check.isBlob(placed.trajectory, static_cast<std::size_t>(*stroke.type), setup))
+            << "stroke " << s;
+    }
+    StrokeTrajectory dot;
+    dot.order = PointOrder::AsGiven;
+    for (int k = 0; k < 4; ++k) {
+        dot.points.push_back({0.5 + 0.004 * k, 0.5, kMaxPressure});
+    }
+    const std::size_t heng = static_cast<std::size_t>(StrokeClass::Heng);
+    EXPECT_TRUE(check.isBlob(dot, heng, setup));
+    EXPECT_FALSE(check.isBlob(StrokeTrajectory{}, heng, setup));
 }
 
 TEST(CharacterBox, RefusesABoxTheArmCannotReachNamingThePoint) {
