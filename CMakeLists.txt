@@ -10,6 +10,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CALLIGRAPHY_BUILD_UI "Build the Qt studio (ui/ and the GUI half of app/)" ON)
 option(CALLIGRAPHY_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
+# Off in the asan preset: its tests never start calligraphy-mpi (Open MPI's own allocations are
+# what the leak checker would report), so building it there is compile time for nothing.
+option(CALLIGRAPHY_BUILD_MPI "Build calligraphy-mpi (Open MPI) and its test" ON)
 option(CALLIGRAPHY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CALLIGRAPHY_FUZZ "Build only the engine and its libFuzzer harnesses (clang; the fuzz preset)" OFF)
 option(CALLIGRAPHY_SANITIZER_FUZZING

@@ -36,19 +36,21 @@ set_target_properties(calligraphy-studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 
 # calligraphy-mpi: the main job on Open MPI ranks (app/mpi/main.cpp says why it is its own
 # executable).
-find_package(MPI REQUIRED COMPONENTS CXX)
-add_executable(calligraphy-mpi
-  mpi/local_worker.cpp
-  mpi/main.cpp
-  mpi/mpi_channel.cpp
-  mpi/task_messages.cpp
-  mpi/task_scheduler.cpp
-  mpi/task_worker.cpp
-)
-calligraphy_target(calligraphy-mpi)
-target_include_directories(calligraphy-mpi PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(calligraphy-mpi PRIVATE calligraphy_batch MPI::MPI_CXX nlohmann_json::nlohmann_json)
-set_target_properties(calligraphy-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(CALLIGRAPHY_BUILD_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_executable(calligraphy-mpi
+    mpi/local_worker.cpp
+    mpi/main.cpp
+    mpi/mpi_channel.cpp
+    mpi/task_messages.cpp
+    mpi/task_scheduler.cpp
+    mpi/task_worker.cpp
+  )
+  calligraphy_target(calligraphy-mpi)
+  target_include_directories(calligraphy-mpi PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(calligraphy-mpi PRIVATE calligraphy_batch MPI::MPI_CXX nlohmann_json::nlohmann_json)
+  set_target_properties(calligraphy-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
 # Most of the batch commands include Eigen (cmake/CalligraphyPrecompiledHeaders.cmake).
 calligraphy_precompile_headers(calligraphy_batch Eigen/Core nlohmann/json.hpp algorithm filesystem string
   vector)

@@ -24,8 +24,10 @@ set(CALLIGRAPHY_APP_ID "io.github.calligraphystudio.CalligraphyStudio")
 set(CALLIGRAPHY_DATA_DIR "${CMAKE_INSTALL_DATADIR}/calligraphy-studio")
 set(CALLIGRAPHY_DOC_DIR "${CMAKE_INSTALL_DATADIR}/doc/calligraphy-studio")
 
-install(TARGETS calligraphy-studio calligraphy-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        COMPONENT Runtime)
+install(TARGETS calligraphy-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
+if(TARGET calligraphy-mpi)
+  install(TARGETS calligraphy-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
+endif()
 option(CALLIGRAPHY_INSTALL_BENCHMARKS "Install calligraphy-benchmarks beside the studio" OFF)
 if(CALLIGRAPHY_INSTALL_BENCHMARKS)
   if(NOT TARGET calligraphy-benchmarks)

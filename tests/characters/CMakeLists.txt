@@ -6,6 +6,8 @@ foreach(test stroke_types type_models placement orientation character_text refin
     LIBS calligraphy_engine)
 endforeach()
 # All 6,807 characters, twice: the same code as the tests above, 6,807 times, so the sanitizer
-# build leaves it out (label `exhaustive`; tools/build-and-test.sh).
-calligraphy_add_test(NAME characters_all_characters_test LABELS unit exhaustive
-  SOURCES all_characters_test.cpp LIBS calligraphy_engine)
+# build leaves it out (label `exhaustive`; tools/build-and-test.sh), and does not build it.
+if(NOT CALLIGRAPHY_SANITIZE)
+  calligraphy_add_test(NAME characters_all_characters_test LABELS unit exhaustive
+    SOURCES all_characters_test.cpp LIBS calligraphy_engine)
+endif()

@@ -47,11 +47,13 @@ calligraphy_add_test(NAME batch_run_classes_test LABELS e2e SOURCES batch_run_cl
 target_include_directories(batch_run_classes_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # calligraphy-mpi under mpirun (label mpi: not under the sanitizers, whose leak checker reports
-# Open MPI's own allocations).
-calligraphy_add_test(NAME mpi_run_test LABELS e2e mpi SOURCES mpi_run_test.cpp
-  LIBS calligraphy_engine nlohmann_json::nlohmann_json)
-target_include_directories(mpi_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(mpi_run_test PRIVATE CALLIGRAPHY_MPI="$<TARGET_FILE:calligraphy-mpi>")
+# Open MPI's own allocations; the asan preset builds neither, CALLIGRAPHY_BUILD_MPI).
+if(TARGET calligraphy-mpi)
+  calligraphy_add_test(NAME mpi_run_test LABELS e2e mpi SOURCES mpi_run_test.cpp
+    LIBS calligraphy_engine nlohmann_json::nlohmann_json)
+  target_include_directories(mpi_run_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(mpi_run_test PRIVATE CALLIGRAPHY_MPI="$<TARGET_FILE:calligraphy-mpi>")
+endif()
 
 calligraphy_add_test(NAME batch_grade_test LABELS e2e SOURCES batch_grade_test.cpp
   LIBS nlohmann_json::nlohmann_json)
