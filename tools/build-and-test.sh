@@ -37,8 +37,8 @@ phase "asan configure" cmake --preset asan
 phase "asan build" cmake --build --preset asan
 phase "asan tests" ctest --preset asan --label-regex 'unit|e2e' --label-exclude 'exhaustive|mpi'
 
-# Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, after
-# replaying the saved regression inputs (docs/reliability.md). With a fixed seed: CI tries
+# Every reader of outside bytes under libFuzzer (clang, ASan + UBSan) for 10 s each, one per
+# core at a time, after replaying the saved regression inputs (docs/reliability.md). With a fixed seed: CI tries
 # the same inputs every run, so that no submission fails on a fault found by chance in a reader
 # it never touched (random exploration is the long runs' job: bash tools/fuzz.sh 3600). The
 # harnesses come from the sanitizer build above (FUZZ_TREE=asan): no third engine build.
