@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // "Your turn" (ui/practice): a student's stroke written on the practice sheet with synthesized
-// mouse and pen-tablet events and graded by the engine's grader at pen up — its verdict, the
-// pen's pressure reaching the ink and the grade, a character quiz driven to its result card
+// mouse, pen-tablet and touch events and graded by the engine's grader at pen up — its verdict,
+// the pen's pressure reaching the ink and the grade, a character quiz driven to its result card
 // (a stroke out of order, a backwards one, the robot's hint after the misses, a retry), the
 // attempts kept in the project and exported as CSV.
 
 #include <gtest/gtest.h>
 
+#include <QDockWidget>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -18,6 +19,7 @@
 #include <memory>
 
 #include "grading/path_measures.h"
+#include "main_window.h"
 #include "practice/practice_board.h"
 #include "practice/practice_canvas.h"
 #include "practice/practice_history_chart.h"
@@ -253,6 +255,36 @@ TEST(PracticeTest, ACharacterQuizRunsToItsResultCardWithTheRobotsHint) {
     EXPECT_TRUE(attempts[2].hinted);
     EXPECT_TRUE(attempts[2].accepted);
     EXPECT_EQ(attempts[3].type, "shu");
+}
+
+TEST(PracticeTest, AFingerWritesAtTheSlidersPressure) {
+    const auto session = practiceSession("practice_touch");
+    const auto board = shownBoard(*session);
+    board->startStroke(characterIndex("十"), 0);
+    board->canvas()->setMousePressure(0.8);
+    QTouchDevice* finger = QTest::createTouchDevice();  // no pressure of its own
+    PracticeCanvas& canvas = *board->canvas();
+    const std::vector<grading::PathPoint> points = medianPoints("十", 0);
+    QTest::touchEvent(&canvas, finger).press(0, onSheet(canvas, points.front()), &canvas);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        QTest::touchEvent(&canvas, finger).move(0, onSheet(canvas, points[i]), &canvas);
+    }
+    QTest::touchEvent(&canvas, finger).release(0, onSheet(canvas, points.back()), &canvas);
+    ASSERT_TRUE(waitForGrade(*board));
+    EXPECT_EQ(canvas.lastInput(), PracticeCanvas::Input::Touch);
+    ASSERT_FALSE(canvas.lastStroke().empty());
+    EXPECT_DOUBLE_EQ(canvas.lastStroke().front().pressure, 0.8);
+    EXPECT_TRUE(board->headline()->text().contains(QStringLiteral("Accepted")))
+        << board->hint()->text().toStdString();
+}
+
+TEST(PracticeTest, TheMainWindowHasAPracticePanel) {
+    test::uiTestApplication();
+    MainWindow window(defaultDataset());
+    ASSERT_NE(window.practicePanel(), nullptr);
+    QDockWidget* dock = window.findChild<QDockWidget*>(QStringLiteral("practiceDock"));
+    ASSERT_NE(dock, nullptr);
+    EXPECT_EQ(dock->widget(), window.practicePanel());
 }
 
 TEST(PracticeTest, ThePanelKeepsAHistoryExportsItAndTheProjectKeepsIt) {
