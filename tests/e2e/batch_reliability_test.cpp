@@ -622,3 +622,22 @@ TEST(ReadOnlyPlace, DatasetBuildIsRefusedBeforeAnyWork) {
                             quoted(disk.folder() / "out.csds")),
                   {"dataset build --out", "Read-only file system"}, "a read-only place");
 }
+
+// Images refused from their header, through the real binary (the files are the fuzz
+// regressions of the image loader, tests/io/image_header_test makes them).
+TEST(Images, AreRefusedFromTheirHeaderNamingTheLimit) {
+    const fs::path f = freshFolder("reliability-images");
+    const fs::path crafted =
+        fs::path(CALLIGRAPHY_SOURCE_DIR) / "tests/fuzz/regressions/image_import";
+    const auto measure = [&](const char* name) {
+        return runStudio("--batch calibrate measure --out " + quoted(f / "brush.json") +
+                         " --photo " + quoted(crafted / name));
+    };
+    expectRefused(measure("rgba16-over-decoded-limit.png"),
+                  {"6320×6320 pixels with 4 channels of 16 bits", "more than the 160 MB"},
+                  "a 16-bit RGBA image");
+    expectRefused(measure("thin-1x40000000.png"), {"too long and thin", "65535"}, "1 × 40,000,000");
+    expectRefused(measure("tiff-134-bytes-claiming-40mp.tiff"),
+                  {"truncated or corrupt TIFF", "its strips hold 12 bytes"}, "a forged TIFF");
+    EXPECT_FALSE(fs::exists(f / "brush.json"));
+}
