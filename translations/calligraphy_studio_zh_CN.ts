@@ -2085,6 +2085,12 @@
         <extracomment>The stroke-type classifier&apos;s reading of a run&apos;s strokes: %1 of %2 read as the run&apos;s class, their diversity %3 beside real strokes&apos; %4.</extracomment>
         <translation> · 识别为该类 %1/%2 · 多样性 %3（真实笔画 %4）</translation>
     </message>
+    <message>
+        <location filename="../ui/widgets/stroke_readout_text.cpp" line="+14"/>
+        <source> · shape %1 (round pen %2) · blobs %3</source>
+        <extracomment>The brushwork of a gallery: %1 its mean shape fidelity (overlap with the nearest real stroke), %2 the same of a round pen tracing real strokes&apos; medians, %3 blobs among them.</extracomment>
+        <translation> · 形似度 %1（圆笔 %2）· 墨团 %3</translation>
+    </message>
 </context>
 <context>
     <name>calligraphy::ui::StudioSession</name>

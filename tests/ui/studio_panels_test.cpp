@@ -190,9 +190,15 @@ TEST(StudioPanelsTest, GalleryShowsTwentyFiveSamplesVariantsAndTheEnvelope) {
         learnt.model = bestModel(window->session().runs().front().state);
         learnt.styleImages.assign(3, GrayImage(28, 28, 1.0f));
         learnt.styles = {{26, 2.3, 0.14}, {33, 2.5, 0.05}, {20, 2.1, 0.21}};
+        learnt.readout = {24, 25, 0.031, 0.043, 0.836, 0.805, 0};
         emit window->session().galleryReady(learnt);
         EXPECT_EQ(gallery.variants()->filledCells(), 3);
         EXPECT_EQ(gallery.variants()->caption(1), "2 · 33 mm · 2.5 mm · 3°");
+        // Its brushwork beside the round pen's, as the report gives it.
+        EXPECT_TRUE(gallery.summaryText().endsWith(
+            " · recognised 24/25 · diversity 0.031 (real 0.043) · shape 0.84 (round pen 0.81) "
+            "· blobs 0"))
+            << gallery.summaryText().toStdString();
     }
 
     // A second run, compared side by side.

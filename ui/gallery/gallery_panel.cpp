@@ -263,6 +263,10 @@ void GalleryPanel::resample() {
     }
 }
 
+QString GalleryPanel::summaryText() const {
+    return summary_->text();
+}
+
 void GalleryPanel::exportTo(GalleryExportKind kind, const QString& path) {
     if (hasSample()) {
         session_.exportGallery(kind, shown_, path);

@@ -42,6 +42,8 @@ class GalleryPanel : public QWidget {
     ImageGrid* compareGallery() const { return compare_; }
     ImageGrid* variants() const { return variants_; }
     EnvelopeView* envelope() const { return envelope_; }
+    /// The line above the gallery: run, mean score, the classifier's reading, the brushwork.
+    QString summaryText() const;
 
   private:
     void refreshRuns();

@@ -36,6 +36,10 @@ struct IndividualStroke {
 struct StrokeReadout {
     int recognised = 0, count = 0;
     double diversity = 0, realDiversity = 0;
+    /// The brushwork against real strokes (learning/brushwork.h), where it was measured (the
+    /// gallery): mean shape fidelity beside the round pen's, and the blobs among the strokes.
+    double shapeFidelity = -1, roundPenFidelity = -1;
+    int blobs = -1;
 };
 
 struct LearningSnapshot {

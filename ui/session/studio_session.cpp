@@ -596,6 +596,9 @@ void StudioSession::sampleGallery(int run, std::uint64_t seed, int count) {
                                                &sample->scores, &measures);
             if (classifier) {
                 sample->readout = readStrokes(*classifier, sample->images, priors);
+                sample->readout.shapeFidelity = meanShapeFidelity(sample->images, priors);
+                sample->readout.roundPenFidelity = priors.brushwork.roundPenFidelity;
+                sample->readout.blobs = countInkBlobs(measures, priors);
             }
             // Fig. 11: the same k-means split the main job's report shows (largest style first).
             const std::vector<StyleVariant> styles = findStyleVariants(sample->images, 2);
