@@ -12,47 +12,22 @@ std::string LearnFolderLayout::numberedPng(int value, int width) {
     return name.str();
 }
 
+namespace {
+
+// Indexed by the enums' values, in their order (run_folder_layout_test checks every name).
+constexpr const char* kClassFigurePrefixes[] = {"fig6_",  "fig7_",  "fig8_", "fig10_",
+                                                "fig11_", "width_", "path_", "render_"};
+constexpr const char* kOverviewFigures[] = {"fig6_verification.png", "fig7_stages.png",
+                                            "fig8_fitness.png"};
+
+}  // namespace
+
 std::string figureName(ClassFigure figure, std::string_view classId) {
-    const char* prefix = "";
-    switch (figure) {
-        case ClassFigure::Verification:
-            prefix = "fig6_";
-            break;
-        case ClassFigure::Stages:
-            prefix = "fig7_";
-            break;
-        case ClassFigure::Fitness:
-            prefix = "fig8_";
-            break;
-        case ClassFigure::Gallery:
-            prefix = "fig10_";
-            break;
-        case ClassFigure::Styles:
-            prefix = "fig11_";
-            break;
-        case ClassFigure::WidthProfile:
-            prefix = "width_";
-            break;
-        case ClassFigure::MeanPath:
-            prefix = "path_";
-            break;
-        case ClassFigure::Render:
-            prefix = "render_";
-            break;
-    }
-    return prefix + std::string(classId) + ".png";
+    return kClassFigurePrefixes[static_cast<int>(figure)] + std::string(classId) + ".png";
 }
 
 std::string figureName(OverviewFigure figure) {
-    switch (figure) {
-        case OverviewFigure::Verification:
-            return "fig6_verification.png";
-        case OverviewFigure::Stages:
-            return "fig7_stages.png";
-        case OverviewFigure::Fitness:
-            break;
-    }
-    return "fig8_fitness.png";
+    return kOverviewFigures[static_cast<int>(figure)];
 }
 
 }  // namespace calligraphy

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/json_reading.h"
+#include "core/run_folder_layout.h"
 #include "io/image_file.h"
 #include "learning/learning_run_folder.h"
 #include "learning/model_json_values.h"
@@ -34,10 +35,6 @@ double recognisedShare(StrokeTypeClassifier& classifier, const std::vector<GrayI
         recognised += StrokeTypeClassifier::readsAs(reading, own) ? 1 : 0;
     }
     return static_cast<double>(recognised) / static_cast<double>(images.size());
-}
-
-fs::path styleFolder(const fs::path& folder, std::size_t index) {
-    return folder / "styles" / std::to_string(index + 1);
 }
 
 }  // namespace
@@ -90,7 +87,7 @@ bool writtenByUs(const fs::directory_entry& style, const fs::directory_entry& fi
 // `removeOurs`; returns the rest.
 std::vector<fs::path> sweepStyles(const fs::path& folder, bool removeOurs) {
     std::vector<fs::path> others;
-    const fs::path styles = folder / "styles";
+    const fs::path styles = LearnFolderLayout(folder).stylesFolder();
     if (!fs::is_directory(fs::symlink_status(styles))) {
         if (fs::exists(fs::symlink_status(styles))) {
             others.push_back(styles);
@@ -138,7 +135,7 @@ void writeLearnedStyles(const fs::path& folder, const std::vector<LearnedStyle>&
         const LearnedStyle& s = styles[k];
         for (std::size_t i = 0; i < s.samples.size(); ++i) {
             writePngFile(s.samples[i],
-                         styleFolder(folder, k) / numberedPng(static_cast<int>(i), 2));
+                         LearnFolderLayout(folder).styleSample(k, static_cast<int>(i)));
         }
         list.push_back({{"source", k == 0 ? "model" : "variant"},
                         {"length_mm", s.style.lengthMm},
@@ -149,11 +146,11 @@ void writeLearnedStyles(const fs::path& folder, const std::vector<LearnedStyle>&
                         {"samples", s.samples.size()}});
     }
     const nlohmann::ordered_json json = {{"format", "calligraphy-styles"}, {"styles", list}};
-    writeFileAtomically(folder / "styles.json", json.dump(2) + "\n");
+    writeFileAtomically(LearnFolderLayout(folder).styles(), json.dump(2) + "\n");
 }
 
 std::vector<LearnedStyle> readLearnedStyles(const fs::path& folder) {
-    const fs::path file = folder / "styles.json";
+    const fs::path file = LearnFolderLayout(folder).styles();
     if (!fs::exists(file)) {
         return {};
     }
@@ -182,7 +179,7 @@ std::vector<LearnedStyle> readLearnedStyles(const fs::path& folder) {
         const auto count = values.integer("samples", 0, kStyleSamples);
         for (std::int64_t i = 0; i < count; ++i) {
             style.samples.push_back(
-                readGrayImageFile(styleFolder(folder, k) / numberedPng(static_cast<int>(i), 2)));
+                readGrayImageFile(LearnFolderLayout(folder).styleSample(k, static_cast<int>(i))));
         }
         styles.push_back(std::move(style));
     }

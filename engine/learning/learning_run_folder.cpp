@@ -37,10 +37,6 @@ std::string historyCsv(const LearnState& state) {
 
 }  // namespace
 
-std::string numberedPng(int value, int width) {
-    return LearnFolderLayout::numberedPng(value, width);
-}
-
 namespace {
 
 std::string qualityJson(StrokeClass stroke, const LearningQuality& quality) {

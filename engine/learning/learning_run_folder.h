@@ -35,9 +35,6 @@ namespace calligraphy {
 /// Everything but the checkpoint is written once, when the run has finished; a folder with
 /// quality.json is a finished run.
 
-/// "007.png" for (7, 3): the file names of the gallery, stages and styles.
-std::string numberedPng(int value, int width);
-
 /// RUN/<class id>.
 std::filesystem::path learningClassFolder(const std::filesystem::path& run, StrokeClass stroke);
 
