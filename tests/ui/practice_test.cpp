@@ -14,6 +14,7 @@
 #include <QSlider>
 #include <QTabletEvent>
 #include <QTest>
+#include <QTouchEvent>
 #include <QWindow>
 #include <cmath>
 #include <memory>
@@ -262,14 +263,27 @@ TEST(PracticeTest, AFingerWritesAtTheSlidersPressure) {
     const auto board = shownBoard(*session);
     board->startStroke(characterIndex("十"), 0);
     board->canvas()->setMousePressure(0.8);
-    QTouchDevice* finger = QTest::createTouchDevice();  // no pressure of its own
+    // A touch screen without pressure, its events sent to the sheet as the window would. (Not
+    // QTest::createTouchDevice: the device it registers is cleaned up after the test's
+    // application is gone, which crashes at exit.)
+    QTouchDevice finger;
+    finger.setType(QTouchDevice::TouchScreen);
+    finger.setCapabilities(QTouchDevice::Position);
     PracticeCanvas& canvas = *board->canvas();
     const std::vector<grading::PathPoint> points = medianPoints("十", 0);
-    QTest::touchEvent(&canvas, finger).press(0, onSheet(canvas, points.front()), &canvas);
+    const auto touch = [&](QEvent::Type type, Qt::TouchPointState state,
+                           const grading::PathPoint& p) {
+        QTouchEvent::TouchPoint point(0);
+        point.setState(state);
+        point.setPos(canvas.toWidget(p.x, p.y));
+        QTouchEvent event(type, &finger, Qt::NoModifier, state, {point});
+        QCoreApplication::sendEvent(&canvas, &event);
+    };
+    touch(QEvent::TouchBegin, Qt::TouchPointPressed, points.front());
     for (std::size_t i = 1; i < points.size(); ++i) {
-        QTest::touchEvent(&canvas, finger).move(0, onSheet(canvas, points[i]), &canvas);
+        touch(QEvent::TouchUpdate, Qt::TouchPointMoved, points[i]);
     }
-    QTest::touchEvent(&canvas, finger).release(0, onSheet(canvas, points.back()), &canvas);
+    touch(QEvent::TouchEnd, Qt::TouchPointReleased, points.back());
     ASSERT_TRUE(waitForGrade(*board));
     EXPECT_EQ(canvas.lastInput(), PracticeCanvas::Input::Touch);
     ASSERT_FALSE(canvas.lastStroke().empty());
