@@ -5,6 +5,7 @@
 
 #include "characters/em_square.h"
 #include "characters/round_pen.h"
+#include "characters/stroke_blob_check.h"
 
 namespace calligraphy {
 
@@ -43,6 +44,7 @@ EvaluatedCharacter evaluateCharacter(const StrokeDataset& dataset, std::uint32_t
             compareInk(result.written.strokeInk[s], strokeOutlineImage(record.strokes[s], pixels));
         stroke.quizProblem = placedQuizProblem(composed.placed.trajectory, record, s);
         stroke.quizAccepted = stroke.quizProblem == "none";
+        stroke.blob = placedStrokeIsBlob(composed.placed.trajectory, record.strokes[s], setup);
         measure.strokes.push_back(stroke);
     }
     return result;

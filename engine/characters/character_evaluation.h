@@ -23,8 +23,7 @@ struct StrokeMeasure {
     /// median (grading/quiz_check.h): still the stroke, in its place, its direction, its shape.
     bool quizAccepted = false;
     std::string quizProblem;  ///< quizProblemId of the first rule it fails ("none" if accepted)
-    /// A blob by the galleries' check against real strokes of its type (stroke_blob_check.h);
-    /// set by the text job (runTextJob), false where nothing checked it.
+    /// A blob by the galleries' check against the glyph's stroke (stroke_blob_check.h).
     bool blob = false;
 };
 

@@ -1,28 +1,22 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "characters/stroke_blob_check.h"
 
+#include "characters/em_square.h"
+#include "learning/brushwork.h"
 #include "learning/stroke_priors.h"
 
 namespace calligraphy {
 
-BlobLimits StrokeBlobCheck::limitsOf(std::size_t type, double boxMm) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto key = std::make_pair(type, boxMm);
-    auto found = limits_.find(key);
-    if (found == limits_.end()) {
-        found =
-            limits_.emplace(key, measureBlobLimits(dataset_, static_cast<StrokeClass>(type), boxMm))
-                .first;
-    }
-    return found->second;
-}
-
-bool StrokeBlobCheck::isBlob(const StrokeTrajectory& placed, std::size_t type,
-                             const WritingSetup& setup) {
+bool placedStrokeIsBlob(const StrokeTrajectory& placed, const StrokeRecord& glyphStroke,
+                        const WritingSetup& setup) {
     if (placed.points.size() < 2) {
         return false;
     }
-    const BlobLimits limits = limitsOf(type, setup.mapping.gamma);
+    // isInkBlob adds the galleries' margins to the limits; scaled so that the margins become
+    // the glyph-relative ones (stroke_blob_check.h).
+    BlobLimits limits = blobLimitsOf(glyphStroke, setup.mapping.gamma / kEmUnits);
+    limits.peakWidthHighMm *= kGlyphBlobPeakFactor / (1 + kBlobPeakMargin);
+    limits.elongationLow *= kGlyphBlobElongationFactor / (1 - kBlobElongationMargin);
     const StrokeMotion motion = measureStrokeMotion(placed, setup);
     return isInkBlob(motion.peakWidthMm, motion.centreLineMm, limits);
 }

@@ -10,7 +10,6 @@
 
 #include "characters/character_sheet.h"
 #include "characters/character_text.h"
-#include "characters/stroke_blob_check.h"
 #include "characters/stroke_types.h"
 #include "core/atomic_file.h"
 #include "core/csv_number.h"
@@ -132,7 +131,6 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
     std::vector<GrayImage> sheetInk(count), sheetGlyph(count);
     std::mutex progressLock;
     std::size_t done = 0;
-    StrokeBlobCheck blobs(dataset);
     parallelFor(count, [&](std::size_t i) {
         const RefinedCharacter* refined = nullptr;
         if (job.refinedElsewhere != nullptr) {
@@ -149,11 +147,6 @@ TextJobResult runTextJob(const StrokeDataset& dataset, const TextJob& job,
         sheetInk[i] = shrink(evaluated.written.ink, factor);
         sheetGlyph[i] = shrink(evaluated.glyph, factor);
         result.measures[i] = evaluated.measure;
-        for (std::size_t s = 0; s < evaluated.measure.strokes.size(); ++s) {
-            result.measures[i].strokes[s].blob =
-                blobs.isBlob(evaluated.composed.strokes[s].placed.trajectory,
-                             evaluated.measure.strokes[s].type, setup);
-        }
         result.composed[i] = evaluated.composed;
         if (progress) {
             const std::lock_guard<std::mutex> lock(progressLock);

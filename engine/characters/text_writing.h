@@ -68,7 +68,7 @@ using TextProgress = std::function<void(std::size_t, std::size_t)>;
 ///   strokes.csv    character,codepoint,stroke,type,written_by,fit_residual,iou,chamfer_units,
 ///                  xor_pixels,quiz,blob — each stroke against its own outline, the quiz
 ///                  check's verdict on its path ("none" when accepted, else the problem's id)
-///                  and whether it is a blob (1) by the galleries' check (stroke_blob_check.h)
+///                  and whether it is a blob (1) against its glyph (stroke_blob_check.h)
 ///   types.csv      type,hanzi,written_by,strokes,iou,chamfer_units,xor_pixels
 ///   summary.csv    what,count,iou,chamfer_units,xor_pixels for the written text and the round pen;
 ///                  then what,count,accepted for the quiz check of strokes and of characters,

@@ -259,7 +259,7 @@ namespace {
 
 // The width band and the blob limits from the same outlines, spread over the class.
 void measureOutlines(const StrokeDataset& dataset, StrokeClass stroke, double gammaMm,
-                     WidthBand* band, BlobLimits& blob) {
+                     WidthBand& band, BlobLimits& blob) {
     const double mmPerUnit = gammaMm / kFontBox;
     std::vector<WidthProfileMm> profiles;
     std::vector<double> peaks, elongations;
@@ -269,22 +269,14 @@ void measureOutlines(const StrokeDataset& dataset, StrokeClass stroke, double ga
         if (record.median.size() < 2) {
             continue;
         }
-        if (band != nullptr) {
-            profiles.push_back(realWidthProfile(record, mmPerUnit));
-        }
-        const std::vector<Polyline> polygons = flattenOutline(record.outline);
-        double peak = 0;
-        for (const Point2& m : record.median) {
-            peak = std::max(peak, outlineWidthAt(m, polygons) * mmPerUnit);
-        }
-        if (peak > 0) {
-            peaks.push_back(peak);
-            elongations.push_back(polylineLength(record.median) * mmPerUnit / peak);
+        profiles.push_back(realWidthProfile(record, mmPerUnit));
+        const BlobLimits own = blobLimitsOf(record, mmPerUnit);
+        if (own.peakWidthHighMm > 0) {
+            peaks.push_back(own.peakWidthHighMm);
+            elongations.push_back(own.elongationLow);
         }
     }
-    if (band != nullptr) {
-        *band = widthBandOf(profiles);
-    }
+    band = widthBandOf(profiles);
     if (!peaks.empty()) {
         blob.peakWidthHighMm = quantile(peaks, 0.95);
         blob.elongationLow = quantile(elongations, 0.05);
@@ -293,9 +285,19 @@ void measureOutlines(const StrokeDataset& dataset, StrokeClass stroke, double ga
 
 }  // namespace
 
-BlobLimits measureBlobLimits(const StrokeDataset& dataset, StrokeClass stroke, double gammaMm) {
+BlobLimits blobLimitsOf(const StrokeRecord& stroke, double mmPerUnit) {
     BlobLimits limits;
-    measureOutlines(dataset, stroke, gammaMm, nullptr, limits);
+    if (stroke.median.size() < 2) {
+        return limits;
+    }
+    const std::vector<Polyline> polygons = flattenOutline(stroke.outline);
+    for (const Point2& m : stroke.median) {
+        limits.peakWidthHighMm =
+            std::max(limits.peakWidthHighMm, outlineWidthAt(m, polygons) * mmPerUnit);
+    }
+    if (limits.peakWidthHighMm > 0) {
+        limits.elongationLow = polylineLength(stroke.median) * mmPerUnit / limits.peakWidthHighMm;
+    }
     return limits;
 }
 
@@ -303,7 +305,7 @@ BrushworkReference measureBrushworkReference(const StrokeDataset& dataset, Strok
                                              double gammaMm) {
     BrushworkReference reference;
     const double mmPerUnit = gammaMm / kFontBox;
-    measureOutlines(dataset, stroke, gammaMm, &reference.widthBand, reference.blob);
+    measureOutlines(dataset, stroke, gammaMm, reference.widthBand, reference.blob);
 
     if (!isLearnable(dataset, stroke)) {
         return reference;  // too few strokes for a test set: widths and blob limits only

@@ -63,10 +63,11 @@ struct BlobLimits {
     double elongationLow = 0;    ///< real strokes' 5 % elongation (0: not measured)
 };
 bool isInkBlob(double peakWidthMm, double centreLineMm, const BlobLimits& limits);
-/// The blob limits of a class or any stroke type, from up to 600 of its training strokes at
-/// true scale (the 1024-unit font box as γ mm); not measured (0, 0) for a type without strokes.
-BlobLimits measureBlobLimits(const StrokeDataset& dataset, StrokeClass stroke,
-                             double gammaMm = 60.0);
+/// One real stroke's widest place (mm: twice the largest distance from a median point to the
+/// outline's edge) and elongation (median length over that), as limits: what a stroke written
+/// for it is held to (a character's strokes against their glyph's). (0, 0) for a median of
+/// fewer than two points.
+BlobLimits blobLimitsOf(const StrokeRecord& stroke, double mmPerUnit);
 
 /// The overlap (intersection over union of the pixels above half intensity) of two images of
 /// one size, as scored (normalised: cropped to the ink, centred); 0 when both are blank.

@@ -215,36 +215,34 @@ TEST(Placement, PressureLaysTheOutlinesWidth) {
     }
 }
 
-// The galleries' blob check for written characters: 永's strokes placed along their glyph are
-// strokes; the same 横 squeezed into a hard-pressed dot is a blob; a type with no real strokes
-// to measure never is.
+// The galleries' blob check for written characters: 永's strokes and 爝's short ones placed along
+// their glyph are strokes; a stroke squeezed into a hard-pressed dot is a blob.
 TEST(Placement, AStrokePlacedAlongItsGlyphIsNoBlobAndAPressedDotIs) {
     const StrokeDataset& dataset = defaultDataset();
-    const CharacterRecord& yong = dataset.characters()[*dataset.findCharacter("永")];
     const WritingSetup setup = characterWritingSetup();
-    StrokeBlobCheck check(dataset);
     const PlacementSettings settings;
-    for (std::size_t s = 0; s < yong.strokes.size(); ++s) {
-        const StrokeRecord& stroke = yong.strokes[s];
-        const WidthProfile profile = strokeWidthProfile(stroke);
-        std::vector<TrajectoryPoint> alongMedian;
-        for (const PlanePoint& p : resampleByArcLength(profile.median, 8)) {
-            const PlanePoint unit = characterFrameOf(p);
-            alongMedian.push_back({unit.x, unit.y, 1.0});
+    for (const char* hanzi : {"永", "爝"}) {
+        const CharacterRecord& record = dataset.characters()[*dataset.findCharacter(hanzi)];
+        for (std::size_t s = 0; s < record.strokes.size(); ++s) {
+            const WidthProfile profile = strokeWidthProfile(record.strokes[s]);
+            std::vector<TrajectoryPoint> alongMedian;
+            for (const PlanePoint& p : resampleByArcLength(profile.median, 8)) {
+                const PlanePoint unit = characterFrameOf(p);
+                alongMedian.push_back({unit.x, unit.y, 1.0});
+            }
+            const PlacedTrajectory placed = placeStroke(alongMedian, profile, setup, settings);
+            EXPECT_FALSE(placedStrokeIsBlob(placed.trajectory, record.strokes[s], setup))
+                << hanzi << " stroke " << s + 1;
         }
-        const PlacedTrajectory placed = placeStroke(alongMedian, profile, setup, settings);
-        ASSERT_TRUE(stroke.type.has_value());
-        EXPECT_FALSE(check.isBlob(placed.trajectory, static_cast<std::size_t>(*stroke.type), setup))
-            << "stroke " << s;
     }
+    const StrokeRecord& bar = dataset.characters()[*dataset.findCharacter("一")].strokes[0];
     StrokeTrajectory dot;
     dot.order = PointOrder::AsGiven;
     for (int k = 0; k < 4; ++k) {
         dot.points.push_back({0.5 + 0.004 * k, 0.5, kMaxPressure});
     }
-    const std::size_t heng = static_cast<std::size_t>(StrokeClass::Heng);
-    EXPECT_TRUE(check.isBlob(dot, heng, setup));
-    EXPECT_FALSE(check.isBlob(StrokeTrajectory{}, heng, setup));
+    EXPECT_TRUE(placedStrokeIsBlob(dot, bar, setup));
+    EXPECT_FALSE(placedStrokeIsBlob(StrokeTrajectory{}, bar, setup));
 }
 
 TEST(CharacterBox, RefusesABoxTheArmCannotReachNamingThePoint) {
