@@ -7,6 +7,8 @@
 #include <set>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/errors.h"
 #include "core/folder_lock.h"
 #include "core/run_folder_layout.h"
@@ -38,6 +40,25 @@ std::string fileStart(const fs::path& file, std::size_t count) {
     return bytes;
 }
 
+// `printed` without the keys (at any depth) that `stored` lacks, dumped as runConfigJson dumps.
+std::string printedWithoutKeysAbsentFrom(const nlohmann::ordered_json& printed,
+                                         const nlohmann::ordered_json& stored) {
+    const auto prune = [](const auto& self, const nlohmann::ordered_json& from,
+                          const nlohmann::ordered_json& like) -> nlohmann::ordered_json {
+        if (!from.is_object() || !like.is_object()) {
+            return from;
+        }
+        nlohmann::ordered_json kept = nlohmann::ordered_json::object();
+        for (const auto& [key, value] : from.items()) {
+            if (like.contains(key)) {
+                kept[key] = self(self, value, like.at(key));
+            }
+        }
+        return kept;
+    };
+    return prune(prune, printed, stored).dump(2) + "\n";
+}
+
 // A run of an earlier version wrote config.json first, exactly as runConfigJson writes it.
 bool isEarlierMainJobFolder(const fs::path& out) {
     const fs::path stored = RunFolderLayout(out).config();
@@ -50,7 +71,14 @@ bool isEarlierMainJobFolder(const fs::path& out) {
     const std::string text{std::istreambuf_iterator<char>(stream),
                            std::istreambuf_iterator<char>()};
     try {
-        return runConfigJson(parseRunConfig(text, stored.string(), out)) == text;
+        const std::string printed = runConfigJson(parseRunConfig(text, stored.string(), out));
+        if (printed == text) {
+            return true;
+        }
+        // An earlier version printed every key it had, in this version's order and layout:
+        // the same text once the keys added since are left out of this version's print.
+        return printedWithoutKeysAbsentFrom(nlohmann::ordered_json::parse(printed),
+                                            nlohmann::ordered_json::parse(text)) == text;
     } catch (const std::exception&) {
         return false;  // not a configuration of ours
     }

@@ -274,6 +274,15 @@ TEST(UsersFolder, NewAndEarlierRunFoldersAreMarkedAndTaken) {
     const auto main = runStudio("--batch run --preset quick --out " + quoted(f / "main") +
                                 " --cache /proc/no-such-place");
     expectRefused(main, {"/proc/no-such-place"}, "an earlier run folder, taken; a bad cache");
+    // ... and as a version before a section was added wrote it (here without "practice").
+    std::string older = printed.out;
+    const std::size_t section = older.find(",\n  \"practice\": {");
+    ASSERT_NE(section, std::string::npos) << older;
+    older.erase(section, older.find('}', section) + 1 - section);
+    put(f / "older" / "config.json", older);
+    expectRefused(runStudio("--batch run --preset quick --out " + quoted(f / "older") +
+                            " --cache /proc/no-such-place"),
+                  {"/proc/no-such-place"}, "a run folder of a version before a setting");
     // The same config.json with a byte changed is the user's.
     std::string changed = printed.out;
     changed.insert(changed.size() - 2, " ");
