@@ -22,9 +22,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // How far a path model's mean path may leave the stroke box (of its side): a learnt model's
-// mean may stray a little past an edge (its samples are clamped there as they are written);
-// a quarter of the box beyond it is no stroke the learner found.
-constexpr double kMeanPathMargin = 0.25;
+// mean may stray past an edge (its samples are clamped there as they are written, and that is
+// what its fitness scored: 横斜钩 learnt at the paper's settings ends at x = 1.39); a whole box
+// beyond it is no stroke the learner found.
+constexpr double kMeanPathMargin = 1.0;
 
 std::vector<TrajectoryPoint> pointList(const ModelJsonValues& values, const char* key,
                                        std::size_t points) {
@@ -92,7 +93,9 @@ TrajectoryModel pathModel(const ModelJsonValues& values, int points) {
             throw InputError(where + ": \"genome\": its mean path's point " +
                              std::to_string(t + 1) + " (" + formatFixed(x, 2) + ", " +
                              formatFixed(y, 2) +
-                             ") lies outside the stroke box (x and y within [-0.25, 1.25])");
+                             ") lies too far outside the stroke box (x and y within [" +
+                             formatFixed(-kMeanPathMargin, 2) + ", " +
+                             formatFixed(1 + kMeanPathMargin, 2) + "])");
         }
     }
     return decodeTrajectoryModel(genome, TrajectoryEncoding::Path);

@@ -175,9 +175,17 @@ TEST(LearnedModel, APathGenomeWhoseStepsLeaveTheStrokeBoxIsRefused) {
     state.population.bestEver = genome;
     const std::string message = errorMessage<InputError>(
         [&] { parseLearnedModelJson(trajectoryModelJson(state), "RUN/na/model.json"); });
-    EXPECT_TRUE(contains(message, "RUN/na/model.json: \"genome\": its mean path's point 2"))
+    EXPECT_TRUE(contains(message, "RUN/na/model.json: \"genome\": its mean path's point 3"))
         << message;
-    EXPECT_TRUE(contains(message, "outside the stroke box")) << message;
+    EXPECT_TRUE(contains(message, "too far outside the stroke box")) << message;
+    // A mean that strays past the edge, as learnt models' do, is read.
+    genome[layout.startX()] = 0.5;
+    genome[layout.length(0)] = 0.8;
+    for (std::size_t s = 1; s < 5; ++s) {
+        genome[layout.length(s)] = 0.0;
+    }
+    state.population.bestEver = genome;
+    EXPECT_NO_THROW(parseLearnedModelJson(trajectoryModelJson(state), "RUN/na/model.json"));
 }
 
 // styles.json's values too: a slant is a heading, a sample count a few images.
