@@ -244,6 +244,22 @@ std::vector<StrokeRefinement> refineCharacter(const CharacterRecord& record,
             placedQuizProblem(before.trajectory, record, s) == "none") {
             placed = before;
             result.iouAfter = result.iouBefore;
+            // DE's best is no longer the stroke; the placement traced along the median, where
+            // it fills more of the outline and is still the stroke, is the next best.
+            PlacedTrajectory traced = before;
+            if (settings.points > static_cast<int>(traced.trajectory.points.size())) {
+                traced.trajectory = resampled(traced.trajectory, settings.points);
+            }
+            traced.trajectory =
+                refined(traced.trajectory, medianVector(traced.trajectory, record.strokes.at(s),
+                                                        settings.reachUnits / kEmUnits));
+            const RefinementProblem problem(traced.trajectory, outline, setup, settings);
+            const double iou = problem.iouOf(placementVector(traced.trajectory.points.size()));
+            if (iou > result.iouBefore &&
+                placedQuizProblem(traced.trajectory, record, s) == "none") {
+                placed = traced;
+                result.iouAfter = iou;
+            }
         }
         results.push_back(result);
     }

@@ -52,7 +52,10 @@ StrokeRefinement refinePlacedStroke(PlacedTrajectory& placed, const GrayImage& o
                                     const StrokeRecord* glyphStroke = nullptr);
 
 /// Refines every stroke of a composed character of `record` (in stroke order, each seeded by
-/// the character and its number). Returns one entry per stroke.
+/// the character and its number), each against its glyph stroke's outline and starting from
+/// its median too. A refined stroke the quiz check no longer accepts as its stroke is replaced
+/// by the placement traced along the median where that is accepted and fills more of the
+/// outline, else by the placement. Returns one entry per stroke.
 std::vector<StrokeRefinement> refineCharacter(const CharacterRecord& record,
                                               ComposedCharacter& composed,
                                               const WritingSetup& setup,
